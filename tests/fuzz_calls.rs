@@ -7,7 +7,7 @@
 //!
 //! Deterministic: a seeded xorshift64* per sequence (sequence i uses seed i), so a failure is
 //! reproduced with RAILWEAR_FUZZ_FIRST=i RAILWEAR_FUZZ_SEQUENCES=1. The count is
-//! RAILWEAR_FUZZ_SEQUENCES (default 10 000; the full count runs in a few seconds).
+//! RAILWEAR_FUZZ_SEQUENCES (default 10 000); progress is printed every 500 sequences.
 //!
 //! Not tried because they are undefined behaviour for any C API: dangling instance pointers
 //! (a freed fmi2Component) and arrays shorter than the count passed with them.
@@ -597,8 +597,14 @@ fn fuzz(progress: &AtomicU64) {
     let mut total = Counts::default();
     let mut sequences_with_illegal = 0;
     let mut seen = 0u16;
+    let started = std::time::Instant::now();
     for seq in first..first + sequences {
         progress.store(seq, Ordering::SeqCst);
+        // Progress on stderr for long runs (the full count takes about an hour): a run that is
+        // stopped still says how far it got.
+        if seq > first && (seq - first) % 500 == 0 {
+            eprintln!("fuzz: {} of {sequences} sequences done, {:.0} s", seq - first, started.elapsed().as_secs_f64());
+        }
         let mut f = Fuzzer {
             rng: XorShift::new(seq),
             imp: &imp,

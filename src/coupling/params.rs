@@ -273,8 +273,39 @@ impl CurvingParams {
         if t.yaw.is_empty() || t.yaw.windows(2).any(|w| w[1] <= w[0]) || t.yaw.iter().any(|v| !(v.abs() < 0.2)) {
             return Err(format!("table.yaw = {:?}: accepted: at least one value, strictly increasing, |yaw| < 0.2 rad", t.yaw));
         }
+        self.check_radius_fits_table()?;
         if self.wheel_profile.trim().is_empty() || self.rail_profile.trim().is_empty() {
             return Err("wheel_profile / rail_profile: a name (S1002, 60E1) or a file path is needed".into());
+        }
+        Ok(())
+    }
+
+    /// A curve too sharp for the contact table is refused before the run. A bogie frame with
+    /// half wheelbase a whose wheelsets stay within their flangeway, yawed relative to the radius
+    /// at its centre by (y_trailing - y_leading) / 2a, turns its leading wheelset by
+    /// psi_1 = a / R + (y_trailing - y_leading) / 2a against the radius (the attack angle of
+    /// rigid-bogie curving, e.g. Iwnicki, Handbook of Railway Vehicle Dynamics, ch. 8): at
+    /// least a / R, with both wheelsets against the outer rail (the paper's bogie at R = 400 m,
+    /// quasi-static: 5.1 mrad against a / R = 3.1 mrad; the stiff primary yaw keeps it close).
+    /// Where a / R already exceeds the table's yaw range (the smaller of its two ends, rad), the
+    /// leading wheelset cannot stay inside the table in the circle. This is a necessary
+    /// condition only: while stepping, a pose outside the table is refused with its reason.
+    fn check_radius_fits_table(&self) -> Result<(), String> {
+        let t = &self.table;
+        if t.yaw.len() < 2 {
+            return Ok(()); // A table over y only covers every yaw.
+        }
+        let psi_max = (-t.yaw[0]).min(t.yaw[t.yaw.len() - 1]);
+        let a = self.dynamics.vehicle.half_wheelbase;
+        let r = self.dynamics.route.radius;
+        if a / r > psi_max {
+            return Err(format!(
+                "curve.radius = {r} m is too small for the contact table: the leading wheelset of a bogie with half wheelbase {a} m turns at least a / R = {:.2} mrad against the radius in the circle, beyond the table's yaw range of {:.2} mrad; the smallest radius is a / {:.2} mrad = {:.0} m",
+                1e3 * a / r,
+                1e3 * psi_max,
+                1e3 * psi_max,
+                a / psi_max
+            ));
         }
         Ok(())
     }

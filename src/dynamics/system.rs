@@ -262,6 +262,21 @@ impl Model {
         out
     }
 
+    /// Err when wheelset i's pose lies outside what the contact geometry covers (a table's
+    /// lateral or yaw range): its geometry there would be the table edge's, a wrong number.
+    /// In a curve too sharp for the table the leading wheelset's attack angle leaves the
+    /// table's yaw range; past its lateral range the wheel climbs the flange.
+    fn check_covered(&self, i: usize, time: f64, s: f64, q: &[f64], rails: &[RailMotion; 2]) -> Result<(), String> {
+        let pose = WheelsetPose { lateral: q[yw(i)], yaw: q[ww(i)], rails: [rails[0].offset, rails[1].offset] };
+        match self.geometry.uncovered(&pose) {
+            None => Ok(()),
+            Some(why) => Err(format!(
+                "wheelset {}: {why} at t = {time} s, s = {s} m (a curve too sharp for the table's range, or flange climbing)",
+                i + 1
+            )),
+        }
+    }
+
     /// Contact geometry and normal approaches of wheelset i: the displacement of the wheel's
     /// contact point relative to the rigid touching pose (vertical dz_k = (Z_w - z0) +
     /// Y_k (phi_w - phi0), lateral -Z_k (phi_w - phi0) from the roll about the wheelset centre)
@@ -364,6 +379,7 @@ impl Model {
         let e_star = p.contact.shear_modulus / (1.0 - p.contact.poisson);
         let q_static = p.static_wheel_load();
         for i in 0..2 {
+            self.check_covered(i, time, s, qv, &rails[i])?;
             let wc = self.wheelset_contact(i, qv, &rails[i], &wear[i]);
             let kappa = self.route.at(pos[2 + i]).curvature;
             let omega = speed / veh.wheel_radius + vv[sw(i)];

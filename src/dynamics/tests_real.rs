@@ -289,3 +289,32 @@ fn attack_angles_have_the_papers_signs_and_trends() {
         assert!(w[1].0 < w[0].0 && w[1].1 < w[0].1, "trends with speed: {angles:?}");
     }
 }
+
+/// A pose outside the contact table is refused, not clamped to the table's edge: wheelset 1
+/// (or 2) yawed beyond the table's 8 mrad, or displaced beyond its 12 mm relative to the rails,
+/// makes the evaluation fail naming the wheelset and the quantity; just inside (7.9 mrad,
+/// 11.9 mm) it evaluates. The wheelsets are pressed 50 um into the rails so that they touch.
+#[test]
+fn poses_outside_the_contact_table_are_refused() {
+    let g = table(40.0);
+    let p = params(100.0);
+    let m = model(&p, &g);
+    let n = vehicle::NDOF + m.track.dof();
+    let eval = |wheelset: usize, lateral: f64, yaw: f64| {
+        let mut q = vec![0.0; n];
+        for i in 0..2 {
+            q[vehicle::zw(i)] = 50e-6;
+        }
+        q[vehicle::yw(wheelset)] = lateral;
+        q[vehicle::ww(wheelset)] = yaw;
+        m.vehicle_acc(0.0, p.solver.speed, &q, &vec![0.0; n], &[[0.0; 2]; 2])
+    };
+    for i in 0..2 {
+        eval(i, 0.0, 7.9e-3).unwrap();
+        eval(i, -11.9e-3, 0.0).unwrap();
+        for (lateral, yaw, what) in [(0.0, 8.1e-3, "yaw 8.100 mrad"), (0.0, -9e-3, "yaw -9.000 mrad"), (12.1e-3, 0.0, "lateral displacement 12.100 mm"), (-13e-3, 0.0, "lateral displacement -13.000 mm")] {
+            let e = eval(i, lateral, yaw).unwrap_err();
+            assert!(e.contains(&format!("wheelset {}", i + 1)) && e.contains(what) && e.contains("outside"), "{e}");
+        }
+    }
+}

@@ -125,4 +125,11 @@ pub struct WheelsetGeometry {
 pub trait ContactGeometry: Send + Sync {
     /// Evaluate the contact geometry for one pose.
     fn evaluate(&self, pose: &WheelsetPose) -> WheelsetGeometry;
+
+    /// Why `pose` lies outside the poses this geometry covers (a table's lateral and yaw
+    /// range), or None where it is covered. A geometry valid everywhere (the direct search,
+    /// analytic stand-ins) covers every pose.
+    fn uncovered(&self, _pose: &WheelsetPose) -> Option<String> {
+        None
+    }
 }

@@ -88,15 +88,24 @@ impl ContactTable {
 
     /// Interpolated geometry for undisplaced rails at (y, psi); Err outside the table.
     pub fn lookup(&self, y: f64, psi: f64) -> Result<WheelsetGeometry, GeometryError> {
+        match self.outside(y, psi) {
+            Some(why) => Err(format!("contact table: {why}")),
+            None => Ok(self.interpolate(y, psi)),
+        }
+    }
+
+    /// Why (y, psi) lies outside the table's lateral or yaw range by more than rounding
+    /// (1e-12 m, 1e-15 rad), or None inside.
+    fn outside(&self, y: f64, psi: f64) -> Option<String> {
         let (lo, hi) = self.y_range();
-        if !(y >= lo - 1e-12 && y <= hi + 1e-12) {
-            return Err(format!("contact table: lateral {y} m outside the table range {lo} to {hi} m"));
-        }
         let (p_lo, p_hi) = (self.psi[0], self.psi[self.psi.len() - 1]);
-        if !(psi >= p_lo - 1e-15 && psi <= p_hi + 1e-15) {
-            return Err(format!("contact table: yaw {psi} rad outside the table range {p_lo} to {p_hi} rad"));
+        if !(y >= lo - 1e-12 && y <= hi + 1e-12) {
+            Some(format!("lateral displacement {:.3} mm is outside the table's {:.1} to {:.1} mm", y * 1e3, lo * 1e3, hi * 1e3))
+        } else if !(psi >= p_lo - 1e-15 && psi <= p_hi + 1e-15) {
+            Some(format!("yaw {:.3} mrad is outside the table's {:.1} to {:.1} mrad", psi * 1e3, p_lo * 1e3, p_hi * 1e3))
+        } else {
+            None
         }
-        Ok(self.interpolate(y, psi))
     }
 
     fn interpolate(&self, y: f64, psi: f64) -> WheelsetGeometry {
@@ -243,15 +252,32 @@ fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContac
     w
 }
 
+impl ContactTable {
+    /// The lateral displacement relative to the rails' mean lateral position, the table's
+    /// argument (m).
+    fn relative_lateral(pose: &WheelsetPose) -> f64 {
+        let [l, r] = pose.rails;
+        pose.lateral - 0.5 * (l.lateral + r.lateral)
+    }
+}
+
 impl ContactGeometry for ContactTable {
     /// Table look-up with the rigid rail shift of the module doc; poses outside the table are
-    /// clamped to its edge.
+    /// clamped to its edge (`uncovered` says when: the dynamics refuses such a pose).
     fn evaluate(&self, pose: &WheelsetPose) -> WheelsetGeometry {
         let [l, r] = pose.rails;
-        let y_rel = pose.lateral - 0.5 * (l.lateral + r.lateral);
+        let y_rel = Self::relative_lateral(pose);
         let mut g = self.interpolate(y_rel, pose.yaw);
         g.height += 0.5 * (l.vertical + r.vertical);
         g.roll += (r.vertical - l.vertical) / self.rail_spacing;
         g
+    }
+
+    /// Outside the table's lateral range (relative to the rails' mean lateral position) or its
+    /// yaw range ([`ContactTable::lookup`]'s test). A table of one yaw value is a table over y
+    /// only and covers every yaw.
+    fn uncovered(&self, pose: &WheelsetPose) -> Option<String> {
+        let yaw = if self.psi.len() == 1 { self.psi[0] } else { pose.yaw };
+        self.outside(Self::relative_lateral(pose), yaw).map(|why| format!("{why} (contact table; lateral relative to the rails)"))
     }
 }
