@@ -198,8 +198,7 @@ impl<'a> Fuzzer<'a> {
         if c.is_null() {
             self.n.failed_instantiations += 1;
         } else {
-            // The quick case (every initialization builds the coupled model).
-            unsafe { apply_quick_case(c).expect("the quick case") };
+            unsafe { fuzz_case(c) };
             self.live.push(Live {
                 c,
                 states: Vec::new(),
@@ -526,14 +525,24 @@ fn out_ptr<T>(v: &mut [T], null_array: bool) -> *mut T {
     }
 }
 
-/// fmi2Reset, then the quick case's parameters again (Reset restores the full default case's
-/// start values; every initialization builds the coupled model).
+/// fmi2Reset, then the fuzz case's parameters again (Reset restores the full default case's
+/// start values).
 unsafe fn reset(c: Component) -> c_int {
     let s = fmi2Reset(c);
     if s == OK {
-        apply_quick_case(c).expect("the quick case");
+        fuzz_case(c);
     }
     s
+}
+
+/// The quick case with a coarser contact table (21 lateral positions instead of 61): every
+/// initialization builds the coupled model, and the table's contact searches are most of a
+/// sequence's time. The calls, not the physics, are under test here; a coarse table that loses
+/// contact after some 65 m of route is one more error path for the sequences.
+unsafe fn fuzz_case(c: Component) {
+    apply_quick_case(c).expect("the quick case");
+    let (vr, points) = (vr("contact.table_points"), 21);
+    assert_eq!(fmi2SetInteger(c, &vr, 1, &points), OK, "contact.table_points = 21");
 }
 
 #[test]
