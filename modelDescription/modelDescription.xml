@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailWear" guid="{6dc2ba71-f06e-aa22-3abe-744ce5ca32e1}" description="Coupled vehicle-track-contact-wear model of a half passenger car curving (Jin et al. 2009)" author="RailWear project" version="0.1.0" license="MIT" generationTool="railwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWear" guid="{665d0183-0376-6953-1200-9f9ee49b53c0}" description="Coupled vehicle-track-contact-wear model of a half passenger car curving (Jin et al. 2009)" author="RailWear project" version="0.1.0" license="MIT" generationTool="railwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -77,7 +77,7 @@
       <Real unit="kg/J" min="0" max="0.001" start="1e-6"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="curve.radius" valueReference="10" description="Radius R_0 of the circular curve (paper: 800 m); the curve bends to the right. At least a / psi_max (156 m): below it the leading wheelset&apos;s attack angle leaves the contact table (refused at initialization)" causality="parameter" variability="fixed">
+    <ScalarVariable name="curve.radius" valueReference="10" description="Radius R_0 of the circular curve (paper: 800 m); the curve bends to the right. At least a / psi_max (104 m): below it the leading wheelset&apos;s attack angle leaves the contact table (refused at initialization)" causality="parameter" variability="fixed">
       <Real unit="m" min="50" max="100000" start="800"/>
     </ScalarVariable>
     <!-- index 7 -->

@@ -399,8 +399,8 @@ fn out_of_range_values_of_a_deserialized_state_are_refused() {
     }
 }
 
-/// A curve too sharp for the contact table: curve.radius = 150 m lies in the variable's range
-/// (50 m to 100 km) but below a / psi_max = 1.25 m / 8 mrad = 156 m, the radius at which the
+/// A curve too sharp for the contact table: curve.radius = 100 m lies in the variable's range
+/// (50 m to 100 km) but below a / psi_max = 1.25 m / 12 mrad = 104 m, the radius at which the
 /// leading wheelset's least attack angle leaves the table (`CurvingParams::validate`).
 /// fmi2SetReal accepts it, fmi2ExitInitializationMode refuses it with fmi2Error and a reason
 /// naming curve.radius and the smallest radius; after fmi2SetFMUstate the instance initializes
@@ -411,12 +411,12 @@ fn a_curve_too_sharp_for_the_contact_table_is_refused_at_exit_initialization() {
     unsafe {
         let c = imp.instantiate("radius", false);
         let saved = save(c);
-        assert_eq!(set_real(c, vr("curve.radius"), 150.0), OK);
+        assert_eq!(set_real(c, vr("curve.radius"), 100.0), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
         imp.take_messages();
         assert_eq!(fmi2ExitInitializationMode(c), ERR);
         let why = imp.errors();
-        assert!(why.contains("curve.radius") && why.contains("156 m"), "{why}");
+        assert!(why.contains("curve.radius") && why.contains("104 m"), "{why}");
         assert_eq!(fmi2SetFMUstate(c, saved), OK);
         continues(&imp, c, "instantiated");
         fmi2FreeInstance(c);

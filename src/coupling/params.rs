@@ -130,13 +130,15 @@ pub struct TableParams {
     pub y_min: f64,
     pub y_max: f64,
     pub y_count: usize,
-    /// Yaw angles (rad), strictly increasing.
+    /// Yaw angles (rad), strictly increasing. The default, -12 to 12 mrad by 4 mrad, covers the
+    /// leading wheelset's attack angle down to R = 104 m (see `check_radius_fits_table`; the
+    /// paper's bogie needs 8 mrad at R = 200 m).
     pub yaw: Vec<f64>,
 }
 
 impl Default for TableParams {
     fn default() -> Self {
-        TableParams { y_min: -0.012, y_max: 0.012, y_count: 241, yaw: vec![-8e-3, -4e-3, 0.0, 4e-3, 8e-3] }
+        TableParams { y_min: -0.012, y_max: 0.012, y_count: 241, yaw: vec![-12e-3, -8e-3, -4e-3, 0.0, 4e-3, 8e-3, 12e-3] }
     }
 }
 

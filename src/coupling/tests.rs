@@ -492,21 +492,21 @@ fn restore_with_the_same_table_wear_reuses_the_table() {
 
 /// The radius check of `CurvingParams::validate` (rigid-bogie curving: the leading wheelset's
 /// attack angle is at least a / R): with the paper's half wheelbase a = 1.25 m and the default
-/// table's yaw range of 8 mrad the smallest radius is a / psi_max = 156.25 m. 150 m is refused
-/// with a reason naming curve.radius, the needed angle (8.33 mrad) and the smallest radius;
-/// 160 m and the paper's 800 m pass; a table over y only (one yaw) accepts any radius.
+/// table's yaw range of 12 mrad the smallest radius is a / psi_max = 104.2 m. 100 m is refused
+/// with a reason naming curve.radius, the needed angle (12.50 mrad) and the smallest radius;
+/// 105 m and the paper's 800 m pass; a table over y only (one yaw) accepts any radius.
 #[test]
 fn curves_too_sharp_for_the_contact_table_are_refused() {
     let mut p = CurvingParams::paper_default().unwrap();
     assert_eq!(p.dynamics.vehicle.half_wheelbase, 1.25);
-    assert_eq!(p.table.yaw.last(), Some(&8e-3));
+    assert_eq!((p.table.yaw[0], p.table.yaw.last()), (-12e-3, Some(&12e-3)));
     p.validate().unwrap();
-    p.dynamics.route.radius = 150.0;
+    p.dynamics.route.radius = 100.0;
     let e = p.validate().unwrap_err();
-    assert!(e.contains("curve.radius = 150 m") && e.contains("8.33 mrad") && e.contains("156 m"), "{e}");
-    p.dynamics.route.radius = 160.0;
+    assert!(e.contains("curve.radius = 100 m") && e.contains("12.50 mrad") && e.contains("104 m"), "{e}");
+    p.dynamics.route.radius = 105.0;
     p.validate().unwrap();
-    p.dynamics.route.radius = 150.0;
+    p.dynamics.route.radius = 100.0;
     p.table.yaw = vec![0.0];
     p.validate().unwrap();
 }

@@ -9,7 +9,8 @@ use crate::track::route::Route;
 use crate::vehicle;
 use std::sync::Arc;
 
-/// The table the coupling uses by default: y in +-12 mm (0.1 mm step), yaw -8 to 8 mrad.
+/// The coupling's default table over y (+-12 mm, 0.1 mm step) with yaw -8 to 8 mrad (the
+/// default reaches 12 mrad, for sharper curves than these tests run).
 fn table(cant_ratio: f64) -> Arc<ContactTable> {
     let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(cant_ratio)).unwrap();
     Arc::new(ContactTable::build(&m, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap())
@@ -312,7 +313,7 @@ fn poses_outside_the_contact_table_are_refused() {
     for i in 0..2 {
         eval(i, 0.0, 7.9e-3).unwrap();
         eval(i, -11.9e-3, 0.0).unwrap();
-        for (lateral, yaw, what) in [(0.0, 8.1e-3, "yaw 8.100 mrad"), (0.0, -9e-3, "yaw -9.000 mrad"), (12.1e-3, 0.0, "lateral displacement 12.100 mm"), (-13e-3, 0.0, "lateral displacement -13.000 mm")] {
+        for (lateral, yaw, what) in [(0.0, 8.1e-3, "yaw 8.1000 mrad"), (0.0, -9e-3, "yaw -9.0000 mrad"), (12.1e-3, 0.0, "lateral displacement 12.1000 mm"), (-13e-3, 0.0, "lateral displacement -13.0000 mm")] {
             let e = eval(i, lateral, yaw).unwrap_err();
             assert!(e.contains(&format!("wheelset {}", i + 1)) && e.contains(what) && e.contains("outside"), "{e}");
         }

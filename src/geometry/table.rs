@@ -31,6 +31,9 @@ pub struct ContactTable {
     nodes: Vec<WheelsetGeometry>,
     /// Lateral distance between the two rails' reference points (m), for the track roll.
     rail_spacing: f64,
+    /// Distance of each wheel's tread datum from the wheelset centre (m): back-to-back / 2 +
+    /// flange back to datum, the origin of `wheel_y` (for the contacts' lever arms).
+    datum_half: f64,
 }
 
 impl ContactTable {
@@ -60,7 +63,8 @@ impl ContactTable {
             }
         }
         let rail_spacing = model.rail_nominal(LEFT).u0 + model.rail_nominal(RIGHT).u0;
-        Ok(ContactTable { y0: a, dy, ny: n, psi: psi.to_vec(), nodes, rail_spacing })
+        let datum_half = 0.5 * model.placement.back_to_back + model.placement.flange_back_to_datum;
+        Ok(ContactTable { y0: a, dy, ny: n, psi: psi.to_vec(), nodes, rail_spacing, datum_half })
     }
 
     /// Lateral range of the table (m).
@@ -100,9 +104,9 @@ impl ContactTable {
         let (lo, hi) = self.y_range();
         let (p_lo, p_hi) = (self.psi[0], self.psi[self.psi.len() - 1]);
         if !(y >= lo - 1e-12 && y <= hi + 1e-12) {
-            Some(format!("lateral displacement {:.3} mm is outside the table's {:.1} to {:.1} mm", y * 1e3, lo * 1e3, hi * 1e3))
+            Some(format!("lateral displacement {:.4} mm is outside the table's {} to {} mm", y * 1e3, lo * 1e3, hi * 1e3))
         } else if !(psi >= p_lo - 1e-15 && psi <= p_hi + 1e-15) {
-            Some(format!("yaw {:.3} mrad is outside the table's {:.1} to {:.1} mrad", psi * 1e3, p_lo * 1e3, p_hi * 1e3))
+            Some(format!("yaw {:.4} mrad is outside the table's {} to {} mrad", psi * 1e3, p_lo * 1e3, p_hi * 1e3))
         } else {
             None
         }
@@ -151,18 +155,45 @@ impl ContactTable {
             g.roll = a.roll + (b.roll - a.roll) * t;
             return g;
         };
-        let ha = a.height + sa.0 * da;
-        let hb = b.height - sb.0 * db;
+        let (ha, ra) = (a.height + sa.0 * da, a.roll + sa.1 * da);
+        let (hb, rb) = (b.height - sb.0 * db, b.roll - sb.1 * db);
         let use_a = ha <= hb;
-        let (branch, height, roll) = if use_a { (a, ha, a.roll + sa.1 * da) } else { (b, hb, b.roll - sb.1 * db) };
+        let ((branch, height, roll), (other, h_other, r_other)) =
+            if use_a { ((a, ha, ra), (b, hb, rb)) } else { ((b, hb, rb), (a, ha, ra)) };
         let mut g = WheelsetGeometry { height, roll, ..*branch };
-        // A wheel whose own contacts do not jump is interpolated as usual.
         for side in [LEFT, RIGHT] {
-            if !side_jumps(&a.wheels[side], &b.wheels[side]) {
-                g.wheels[side] = blend_contacts(&a.wheels[side], &b.wheels[side], t);
-            }
+            g.wheels[side] = if side_jumps(&a.wheels[side], &b.wheels[side]) {
+                // Two-point contact: the other branch's contacts stay, open by what that
+                // branch's pose differs from the resting one, so that the load passes from
+                // one contact to the other as the wheelset moves instead of switching.
+                let carried = self.carried_over(&other.wheels[side], side, (h_other, r_other), (height, roll));
+                merge_contacts(&branch.wheels[side], &carried)
+            } else {
+                // A wheel whose own contacts do not jump is interpolated as usual.
+                blend_contacts(&a.wheels[side], &b.wheels[side], t)
+            };
         }
         g
+    }
+
+    /// The contacts of one wheel found at the rigid pose `from` (height, roll), re-expressed
+    /// at the resting pose `to`: each contact's separation grows by the normal displacement
+    /// of its wheel point between the poses, with the lever arm (Y, Z) = R(roll) (m (s_c / 2 +
+    /// wheel_y), r) about the wheelset centre that the dynamics' approach uses (vertical
+    /// (h_from - h_to) + Y (phi_from - phi_to), lateral Z (phi_to - phi_from), projected on the
+    /// normal (m sin delta, cos delta)). At the switching point (equal poses) nothing changes.
+    fn carried_over(&self, w: &WheelContacts, side: usize, from: (f64, f64), to: (f64, f64)) -> WheelContacts {
+        let m = if side == LEFT { -1.0 } else { 1.0 };
+        let (dh, droll) = (from.0 - to.0, from.1 - to.1);
+        let (s, c) = to.1.sin_cos();
+        let mut out = *w;
+        for p in out.points[..w.valid().len()].iter_mut() {
+            let y = m * (self.datum_half + p.wheel_y);
+            let (ay, az) = (y * c - p.rolling_radius * s, y * s + p.rolling_radius * c);
+            let (sd, cd) = p.contact_angle.sin_cos();
+            p.separation += (dh + ay * droll) * cd - m * sd * az * droll;
+        }
+        out
     }
 }
 
@@ -186,6 +217,24 @@ fn side_jumps(wa: &WheelContacts, wb: &WheelContacts) -> bool {
         (None, None) => false,
         _ => true,
     }
+}
+
+/// The contacts of `primary` followed by those of `extra` that are not the same contact as one
+/// of them ([`same_contact`]), sorted by separation, the closest [`super::MAX_CONTACTS`] kept.
+fn merge_contacts(primary: &WheelContacts, extra: &WheelContacts) -> WheelContacts {
+    let mut list = [super::ContactPoint::default(); 2 * super::MAX_CONTACTS];
+    let mut n = 0;
+    for p in primary.valid() {
+        list[n] = *p;
+        n += 1;
+    }
+    for q in extra.valid() {
+        if !primary.valid().iter().any(|p| same_contact(p, q)) {
+            list[n] = *q;
+            n += 1;
+        }
+    }
+    closest(&mut list[..n])
 }
 
 /// Linear blend of two geometries with weight t for `b` (see the module doc for contacts).
@@ -244,12 +293,7 @@ fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContac
             }
         }
     }
-    let list = &mut list[..n];
-    list.sort_by(|p, q| p.separation.total_cmp(&q.separation));
-    let count = n.min(super::MAX_CONTACTS);
-    let mut w = WheelContacts { count, ..Default::default() };
-    w.points[..count].copy_from_slice(&list[..count]);
-    w
+    closest(&mut list[..n])
 }
 
 impl ContactTable {
@@ -280,4 +324,14 @@ impl ContactGeometry for ContactTable {
         let yaw = if self.psi.len() == 1 { self.psi[0] } else { pose.yaw };
         self.outside(Self::relative_lateral(pose), yaw).map(|why| format!("{why} (contact table; lateral relative to the rails)"))
     }
+}
+
+/// The contacts of `list` sorted by separation (primary first), the closest
+/// [`super::MAX_CONTACTS`] kept.
+fn closest(list: &mut [super::ContactPoint]) -> WheelContacts {
+    list.sort_by(|p, q| p.separation.total_cmp(&q.separation));
+    let count = list.len().min(super::MAX_CONTACTS);
+    let mut w = WheelContacts { count, ..Default::default() };
+    w.points[..count].copy_from_slice(&list[..count]);
+    w
 }

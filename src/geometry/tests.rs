@@ -634,9 +634,9 @@ fn pruned_search_equals_full_search() {
 }
 
 /// The normal approach the dynamics forms from a geometry for a wheelset at height `z` and roll
-/// `phi` (eq. 1's argument, as `dynamics::system` computes it), largest over each wheel's
-/// contacts: 0 at the rigid touching pose of the direct search.
-fn largest_approach(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> f64 {
+/// `phi` (eq. 1's argument, as `dynamics::system` computes it), for each of a wheel's contacts
+/// with the contact angle: 0 for the primary contact at the rigid touching pose.
+fn approaches(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> Vec<(f64, f64)> {
     let sign = if side == LEFT { -1.0 } else { 1.0 };
     let droll = phi - g.roll;
     g.wheels[side]
@@ -648,40 +648,47 @@ fn largest_approach(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> f64 
             let (ay, az) = (y * c - p.rolling_radius * s, y * s + p.rolling_radius * c);
             let dz = (z - g.height) + ay * droll;
             let (sd, cd) = p.contact_angle.sin_cos();
-            dz * cd + sign * sd * (-az * droll) - p.separation
+            (dz * cd + sign * sd * (-az * droll) - p.separation, p.contact_angle)
         })
-        .fold(f64::NEG_INFINITY, f64::max)
+        .collect()
 }
 
-/// The normal approach the dynamics forms from the table must match the direct search's rigid
-/// touching pose (approach 0) across the jump to the flange, where height and roll kink (slopes
-/// 0.4 against 12 for S1002 on 60E1): the chord between the nodes erred by 0.32 mm at the
-/// default 0.1 mm step (measured before the branch extension), far more than the Hertz
-/// deflection (~0.1 mm), so the loads jumped. With each node's branch extended, the largest
-/// error over -12..12 mm, both wheels, must stay below 15 um at the 0.1 mm step (measured
-/// 11.4 um, just after the jump where the flange kinematics are root-like) and below 80 um at
-/// 0.2 mm (measured 62 um; before: 620 um).
+/// The largest of [`approaches`]: 0 at the rigid touching pose of the direct search.
+fn largest_approach(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> f64 {
+    approaches(g, z, phi, side).iter().map(|a| a.0).fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Two-point contact at the jump from the flange root to the flange (S1002 on 60E1 near
+/// y = -6.3 mm, contact angle 0.53 -> 1.22 rad): where the table's primary contact of the
+/// flange-side wheel switches (found by scanning y at 1 um), a wheelset held at one pose
+/// (the table's resting pose there, pressed 60 um down, a typical Hertz approach) and moved
+/// across the switch by +-10 um in 0.05 um steps must see the vertical support of that wheel
+/// (sum over its contacts of approach^1.5 cos delta, the Hertz law's vertical component up to
+/// its constant) change continuously: no step above 2 % of its largest value, at yaw 0 and
+/// -6 mrad (between the table's yaws), with the 0.1 mm default step. Before the two-point
+/// carry-over the contact switched at once from root to flange and the support fell to about a
+/// tenth (in a dynamic run at R = 300 m: 60 kN to 6 kN in one step, then an impact that lifted
+/// the wheelset off both rails).
 #[test]
-fn table_approach_matches_direct_search_across_the_flange_jump() {
+fn vertical_support_is_continuous_across_the_flange_jump() {
     let m = standard_model(40.0);
-    let worst = |n: usize| {
-        let t = ContactTable::build(&m, (-12e-3, 12e-3), n, &[0.0]).unwrap();
-        let mut worst = (0.0f64, 0.0);
-        for k in 0..2390 {
-            let y = -11.95e-3 + k as f64 * 1e-5;
-            let pose = WheelsetPose { lateral: y, ..Default::default() };
-            let (g, d) = (t.evaluate(&pose), m.search(&pose).unwrap());
-            for side in [LEFT, RIGHT] {
-                let e = largest_approach(&g, d.height, d.roll, side).abs();
-                if e > worst.0 {
-                    worst = (e, y);
-                }
-            }
-        }
-        worst
-    };
-    let (fine, coarse) = (worst(241), worst(121));
-    println!("largest approach error (m, at y): step 0.1 mm {fine:?}, 0.2 mm {coarse:?}");
-    assert!(fine.0 < 15e-6, "{fine:?}");
-    assert!(coarse.0 < 80e-6, "{coarse:?}");
+    let t = ContactTable::build(&m, (-8e-3, -4e-3), 41, &[-8e-3, -4e-3, 0.0]).unwrap();
+    let at = |y: f64, psi: f64| t.evaluate(&WheelsetPose { lateral: y, yaw: psi, ..Default::default() });
+    for psi in [0.0, -6e-3] {
+        let on_flange = |y: f64| at(y, psi).wheels[LEFT].points[0].contact_angle > 1.0;
+        let k = (0..600).find(|&k| on_flange(-6.6e-3 + k as f64 * 1e-6) && !on_flange(-6.6e-3 + (k + 1) as f64 * 1e-6)).expect("a switch from the flange");
+        let ys = -6.6e-3 + k as f64 * 1e-6;
+        let g0 = at(ys, psi);
+        let (z, phi) = (g0.height + 60e-6, g0.roll);
+        let support: Vec<f64> = (0..=400)
+            .map(|j| {
+                let g = at(ys - 10e-6 + j as f64 * 0.05e-6, psi);
+                approaches(&g, z, phi, LEFT).iter().map(|&(a, delta)| a.max(0.0).powf(1.5) * delta.cos()).sum()
+            })
+            .collect();
+        let top = support.iter().cloned().fold(0.0, f64::max);
+        let step = support.windows(2).map(|w| (w[1] - w[0]).abs()).fold(0.0, f64::max);
+        println!("psi {psi}: switch at y = {:.3} mm; largest step {:.2} % of the largest support", ys * 1e3, 100.0 * step / top);
+        assert!(top > 0.0 && step < 0.02 * top, "psi {psi}: support step {step} against {top}");
+    }
 }

@@ -526,7 +526,7 @@ pub fn table() -> Vec<Variable> {
             "Wear coefficient C_w: mass removed per frictional work, kg/J. The paper writes 1e-9 kg/(N m); its Table 1 magnitudes follow only with the work density in N/mm, i.e. 1e-6 kg/J, the default here",
             real_field!(params.wear_coefficient)),
         real_param("curve.radius", 10, Fixed, "m", None, (50.0, 1.0e5),
-            "Radius R_0 of the circular curve (paper: 800 m); the curve bends to the right. At least a / psi_max (156 m): below it the leading wheelset's attack angle leaves the contact table (refused at initialization)",
+            "Radius R_0 of the circular curve (paper: 800 m); the curve bends to the right. At least a / psi_max (104 m): below it the leading wheelset's attack angle leaves the contact table (refused at initialization)",
             real_field!(params.curve.radius)),
         real_param("curve.circle_length", 11, Fixed, "m", None, (0.0, 1.0e4),
             "Length l_c of the circular arc (paper: 200 m)",
