@@ -8,6 +8,10 @@ use std::time::Instant;
 
 fn main() {
     let model = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default()).expect("model");
+    if let Ok(path) = std::env::var("RAILWEAR_GEOMETRY_DUMP") {
+        dump(&model, &path);
+        return;
+    }
     let poses: Vec<WheelsetPose> = (0..200)
         .map(|i| WheelsetPose { lateral: -9e-3 + 18e-3 * (i as f64 + 0.37) / 200.0, yaw: 1e-3 * ((i % 7) as f64 - 3.0), ..Default::default() })
         .collect();
@@ -55,4 +59,55 @@ fn main() {
         n += 1;
     }
     println!("gap grid 21 x 21 of a solved pose: {:.1} us", t.elapsed().as_secs_f64() / n as f64 * 1e6);
+}
+
+/// Write the direct search's results (roll, height, every contact's fields) and gap grids for a
+/// sweep of poses to `path`, one line per pose (shortest round-trip decimals), so that two builds
+/// can be compared number by number (RAILWEAR_GEOMETRY_DUMP=path cargo bench --bench geometry).
+fn dump(model: &WheelsetGeometryModel, path: &str) {
+    use std::fmt::Write as _;
+    let mut out = String::new();
+    let offsets = [
+        railwear::geometry::RailOffset::default(),
+        railwear::geometry::RailOffset { lateral: 0.7e-3, vertical: 0.4e-3, roll: 2e-3 },
+    ];
+    for (k, off) in offsets.iter().enumerate() {
+        for &yaw in &[-6e-3, 0.0, 3e-3] {
+            for i in 0..=220 {
+                let pose = WheelsetPose { lateral: -11e-3 + 0.1e-3 * i as f64, yaw, rails: [*off, railwear::geometry::RailOffset::default()] };
+                let _ = write!(out, "{k} {:?} {:?}", pose.lateral, yaw);
+                match model.solve_pose(&pose) {
+                    Ok(sol) => {
+                        let g = &sol.geometry;
+                        let _ = write!(out, " {:?} {:?}", g.roll, g.height);
+                        for (side, w) in g.wheels.iter().enumerate() {
+                            for (index, c) in w.valid().iter().enumerate() {
+                                let _ = write!(
+                                    out,
+                                    " {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
+                                    c.wheel_y, c.rail_y, c.contact_angle, c.rolling_radius, c.curvature_a, c.curvature_b, c.separation
+                                );
+                                if i % 10 == 0 {
+                                    match model.gap_grid_of(&sol, side, index, &railwear::geometry::GridSpec::default(), None) {
+                                        Ok(grid) => grid.h.iter().for_each(|h| {
+                                            let _ = write!(out, " {h:?}");
+                                        }),
+                                        Err(e) => {
+                                            let _ = write!(out, " grid-error:{}", e.to_string().replace(' ', "_"));
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    Err(e) => {
+                        let _ = write!(out, " error:{}", e.replace(' ', "_"));
+                    }
+                }
+                out.push('\n');
+            }
+        }
+    }
+    std::fs::write(path, out).expect("write the dump");
+    println!("wrote {path}");
 }
