@@ -41,6 +41,9 @@ type ScanResult = (Vec<Option<Probe>>, Vec<Probe>);
 /// verification scan (a 79 degree flank; steeper parts cannot carry the tread or flange).
 const PRUNE_SLOPE: f64 = 5.0;
 
+/// Residual |Y(s) - y| (m) at which the rail point below a lateral coordinate is accepted.
+const RAIL_BELOW_TOLERANCE: f64 = 1e-13;
+
 /// Settings of the direct search.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct SearchSettings {
@@ -351,9 +354,13 @@ impl WheelsetGeometryModel {
         // beyond it has no rail under it.
         let (y_first, y_last) = (rail.at(0.0).y, rail.at(rail.length()).y);
         let (head_min, head_max) = (y_first.min(y_last), y_first.max(y_last));
+        let wheel = self.wheel_at_pose(pose, sol, side);
+        let nl = wheel.local(n);
+        // Each row starts its wheel parameter from the previous row's first element.
+        let mut row_start = probe.s_w;
         for j in 0..ny {
             let yj = (j as f64 + 0.5 - ny as f64 / 2.0) * dy;
-            let mut s_w = probe.s_w;
+            let mut s_w = row_start;
             // Rail hit: prismatic rail, so independent of x.
             let p0 = [centre[1] + yj * e2[1], centre[2] + yj * e2[2]];
             let Some((s_r, t_r)) = self.rail_ray(&frame, rail, p0, [n[1], n[2]], probe.s_r + yj) else {
@@ -375,9 +382,11 @@ impl WheelsetGeometryModel {
                 let q = [centre[0] + xi, p0[0], p0[1]];
                 // Start from the quadratic (Hertz) estimate of the gap.
                 let guess = t_r + cp.curvature_a * xi * xi + cp.curvature_b * yj * yj + cp.separation;
-                let t_w = self
-                    .wheel_ray(pose, sol, side, q, n, &mut s_w, guess)
-                    .ok_or(GapGridError::WheelRay { column: i, row: j })?;
+                let t_w =
+                    self.wheel_ray(&wheel, side, q, nl, &mut s_w, guess).ok_or(GapGridError::WheelRay { column: i, row: j })?;
+                if i == 0 {
+                    row_start = s_w;
+                }
                 grid.h[j * nx + i] = t_w - t_r + w;
             }
         }
@@ -597,8 +606,11 @@ impl WheelsetGeometryModel {
     }
 
     /// Height of the rail surface below track lateral coordinate Y: (Z, dZ/dY, rail param).
+    /// Solves Y(s) = y for the rail parameter to |Y(s) - y| < [`RAIL_BELOW_TOLERANCE`] by
+    /// Chebyshev's third-order iteration (Newton's step corrected by the spline's second
+    /// derivative, Traub 1964, "Iterative methods for the solution of equations", sec. 5.1),
+    /// falling back to Newton's step where the correction is not small.
     fn rail_below(&self, frame: &RailFrame, rail: &Profile, y: f64, s_guess: Option<f64>) -> Option<(f64, f64, f64)> {
-        // Solve Y(s) = y with Y(s) the track lateral coordinate of rail point s.
         let guess_y = frame.to_profile(y, 0.0)[0];
         let mut s = match s_guess {
             Some(s) => s,
@@ -610,13 +622,17 @@ impl WheelsetGeometryModel {
             let q = frame.to_track(p.y, p.z);
             let d = frame.dir_to_track(p.dy, p.dz);
             let f = q[0] - y;
-            if f.abs() < 1e-13 {
+            if f.abs() < RAIL_BELOW_TOLERANCE {
                 return if d[0].abs() > 1e-9 { Some((q[1], d[1] / d[0], s)) } else { None };
             }
             if d[0].abs() < 1e-9 {
                 return None;
             }
-            s -= f / d[0];
+            let newton = f / d[0];
+            // Y'' of the track coordinate along the rail parameter.
+            let dd = frame.dir_to_track(p.ddy, p.ddz)[0];
+            let correction = 0.5 * newton * dd / d[0];
+            s -= if correction.abs() < 0.5 { newton * (1.0 + correction) } else { newton };
             if !(0.0..=len).contains(&s) {
                 return None;
             }
@@ -637,14 +653,17 @@ impl WheelsetGeometryModel {
         let cf = (1.0 - a[2] * a[2]).sqrt();
         let e = [-a[2] * a[0] / cf, -a[2] * a[1] / cf, (1.0 - a[2] * a[2]) / cf];
         let t = [a[1] * e[2] - a[2] * e[1], a[2] * e[0] - a[0] * e[2], a[0] * e[1] - a[1] * e[0]];
+        // Radial direction u(theta) = cos(theta) e + sin(theta) t and its theta derivative,
+        // from one sin/cos.
         let radial = |th: f64| {
-            let (ct, st) = (th.cos(), th.sin());
-            [ct * e[0] + st * t[0], ct * e[1] + st * t[1], ct * e[2] + st * t[2]]
+            let (st, ct) = th.sin_cos();
+            let u = [ct * e[0] + st * t[0], ct * e[1] + st * t[1], ct * e[2] + st * t[2]];
+            let du = [-st * e[0] + ct * t[0], -st * e[1] + ct * t[1], -st * e[2] + ct * t[2]];
+            (u, du)
         };
         let rail = &self.rails[side];
         let m = side_sign(side);
-        let finish = |theta: f64, below: Option<(f64, f64, f64)>, s_hint: f64| -> Option<Probe> {
-            let u = radial(theta);
+        let finish = |u: [f64; 3], below: Option<(f64, f64, f64)>, s_hint: f64| -> Option<Probe> {
             let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
             let (zr, slope, s_r) = match below {
                 Some(b) => b,
@@ -664,35 +683,28 @@ impl WheelsetGeometryModel {
         let theta = if d2 > 0.0 { -d1 / d2 } else { 0.0 };
         if theta == 0.0 {
             // No yaw (t has no Y or Z part): the lowest point is the probe.
-            return finish(0.0, Some(below0), s_r0);
+            return finish(e, Some(below0), s_r0);
         }
         // Secant iterations on dD/dtheta = Zr'(Y) Y'(theta) - Z'(theta) = 0 (the Newton step
         // above ignores the rail's curvature, which matters in flange contact).
-        let dd_theta = |th: f64, slope: f64| {
-            let (ct, st) = (th.cos(), th.sin());
-            slope * rho * (-st * e[1] + ct * t[1]) - rho * (-st * e[2] + ct * t[2])
-        };
         let (mut th0, mut g0) = (0.0, d1);
         let mut th1 = theta;
-        let mut below = None;
         let mut s_hint = s_r0;
         for _ in 0..if exact { 12 } else { 1 } {
-            let u = radial(th1);
+            let (u, du) = radial(th1);
             let y1 = c[1] + rho * u[1];
             let b = self.rail_below(frame, rail, y1, Some(s_hint))?;
             s_hint = b.2;
-            below = Some(b);
-            let g1 = dd_theta(th1, b.1);
+            let g1 = b.1 * rho * du[1] - rho * du[2];
             if g1 == 0.0 || (th1 - th0).abs() < 1e-14 || g1 == g0 {
-                break;
+                return finish(u, Some(b), s_hint);
             }
             let th2 = th1 - g1 * (th1 - th0) / (g1 - g0);
             th0 = th1;
             g0 = g1;
             th1 = th2;
-            below = None;
         }
-        finish(th1, below, s_hint)
+        finish(radial(th1).0, None, s_hint)
     }
 
     /// Scan the wheel profile: probes at the scan parameters (None off the rail).
@@ -868,61 +880,81 @@ impl WheelsetGeometryModel {
         None
     }
 
+    /// The wheel of a side at a solved pose, as the wheel-ray search needs it (the same for
+    /// every element of a gap grid).
+    fn wheel_at_pose(&self, pose: &WheelsetPose, sol: &Solution, side: usize) -> WheelAtPose {
+        WheelAtPose {
+            rot: Self::rotation(pose, sol.roll),
+            centre: [0.0, pose.lateral, sol.height],
+            m: side_sign(side),
+            l: self.placement.datum_offset(),
+            r0: self.placement.nominal_radius,
+        }
+    }
+
     /// Distance t along the line q + t n (track frame) to the wheel surface (solved height).
-    /// `t_init` is a first estimate (e.g. the quadratic gap), `s_init` a wheel parameter near
-    /// the hit.
-    #[allow(clippy::too_many_arguments)]
-    fn wheel_ray(&self, pose: &WheelsetPose, sol: &Solution, side: usize, q: [f64; 3], n: [f64; 3], s_w: &mut f64, t_init: f64) -> Option<f64> {
-        let rot = Self::rotation(pose, sol.roll);
+    /// `t_init` is a first estimate (e.g. the quadratic gap), `s_w` a wheel parameter near
+    /// the hit, updated to the hit's. Newton's method on both unknowns at once (t, and the
+    /// wheel profile parameter s whose circle the point lies on):
+    /// F1 = radial distance - (r0 + z_w(s)) = 0, F2 = y_w(s) - axial position = 0,
+    /// stopped when both steps are below [`WHEEL_RAY_STEP`] (quadratic convergence: the
+    /// remaining error is of the order of the squared step).
+    fn wheel_ray(&self, wp: &WheelAtPose, side: usize, q: [f64; 3], nl: [f64; 3], s_w: &mut f64, t_init: f64) -> Option<f64> {
         let wheel = &self.wheels[side];
-        let m = side_sign(side);
-        let l = self.placement.datum_offset();
-        let r0 = self.placement.nominal_radius;
-        let centre = [0.0, pose.lateral, sol.height];
-        let local = |v: [f64; 3]| -> [f64; 3] {
-            [
-                rot[0][0] * v[0] + rot[0][1] * v[1] + rot[0][2] * v[2],
-                rot[1][0] * v[0] + rot[1][1] * v[1] + rot[1][2] * v[2],
-                rot[2][0] * v[0] + rot[2][1] * v[1] + rot[2][2] * v[2],
-            ]
-        };
-        let x0 = local([q[0] - centre[0], q[1] - centre[1], q[2] - centre[2]]);
-        let nl = local(n);
-        // Newton on F(t) = radial distance - wheel radius at the axial position, with
-        // F' = d(radial)/dt - z_w'(y_w) m n'_y.
+        let len = wheel.length();
+        let x0 = wp.local([q[0] - wp.centre[0], q[1] - wp.centre[1], q[2] - wp.centre[2]]);
         let mut t = t_init;
-        for _ in 0..30 {
+        for _ in 0..50 {
             let p = [x0[0] + t * nl[0], x0[1] + t * nl[1], x0[2] + t * nl[2]];
-            let y_w = m * p[1] - l;
             let radial = (p[0] * p[0] + p[2] * p[2]).sqrt();
-            // Wheel parameter with y(s) = y_w, Newton from the previous one.
-            let mut w = wheel.at(*s_w);
-            for _ in 0..30 {
-                let ds = (w.y - y_w) / w.dy;
-                if !ds.is_finite() {
-                    return None;
-                }
-                *s_w -= ds;
-                if !(0.0..=wheel.length()).contains(s_w) {
-                    return None;
-                }
-                w = wheel.at(*s_w);
-                if ds.abs() < 1e-13 {
-                    break;
-                }
-            }
-            let f = radial - r0 - w.z;
-            let df = (p[0] * nl[0] + p[2] * nl[2]) / radial - (w.dz / w.dy) * m * nl[1];
-            if df == 0.0 || !df.is_finite() {
+            let w = wheel.at(*s_w);
+            let f1 = radial - wp.r0 - w.z;
+            let f2 = w.y - (wp.m * p[1] - wp.l);
+            // Jacobian of (F1, F2) in (t, s): [[dr, -z_w'], [-m n_y, y_w']].
+            let dr = (p[0] * nl[0] + p[2] * nl[2]) / radial;
+            let det = dr * w.dy - w.dz * wp.m * nl[1];
+            let dt = (f1 * w.dy + w.dz * f2) / det;
+            let ds = (dr * f2 + wp.m * nl[1] * f1) / det;
+            if !(dt.is_finite() && ds.is_finite()) {
                 return None;
             }
-            let dt = f / df;
             t -= dt;
-            if dt.abs() < 1e-15 || f.abs() < 1e-15 {
+            *s_w -= ds;
+            if !(0.0..=len).contains(s_w) {
+                return None;
+            }
+            if dt.abs() < WHEEL_RAY_STEP && ds.abs() < WHEEL_RAY_STEP {
                 return Some(t);
             }
         }
         None
+    }
+}
+
+/// Step size (m, of the ray distance and the wheel profile parameter) at which the wheel-ray
+/// Newton iteration stops: the error left is of the order of its square over the profile's
+/// radius of curvature, far below 1e-15 m.
+const WHEEL_RAY_STEP: f64 = 1e-12;
+
+/// A wheel at a solved pose: rotation (columns R ex, R ey, R ez), centre, side sign, tread
+/// datum offset and nominal radius.
+struct WheelAtPose {
+    rot: [[f64; 3]; 3],
+    centre: [f64; 3],
+    m: f64,
+    l: f64,
+    r0: f64,
+}
+
+impl WheelAtPose {
+    /// A track-frame vector in the wheelset frame (R^T v).
+    fn local(&self, v: [f64; 3]) -> [f64; 3] {
+        let r = &self.rot;
+        [
+            r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
+            r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
+            r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
+        ]
     }
 }
 
@@ -962,6 +994,10 @@ impl GraphCurvature for crate::profile::spline::CurvePoint {
         }
     }
 }
+
+#[cfg(test)]
+#[path = "search_tests.rs"]
+mod tests;
 
 impl super::ContactGeometry for WheelsetGeometryModel {
     /// The direct search; a pose the search cannot solve gives no contacts (count 0).

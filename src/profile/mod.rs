@@ -107,8 +107,15 @@ impl Profile {
     }
 
     /// Point, slope and curvature data at arc-length parameter `s`.
+    #[inline]
     pub fn at(&self, s: f64) -> CurvePoint {
         self.spline.eval(s)
+    }
+
+    /// [`Self::at`] by the spline's plain defining formula (bisection for the interval, no
+    /// precomputed coefficients): the reference the fast evaluation is tested against.
+    pub fn at_reference(&self, s: f64) -> CurvePoint {
+        self.spline.eval_reference(s)
     }
 
     /// Knot parameters (arc length at each point).

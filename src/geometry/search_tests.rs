@@ -1,0 +1,82 @@
+//! The search's fast inner solvers against the plain reference evaluation of the profiles
+//! (the spline's defining formula, [`Profile::at_reference`]): the rail point below a wheel
+//! point and the wheel-ray hit of the gap grid must satisfy their defining equations.
+
+use super::*;
+use crate::geometry::{TrackPlacement, WheelsetPose};
+use crate::profile::standard::{rail_60e1, s1002};
+
+fn model() -> WheelsetGeometryModel {
+    WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default()).unwrap()
+}
+
+/// rail_below across the rail head of both sides, started 0.5 mm (of rail parameter) away from
+/// the answer or without a start: the rail point returned lies at the asked lateral coordinate
+/// within 1e-13 m (its stopping tolerance), and its height and slope equal the reference
+/// evaluation at that parameter within 1e-15 m and 1e-12.
+#[test]
+fn rail_below_solves_its_equation() {
+    let m = model();
+    let pose = WheelsetPose { lateral: 1e-3, ..Default::default() };
+    let mut checked = 0;
+    for side in [LEFT, RIGHT] {
+        let frame = m.rail_frame(&pose, side);
+        let rail = &m.rails[side];
+        for k in 0..=60 {
+            let s_true = 0.005 + (rail.length() - 0.010) * k as f64 / 60.0;
+            let r = rail.at_reference(s_true);
+            let q = frame.to_track(r.y, r.z);
+            let d = frame.dir_to_track(r.dy, r.dz);
+            if d[0].abs() < 0.2 {
+                continue; // the near-vertical flanks are never below a wheel point
+            }
+            for guess in [Some(s_true - 5e-4), Some(s_true + 5e-4), None] {
+                let Some((z, slope, s)) = m.rail_below(&frame, rail, q[0], guess) else {
+                    panic!("side {side}: no rail below Y = {} (guess {guess:?})", q[0]);
+                };
+                let p = rail.at_reference(s);
+                let qp = frame.to_track(p.y, p.z);
+                let dp = frame.dir_to_track(p.dy, p.dz);
+                assert!((qp[0] - q[0]).abs() < 1e-13, "side {side}: lateral residual {:e} m", qp[0] - q[0]);
+                assert!((z - qp[1]).abs() < 1e-15, "side {side}: height {z} against reference {}", qp[1]);
+                assert!((slope - dp[1] / dp[0]).abs() < 1e-12, "side {side}: slope {slope} against {}", dp[1] / dp[0]);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 200, "only {checked} cases");
+}
+
+/// The wheel-ray hits of a 21 x 21 gap grid of a yawed flange-side pose: the point q + t n lies
+/// on the wheel surface by the reference evaluation - its axial position equals the wheel
+/// profile's y at the returned parameter within 1e-12 m, and its distance from the axle equals
+/// the wheel radius r0 + z_w there within 1e-12 m.
+#[test]
+fn wheel_ray_hits_the_wheel_surface() {
+    let m = model();
+    let pose = WheelsetPose { lateral: 5e-3, yaw: 4e-3, ..Default::default() };
+    let sol = m.solve_pose(&pose).unwrap();
+    for side in [LEFT, RIGHT] {
+        let probe = sol.probes[side][0];
+        let wp = m.wheel_at_pose(&pose, &sol, side);
+        let n = [0.0, 0.2f64.sin(), -0.2f64.cos()];
+        let nl = wp.local(n);
+        let wheel = &m.wheels[side];
+        let mut worst = (0.0f64, 0.0f64);
+        for j in 0..21 {
+            for i in 0..21 {
+                let (x, y) = ((i as f64 - 10.0) * 0.8e-3, (j as f64 - 10.0) * 0.8e-3);
+                let q = [probe.point[0] + x, probe.point[1] + y * n[2].abs(), probe.point[2] + sol.height + 0.5e-3];
+                let mut s_w = probe.s_w;
+                let t = m.wheel_ray(&wp, side, q, nl, &mut s_w, 0.0).expect("ray hits the wheel");
+                let x0 = wp.local([q[0] - wp.centre[0], q[1] - wp.centre[1], q[2] - wp.centre[2]]);
+                let p = [x0[0] + t * nl[0], x0[1] + t * nl[1], x0[2] + t * nl[2]];
+                let w = wheel.at_reference(s_w);
+                let axial = (w.y - (wp.m * p[1] - wp.l)).abs();
+                let radial = ((p[0] * p[0] + p[2] * p[2]).sqrt() - wp.r0 - w.z).abs();
+                worst = (worst.0.max(axial), worst.1.max(radial));
+            }
+        }
+        assert!(worst.0 < 1e-12 && worst.1 < 1e-12, "side {side}: axial residual {:e} m, radial {:e} m", worst.0, worst.1);
+    }
+}
