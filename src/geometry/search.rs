@@ -30,6 +30,7 @@
 
 use super::placement::{side_sign, RailFrame, RailNominal, TrackPlacement};
 use super::{ContactPoint, WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, MAX_CONTACTS, RIGHT};
+use crate::profile::spline::CurvePoint;
 use crate::profile::{golden_min, Profile, ProfileKind, WearDepth};
 use serde::{Deserialize, Serialize};
 
@@ -40,6 +41,40 @@ type ScanResult = (Vec<Option<Probe>>, Vec<Probe>);
 /// Bound on the rail slope |dZ/dY| under a wheel point used to skip far samples in the
 /// verification scan (a 79 degree flank; steeper parts cannot carry the tread or flange).
 const PRUNE_SLOPE: f64 = 5.0;
+
+/// A rail profile point: its parameter and the spline's point there (profile frame).
+#[derive(Clone, Copy, Debug)]
+struct RailPoint {
+    s: f64,
+    p: CurvePoint,
+}
+
+impl RailPoint {
+    fn at(rail: &Profile, s: f64) -> RailPoint {
+        RailPoint { s, p: rail.at(s) }
+    }
+}
+
+/// The rail surface below a lateral coordinate Y: height Z, slope dZ/dY and rail parameter
+/// there, and the rail point last evaluated (the start for a neighbouring search).
+#[derive(Clone, Copy, Debug)]
+struct Below {
+    z: f64,
+    slope: f64,
+    s: f64,
+    point: RailPoint,
+}
+
+/// Where the search for the rail point below a lateral coordinate starts.
+#[derive(Clone, Copy, Debug)]
+enum RailStart {
+    /// From the rail profile's parameter at the lateral coordinate (no neighbour known).
+    Search,
+    /// From a rail parameter.
+    Param(f64),
+    /// From an already evaluated rail point.
+    Point(RailPoint),
+}
 
 /// Residual |Y(s) - y| (m) at which the rail point below a lateral coordinate is accepted.
 const RAIL_BELOW_TOLERANCE: f64 = 1e-13;
@@ -166,6 +201,10 @@ pub struct WheelsetGeometryModel {
     nominal: [RailNominal; 2],
     /// Scan parameters over each wheel profile.
     scan: [Vec<f64>; 2],
+    /// The wheel profile points at the scan parameters (derived from `wheels` and `scan`, as
+    /// `scan` is; not serialized: a deserialized model evaluates them when it scans).
+    #[serde(skip)]
+    scan_points: [Vec<CurvePoint>; 2],
     /// Wheelset height at the centred pose on undisplaced rails (m).
     reference_height: f64,
 }
@@ -206,7 +245,9 @@ impl WheelsetGeometryModel {
             (0..=n).map(|i| w.length() * i as f64 / n as f64).collect::<Vec<f64>>()
         };
         let scan = [scan_of(&wheels[0]), scan_of(&wheels[1])];
-        let mut model = WheelsetGeometryModel { wheels, rails, placement, settings, nominal, scan, reference_height: 0.0 };
+        let scan_points = [0, 1].map(|side| scan[side].iter().map(|&s| wheels[side].at(s)).collect());
+        let mut model =
+            WheelsetGeometryModel { wheels, rails, placement, settings, nominal, scan, scan_points, reference_height: 0.0 };
         let centred = model.solve(&WheelsetPose::default())?;
         model.reference_height = centred.height;
         Ok(model)
@@ -567,6 +608,8 @@ impl WheelsetGeometryModel {
         let len = self.wheels[side].length();
         let rot = Self::rotation(pose, phi);
         let (mut lo, mut hi) = ((c.s_w - h).max(0.0), (c.s_w + h).min(len));
+        // The probes at the final bracket's ends, when known (handed to refine, not repeated).
+        let mut ends = None;
         for _ in 0..4 {
             let pa = self.probe(pose, &rot, side, frame, lo, Some(c.s_r), true);
             let pb = self.probe(pose, &rot, side, frame, hi, Some(c.s_r), true);
@@ -582,10 +625,13 @@ impl WheelsetGeometryModel {
                     h *= 2.0;
                     lo = (lo - h).max(0.0);
                 }
-                _ => break,
+                _ => {
+                    ends = Some((pa, pb));
+                    break;
+                }
             }
         }
-        self.refine(pose, phi, side, frame, lo, hi, c.s_r)
+        self.refine(pose, phi, side, frame, (lo, hi), ends, c.s_r)
     }
 
     /// Axle direction and wheelset rotation: R = Rz(psi) Rx(phi); returns R's columns.
@@ -610,20 +656,33 @@ impl WheelsetGeometryModel {
     /// Chebyshev's third-order iteration (Newton's step corrected by the spline's second
     /// derivative, Traub 1964, "Iterative methods for the solution of equations", sec. 5.1),
     /// falling back to Newton's step where the correction is not small.
-    fn rail_below(&self, frame: &RailFrame, rail: &Profile, y: f64, s_guess: Option<f64>) -> Option<(f64, f64, f64)> {
-        let guess_y = frame.to_profile(y, 0.0)[0];
-        let mut s = match s_guess {
-            Some(s) => s,
-            None => rail.param_at_y(guess_y)?,
+    /// `start` is where the iteration begins: a rail point already evaluated (no evaluation
+    /// is repeated there), a parameter, or nothing (the rail profile's parameter at the
+    /// lateral coordinate). Returns the rail point found as well.
+    fn rail_below(&self, frame: &RailFrame, rail: &Profile, y: f64, start: RailStart) -> Option<Below> {
+        let mut cur = match start {
+            RailStart::Point(r) => r,
+            RailStart::Param(s) => RailPoint::at(rail, s),
+            RailStart::Search => RailPoint::at(rail, rail.param_at_y(frame.to_profile(y, 0.0)[0])?),
         };
         let len = rail.length();
         for _ in 0..30 {
-            let p = rail.at(s);
+            let RailPoint { s, p } = cur;
             let q = frame.to_track(p.y, p.z);
             let d = frame.dir_to_track(p.dy, p.dz);
             let f = q[0] - y;
             if f.abs() < RAIL_BELOW_TOLERANCE {
-                return if d[0].abs() > 1e-9 { Some((q[1], d[1] / d[0], s)) } else { None };
+                if d[0].abs() <= 1e-9 {
+                    return None;
+                }
+                // The residual's Newton step, applied to the result to first order (height and
+                // slope by their derivatives along s): what is left is of second order in the
+                // residual, so the result does not depend on where the iteration began.
+                let delta = f / d[0];
+                let dd = frame.dir_to_track(p.ddy, p.ddz);
+                let slope = d[1] / d[0];
+                let dslope = (dd[1] * d[0] - d[1] * dd[0]) / (d[0] * d[0]);
+                return Some(Below { z: q[1] - delta * d[1], slope: slope - delta * dslope, s: s - delta, point: cur });
             }
             if d[0].abs() < 1e-9 {
                 return None;
@@ -632,10 +691,11 @@ impl WheelsetGeometryModel {
             // Y'' of the track coordinate along the rail parameter.
             let dd = frame.dir_to_track(p.ddy, p.ddz)[0];
             let correction = 0.5 * newton * dd / d[0];
-            s -= if correction.abs() < 0.5 { newton * (1.0 + correction) } else { newton };
+            let s = s - if correction.abs() < 0.5 { newton * (1.0 + correction) } else { newton };
             if !(0.0..=len).contains(&s) {
                 return None;
             }
+            cur = RailPoint::at(rail, s);
         }
         None
     }
@@ -647,7 +707,24 @@ impl WheelsetGeometryModel {
     /// minima in the coarse scan; refinements use `exact = true`).
     #[allow(clippy::too_many_arguments)]
     fn probe(&self, pose: &WheelsetPose, rot: &[[f64; 3]; 3], side: usize, frame: &RailFrame, s_w: f64, s_guess: Option<f64>, exact: bool) -> Option<Probe> {
-        let w = self.wheels[side].at(s_w);
+        let start = s_guess.map(RailStart::Param).unwrap_or(RailStart::Search);
+        self.probe_from(pose, rot, side, frame, (s_w, self.wheels[side].at(s_w)), start, exact).map(|(p, _)| p)
+    }
+
+    /// [`Self::probe`] at the wheel profile parameter s_w with its profile point `w`, starting
+    /// the rail search from `start`; returns the probe's rail point too (the start for a
+    /// neighbouring probe).
+    #[allow(clippy::too_many_arguments)]
+    fn probe_from(
+        &self,
+        pose: &WheelsetPose,
+        rot: &[[f64; 3]; 3],
+        side: usize,
+        frame: &RailFrame,
+        (s_w, w): (f64, CurvePoint),
+        start: RailStart,
+        exact: bool,
+    ) -> Option<(Probe, RailPoint)> {
         let (c, a, rho) = self.circle(pose, rot, side, w.y, w.z);
         // Lowest point direction e (unit, perpendicular to a, max Z) and tangent t = a x e.
         let cf = (1.0 - a[2] * a[2]).sqrt();
@@ -663,48 +740,48 @@ impl WheelsetGeometryModel {
         };
         let rail = &self.rails[side];
         let m = side_sign(side);
-        let finish = |u: [f64; 3], below: Option<(f64, f64, f64)>, s_hint: f64| -> Option<Probe> {
+        let finish = |u: [f64; 3], below: Option<Below>, hint: RailPoint| -> Option<(Probe, RailPoint)> {
             let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
-            let (zr, slope, s_r) = match below {
+            let b = match below {
                 Some(b) => b,
-                None => self.rail_below(frame, rail, p[1], Some(s_hint))?,
+                None => self.rail_below(frame, rail, p[1], RailStart::Point(hint))?,
             };
             // d(point)/ds = m y_w' a + z_w' u.
             let dy = m * w.dy * a[1] + w.dz * u[1];
             let dz = m * w.dy * a[2] + w.dz * u[2];
-            Some(Probe { s_w, point: p, s_r, d: zr - p[2], dd: slope * dy - dz })
+            Some((Probe { s_w, point: p, s_r: b.s, d: b.z - p[2], dd: b.slope * dy - dz }, b.point))
         };
         let p0 = [c[0] + rho * e[0], c[1] + rho * e[1], c[2] + rho * e[2]];
-        let below0 = self.rail_below(frame, rail, p0[1], s_guess)?;
-        let (_, slope, s_r0) = below0;
+        let below0 = self.rail_below(frame, rail, p0[1], start)?;
+        let (slope, r0) = (below0.slope, below0.point);
         // D(th) = Zr(Y(th)) - Z(th); D' = Zr' rho t_Y - rho t_Z, D'' ~ -Zr' rho e_Y + rho e_Z.
         let d1 = slope * rho * t[1] - rho * t[2];
         let d2 = -slope * rho * e[1] + rho * e[2];
         let theta = if d2 > 0.0 { -d1 / d2 } else { 0.0 };
         if theta == 0.0 {
             // No yaw (t has no Y or Z part): the lowest point is the probe.
-            return finish(e, Some(below0), s_r0);
+            return finish(e, Some(below0), r0);
         }
         // Secant iterations on dD/dtheta = Zr'(Y) Y'(theta) - Z'(theta) = 0 (the Newton step
         // above ignores the rail's curvature, which matters in flange contact).
         let (mut th0, mut g0) = (0.0, d1);
         let mut th1 = theta;
-        let mut s_hint = s_r0;
+        let mut hint = r0;
         for _ in 0..if exact { 12 } else { 1 } {
             let (u, du) = radial(th1);
             let y1 = c[1] + rho * u[1];
-            let b = self.rail_below(frame, rail, y1, Some(s_hint))?;
-            s_hint = b.2;
-            let g1 = b.1 * rho * du[1] - rho * du[2];
+            let b = self.rail_below(frame, rail, y1, RailStart::Point(hint))?;
+            hint = b.point;
+            let g1 = b.slope * rho * du[1] - rho * du[2];
             if g1 == 0.0 || (th1 - th0).abs() < 1e-14 || g1 == g0 {
-                return finish(u, Some(b), s_hint);
+                return finish(u, Some(b), hint);
             }
             let th2 = th1 - g1 * (th1 - th0) / (g1 - g0);
             th0 = th1;
             g0 = g1;
             th1 = th2;
         }
-        finish(radial(th1).0, None, s_hint)
+        finish(radial(th1).0, None, hint)
     }
 
     /// Scan the wheel profile: probes at the scan parameters (None off the rail).
@@ -720,9 +797,11 @@ impl WheelsetGeometryModel {
                     guess = None;
                     return None;
                 }
-                let p = self.probe(pose, &rot, side, frame, s, guess, false);
-                guess = p.map(|p| p.s_r);
-                p
+                let start = guess.map(RailStart::Point).unwrap_or(RailStart::Search);
+                let w = self.scan_points[side].get(i).copied().unwrap_or_else(|| self.wheels[side].at(s));
+                let p = self.probe_from(pose, &rot, side, frame, (s, w), start, false);
+                guess = p.map(|p| p.1);
+                p.map(|p| p.0)
             })
             .collect()
     }
@@ -730,12 +809,28 @@ impl WheelsetGeometryModel {
     /// Refine a local minimum between scan parameters lo and hi: a root of dD/ds by
     /// safeguarded secant (Illinois) when dD/ds changes sign there, else golden section.
     /// A root of the derivative locates the contact to round-off, where minimising D by its
-    /// values alone would stop at sqrt(machine epsilon).
+    /// values alone would stop at sqrt(machine epsilon). `ends` are the probes at lo and hi
+    /// when the caller has them.
     #[allow(clippy::too_many_arguments)]
-    fn refine(&self, pose: &WheelsetPose, phi: f64, side: usize, frame: &RailFrame, lo: f64, hi: f64, s_r: f64) -> Option<Probe> {
+    fn refine(
+        &self,
+        pose: &WheelsetPose,
+        phi: f64,
+        side: usize,
+        frame: &RailFrame,
+        (lo, hi): (f64, f64),
+        ends: Option<(Option<Probe>, Option<Probe>)>,
+        s_r: f64,
+    ) -> Option<Probe> {
         let rot = Self::rotation(pose, phi);
-        let at = |s: f64| self.probe(pose, &rot, side, frame, s, Some(s_r), true);
-        let (pa, pb) = (at(lo), at(hi));
+        // Each probe starts its rail search from the previous probe's rail point.
+        let last = std::cell::Cell::new(RailStart::Param(s_r));
+        let at = |s: f64| {
+            let (p, r) = self.probe_from(pose, &rot, side, frame, (s, self.wheels[side].at(s)), last.get(), true)?;
+            last.set(RailStart::Point(r));
+            Some(p)
+        };
+        let (pa, pb) = ends.unwrap_or_else(|| (at(lo), at(hi)));
         if let (Some(pa), Some(pb)) = (pa, pb) {
             if pa.dd < 0.0 && pb.dd > 0.0 {
                 let (mut a, mut fa, mut b, mut fb) = (lo, pa.dd, hi, pb.dd);
@@ -792,7 +887,7 @@ impl WheelsetGeometryModel {
             if p.d <= left && p.d < right {
                 let lo = sc[i.saturating_sub(1)];
                 let hi = sc[(i + 1).min(sc.len() - 1)];
-                if let Some(r) = self.refine(pose, phi, side, frame, lo, hi, p.s_r) {
+                if let Some(r) = self.refine(pose, phi, side, frame, (lo, hi), None, p.s_r) {
                     out.push(r);
                 }
             }

@@ -11,9 +11,11 @@ fn model() -> WheelsetGeometryModel {
 }
 
 /// rail_below across the rail head of both sides, started 0.5 mm (of rail parameter) away from
-/// the answer or without a start: the rail point returned lies at the asked lateral coordinate
-/// within 1e-13 m (its stopping tolerance), and its height and slope equal the reference
-/// evaluation at that parameter within 1e-15 m and 1e-12.
+/// the answer, from an evaluated point 0.2 mm away, or without a start: the rail point returned
+/// lies at the asked lateral coordinate within 1e-15 m (it stops at a residual below 1e-13 m
+/// and corrects the result by that residual's Newton step, leaving a second-order error;
+/// 1e-15 m is ten ulps of Y), and its height and slope equal the reference evaluation at that
+/// parameter within 1e-15 m and 1e-12.
 #[test]
 fn rail_below_solves_its_equation() {
     let m = model();
@@ -30,14 +32,15 @@ fn rail_below_solves_its_equation() {
             if d[0].abs() < 0.2 {
                 continue; // the near-vertical flanks are never below a wheel point
             }
-            for guess in [Some(s_true - 5e-4), Some(s_true + 5e-4), None] {
-                let Some((z, slope, s)) = m.rail_below(&frame, rail, q[0], guess) else {
+            let near = RailPoint::at(rail, s_true + 2e-4);
+            for guess in [RailStart::Param(s_true - 5e-4), RailStart::Param(s_true + 5e-4), RailStart::Point(near), RailStart::Search] {
+                let Some(Below { z, slope, s, .. }) = m.rail_below(&frame, rail, q[0], guess) else {
                     panic!("side {side}: no rail below Y = {} (guess {guess:?})", q[0]);
                 };
                 let p = rail.at_reference(s);
                 let qp = frame.to_track(p.y, p.z);
                 let dp = frame.dir_to_track(p.dy, p.dz);
-                assert!((qp[0] - q[0]).abs() < 1e-13, "side {side}: lateral residual {:e} m", qp[0] - q[0]);
+                assert!((qp[0] - q[0]).abs() < 1e-15, "side {side}: lateral residual {:e} m", qp[0] - q[0]);
                 assert!((z - qp[1]).abs() < 1e-15, "side {side}: height {z} against reference {}", qp[1]);
                 assert!((slope - dp[1] / dp[0]).abs() < 1e-12, "side {side}: slope {slope} against {}", dp[1] / dp[0]);
                 checked += 1;

@@ -626,7 +626,10 @@ fn pruned_search_equals_full_search() {
         for s in [LEFT, RIGHT] {
             assert_eq!(a.wheels[s].count, b.wheels[s].count, "{pose:?}");
             for (p, q) in a.wheels[s].valid().iter().zip(b.wheels[s].valid()) {
-                assert!((p.wheel_y - q.wheel_y).abs() < 1e-12 && (p.contact_angle - q.contact_angle).abs() < 1e-12);
+                assert!(
+                    (p.wheel_y - q.wheel_y).abs() < 1e-12 && (p.contact_angle - q.contact_angle).abs() < 1e-12,
+                    "{pose:?} side {s}: pruned {p:?}, full {q:?}"
+                );
                 assert!((p.rolling_radius - q.rolling_radius).abs() < 1e-12);
             }
         }

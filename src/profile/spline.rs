@@ -200,13 +200,25 @@ impl ParametricSpline {
         if s >= self.s[n - 1] {
             return n - 2;
         }
-        let Some(last) = self.bucket_start.len().checked_sub(1) else { return interval_by_bisection(&self.s, s) };
-        let b = ((s * self.bucket_scale) as usize).min(last);
+        if self.bucket_start.is_empty() {
+            return interval_by_bisection(&self.s, s);
+        }
+        self.locate(s)
+    }
+
+    /// The interval of `s` (within the knot range) from its bucket: step back while the
+    /// bucket's interval starts beyond s (rounding of the bucket index), then forward while the
+    /// next knot is not beyond s. Needs a non-empty bucket table.
+    #[inline]
+    fn locate(&self, s: f64) -> usize {
+        let last_bucket = self.bucket_start.len() - 1;
+        let last_interval = self.s.len() - 2;
+        let b = ((s * self.bucket_scale) as usize).min(last_bucket);
         let mut i = self.bucket_start[b] as usize;
         while i > 0 && self.s[i] > s {
             i -= 1;
         }
-        while i + 2 < n && self.s[i + 1] <= s {
+        while i < last_interval && self.s[i + 1] <= s {
             i += 1;
         }
         i
@@ -214,14 +226,14 @@ impl ParametricSpline {
 
     /// Point and derivatives at parameter s (clamped to the curve's range). A spline of fewer
     /// than two points is a single point (or the origin) with zero derivatives.
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, s: f64) -> CurvePoint {
         if self.coef.is_empty() {
             let (y, z) = (self.y.value.first().copied().unwrap_or(0.0), self.z.value.first().copied().unwrap_or(0.0));
             return CurvePoint { y, z, dy: 0.0, dz: 0.0, ddy: 0.0, ddz: 0.0 };
         }
         let s = s.clamp(0.0, self.length());
-        let i = self.interval(s);
+        let i = if self.bucket_start.is_empty() { interval_by_bisection(&self.s, s) } else { self.locate(s) };
         let t = s - self.s[i];
         let c = &self.coef[i];
         // Horner in t; derivatives of the same polynomial.
