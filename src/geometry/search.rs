@@ -42,6 +42,11 @@ type ScanResult = (Vec<Option<Probe>>, Vec<Probe>);
 /// verification scan (a 79 degree flank; steeper parts cannot carry the tread or flange).
 const PRUNE_SLOPE: f64 = 5.0;
 
+/// Half-width (m of wheel profile arc length) of the bracket around a golden-section minimum in
+/// which the refinement looks for the root of dD/ds: ten times the golden section's
+/// round-off-limited accuracy in a conformal contact.
+const POLISH_BRACKET: f64 = 1e-8;
+
 /// A rail profile point: its parameter and the spline's point there (profile frame).
 #[derive(Clone, Copy, Debug)]
 struct RailPoint {
@@ -833,38 +838,54 @@ impl WheelsetGeometryModel {
         let (pa, pb) = ends.unwrap_or_else(|| (at(lo), at(hi)));
         if let (Some(pa), Some(pb)) = (pa, pb) {
             if pa.dd < 0.0 && pb.dd > 0.0 {
-                let (mut a, mut fa, mut b, mut fb) = (lo, pa.dd, hi, pb.dd);
-                let mut best = if pa.d < pb.d { pa } else { pb };
-                let mut kept = 0;
-                for _ in 0..100 {
-                    let s = b - fb * (b - a) / (fb - fa);
-                    let Some(p) = at(s) else { break };
-                    best = p;
-                    if p.dd == 0.0 || (b - a).abs() < 1e-15 {
-                        break;
-                    }
-                    if p.dd * fb < 0.0 {
-                        a = b;
-                        fa = fb;
-                        kept = 0;
-                    } else {
-                        if kept == 1 {
-                            fa *= 0.5;
-                        }
-                        kept = 1;
-                    }
-                    b = s;
-                    fb = p.dd;
-                    if (b - a).abs() < 1e-14 {
-                        break;
-                    }
-                }
-                return Some(best);
+                return Some(Self::derivative_root(&at, (lo, pa), (hi, pb)));
             }
         }
+        // No sign change of dD/ds at the ends (the bracket also holds a local maximum, or the
+        // minimum is at an end): golden section on D, which locates a minimum only to about
+        // sqrt(round-off / D'') (1e-9 m in a conformal contact), then the root of dD/ds in a
+        // small bracket around it when there is one, which locates it to round-off.
         let f = |s: f64| at(s).map(|p| p.d).unwrap_or(f64::MAX);
         let (s, _) = golden_min(f, lo, hi, 1e-11);
+        let (a, b) = ((s - POLISH_BRACKET).max(lo), (s + POLISH_BRACKET).min(hi));
+        if let (Some(pa), Some(pb)) = (at(a), at(b)) {
+            if pa.dd < 0.0 && pb.dd > 0.0 {
+                return Some(Self::derivative_root(&at, (a, pa), (b, pb)));
+            }
+        }
         at(s)
+    }
+
+    /// The root of dD/ds between a (dD/ds < 0) and b (> 0) by safeguarded secant (Illinois):
+    /// the probe there.
+    fn derivative_root(at: &impl Fn(f64) -> Option<Probe>, (lo, pa): (f64, Probe), (hi, pb): (f64, Probe)) -> Probe {
+        let (mut a, mut fa, mut b, mut fb) = (lo, pa.dd, hi, pb.dd);
+        let mut best = if pa.d < pb.d { pa } else { pb };
+        let mut kept = 0;
+        for _ in 0..100 {
+            let s = b - fb * (b - a) / (fb - fa);
+            let Some(p) = at(s) else { break };
+            best = p;
+            if p.dd == 0.0 || (b - a).abs() < 1e-15 {
+                break;
+            }
+            if p.dd * fb < 0.0 {
+                a = b;
+                fa = fb;
+                kept = 0;
+            } else {
+                if kept == 1 {
+                    fa *= 0.5;
+                }
+                kept = 1;
+            }
+            b = s;
+            fb = p.dd;
+            if (b - a).abs() < 1e-14 {
+                break;
+            }
+        }
+        best
     }
 
     /// Local minima of the distance over the scan, refined, sorted by distance.

@@ -83,3 +83,28 @@ fn wheel_ray_hits_the_wheel_surface() {
         assert!(worst.0 < 1e-12 && worst.1 < 1e-12, "side {side}: axial residual {:e} m, radial {:e} m", worst.0, worst.1);
     }
 }
+
+
+/// Every contact the search reports over a sweep of S1002 on 60E1 1:40 (-9 to 9 mm, with and
+/// without yaw) is a stationary point of the vertical distance along the wheel profile:
+/// |dD/ds| < 1e-10, i.e. located within 1e-10 / D'' (below 1e-11 m for D'' > 10 /m). This holds
+/// the shallow secondary minima at the flange root too (conformal, D'' ~ 27 /m), which golden
+/// section alone left 1e-9 m off (|dD/ds| ~ 7e-8).
+#[test]
+fn contacts_are_stationary_points_of_the_distance() {
+    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(40.0)).unwrap();
+    let mut checked = 0;
+    for &yaw in &[0.0, 3e-3] {
+        for i in 0..=36 {
+            let pose = WheelsetPose { lateral: -9e-3 + 0.5e-3 * i as f64, yaw, ..Default::default() };
+            let sol = m.solve_pose(&pose).unwrap();
+            for side in [LEFT, RIGHT] {
+                for p in &sol.probes[side] {
+                    assert!(p.dd.abs() < 1e-10, "{pose:?} side {side}: dD/ds = {:e} at s_w = {}", p.dd, p.s_w);
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked >= 148, "{checked} contacts");
+}
