@@ -578,29 +578,18 @@ impl WheelsetGeometryModel {
             b = a + step;
             gb = g(b)?;
         }
-        let mut kept = 0;
+        let mut bracket = Illinois::new((a, ga), (b, gb));
         let mut phi = b;
         for _ in 0..100 {
-            if gb == 0.0 {
-                return Ok(b);
+            if bracket.fb == 0.0 {
+                return Ok(bracket.b);
             }
-            phi = b - gb * (b - a) / (gb - ga);
+            phi = bracket.next();
             let gp = g(phi)?;
-            if gp.abs() < 1e-14 || (b - a).abs() < 1e-15 {
+            if gp.abs() < 1e-14 || bracket.width() < 1e-15 {
                 break;
             }
-            if gp * gb < 0.0 {
-                a = b;
-                ga = gb;
-                kept = 0;
-            } else {
-                if kept == 1 {
-                    ga *= 0.5;
-                }
-                kept = 1;
-            }
-            b = phi;
-            gb = gp;
+            bracket.update(phi, gp);
         }
         Ok(phi)
     }
@@ -859,29 +848,17 @@ impl WheelsetGeometryModel {
     /// The root of dD/ds between a (dD/ds < 0) and b (> 0) by safeguarded secant (Illinois):
     /// the probe there.
     fn derivative_root(at: &impl Fn(f64) -> Option<Probe>, (lo, pa): (f64, Probe), (hi, pb): (f64, Probe)) -> Probe {
-        let (mut a, mut fa, mut b, mut fb) = (lo, pa.dd, hi, pb.dd);
+        let mut bracket = Illinois::new((lo, pa.dd), (hi, pb.dd));
         let mut best = if pa.d < pb.d { pa } else { pb };
-        let mut kept = 0;
         for _ in 0..100 {
-            let s = b - fb * (b - a) / (fb - fa);
+            let s = bracket.next();
             let Some(p) = at(s) else { break };
             best = p;
-            if p.dd == 0.0 || (b - a).abs() < 1e-15 {
+            if p.dd == 0.0 || bracket.width() < 1e-15 {
                 break;
             }
-            if p.dd * fb < 0.0 {
-                a = b;
-                fa = fb;
-                kept = 0;
-            } else {
-                if kept == 1 {
-                    fa *= 0.5;
-                }
-                kept = 1;
-            }
-            b = s;
-            fb = p.dd;
-            if (b - a).abs() < 1e-14 {
+            bracket.update(s, p.dd);
+            if bracket.width() < 1e-14 {
                 break;
             }
         }
@@ -1071,6 +1048,49 @@ impl WheelAtPose {
             r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
             r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
         ]
+    }
+}
+
+/// The bracket [a, b] of a root of f (f(a), f(b) of opposite signs) in the Illinois variant of
+/// regula falsi (Dowell and Jarratt 1971, BIT 11): the end kept twice in a row has its value
+/// halved, which restores superlinear convergence.
+struct Illinois {
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    /// The end a has been kept in the last update.
+    kept: bool,
+}
+
+impl Illinois {
+    fn new((a, fa): (f64, f64), (b, fb): (f64, f64)) -> Illinois {
+        Illinois { a, fa, b, fb, kept: false }
+    }
+
+    /// The secant point of the bracket.
+    fn next(&self) -> f64 {
+        self.b - self.fb * (self.b - self.a) / (self.fb - self.fa)
+    }
+
+    fn width(&self) -> f64 {
+        (self.b - self.a).abs()
+    }
+
+    /// Take the new point s with value fs as the end b.
+    fn update(&mut self, s: f64, fs: f64) {
+        if fs * self.fb < 0.0 {
+            self.a = self.b;
+            self.fa = self.fb;
+            self.kept = false;
+        } else {
+            if self.kept {
+                self.fa *= 0.5;
+            }
+            self.kept = true;
+        }
+        self.b = s;
+        self.fb = fs;
     }
 }
 
