@@ -42,6 +42,15 @@ type ScanResult = (Vec<Option<Probe>>, Vec<Probe>);
 /// verification scan (a 79 degree flank; steeper parts cannot carry the tread or flange).
 const PRUNE_SLOPE: f64 = 5.0;
 
+/// Lateral shift (m) of the nearest circle point from the lowest one up to which the coarse
+/// scan takes the distance from a second-order expansion in theta (see `probe_from`).
+const COARSE_SHIFT: f64 = 1e-4;
+
+/// Secant step in theta (rad) at which the nearest point on a wheel circle is accepted: the
+/// iterate's error is then of the order of the step's square (superlinear convergence); the
+/// contact point moves by rho * 1e-12 rad < 1e-12 m.
+const THETA_STEP: f64 = 1e-12;
+
 /// Half-width (m of wheel profile arc length) of the bracket around a golden-section minimum in
 /// which the refinement looks for the root of dD/ds: ten times the golden section's
 /// round-off-limited accuracy in a conformal contact.
@@ -697,8 +706,9 @@ impl WheelsetGeometryModel {
     /// Probe at wheel parameter s: the wheel point whose vertical distance to the rail is
     /// smallest on its circle (iterated from the lowest point in theta), at height 0, with
     /// the derivative of that distance along the wheel profile (envelope theorem: theta held).
-    /// `exact = false` stops after the first Newton step in theta (enough to locate candidate
-    /// minima in the coarse scan; refinements use `exact = true`).
+    /// `exact = false` takes the first Newton step in theta and the distance there to second
+    /// order (one secant step when the point moves far along the circle; enough to locate
+    /// candidate minima in the coarse scan; refinements use `exact = true`).
     #[allow(clippy::too_many_arguments)]
     fn probe(&self, pose: &WheelsetPose, rot: &[[f64; 3]; 3], side: usize, frame: &RailFrame, s_w: f64, s_guess: Option<f64>, exact: bool) -> Option<Probe> {
         let start = s_guess.map(RailStart::Param).unwrap_or(RailStart::Search);
@@ -756,6 +766,20 @@ impl WheelsetGeometryModel {
             // No yaw (t has no Y or Z part): the lowest point is the probe.
             return finish(e, Some(below0), r0);
         }
+        if !exact && (rho * theta * t[1]).abs() < COARSE_SHIFT {
+            // Coarse scan: D at the Newton estimate theta to second order, D0 + d1 theta +
+            // d2 theta^2 / 2 = D0 + d1 theta / 2, from the lowest point's rail height and slope.
+            // It neglects the rail's curvature over the circle point's lateral shift
+            // dY = rho theta t_Y: 0.5 Zr'' dY^2 < 3e-6 m for dY < COARSE_SHIFT and |Zr''| < 600 /m,
+            // far inside the scan's margins (0.1 mm and more). The scan only picks candidate
+            // minima; the contacts come from exact probes.
+            let (u, _) = radial(theta);
+            let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
+            let d = below0.z - p0[2] + 0.5 * d1 * theta;
+            let dy = m * w.dy * a[1] + w.dz * u[1];
+            let dz = m * w.dy * a[2] + w.dz * u[2];
+            return Some((Probe { s_w, point: p, s_r: below0.s, d, dd: slope * dy - dz }, r0));
+        }
         // Secant iterations on dD/dtheta = Zr'(Y) Y'(theta) - Z'(theta) = 0 (the Newton step
         // above ignores the rail's curvature, which matters in flange contact).
         let (mut th0, mut g0) = (0.0, d1);
@@ -767,7 +791,7 @@ impl WheelsetGeometryModel {
             let b = self.rail_below(frame, rail, y1, RailStart::Point(hint))?;
             hint = b.point;
             let g1 = b.slope * rho * du[1] - rho * du[2];
-            if g1 == 0.0 || (th1 - th0).abs() < 1e-14 || g1 == g0 {
+            if g1 == 0.0 || (th1 - th0).abs() < THETA_STEP || g1 == g0 {
                 return finish(u, Some(b), hint);
             }
             let th2 = th1 - g1 * (th1 - th0) / (g1 - g0);
