@@ -302,6 +302,18 @@ impl WheelsetGeometryModel {
         Ok(self.solve_pose(pose)?.geometry)
     }
 
+    /// The direct search with its roll iteration started from `roll` (rad), e.g. a neighbouring
+    /// pose's roll (a contact table's previous node): the result of [`Self::search`] to
+    /// round-off (the roll balance converges to the same root), with fewer iterations and a
+    /// verification scan that can skip more of the profiles. A start from which the search
+    /// fails is replaced by zero roll.
+    pub fn search_from(&self, pose: &WheelsetPose, roll: f64) -> Result<WheelsetGeometry, GeometryError> {
+        // A start the scan cannot work from (a wheel lifted off its rail) falls back to zero.
+        let mut sol = self.solve_from(pose, roll).or_else(|_| self.solve_from(pose, 0.0))?;
+        sol.geometry.height -= self.reference_height;
+        Ok(sol.geometry)
+    }
+
     /// The direct search, keeping what [`Self::gap_grid_of`] needs.
     pub fn solve_pose(&self, pose: &WheelsetPose) -> Result<Solution, GeometryError> {
         let mut sol = self.solve(pose)?;
@@ -455,6 +467,12 @@ impl WheelsetGeometryModel {
 
     /// Solve roll and height for a pose; height relative to the wheelset frame's zero.
     fn solve(&self, pose: &WheelsetPose) -> Result<Solution, GeometryError> {
+        self.solve_from(pose, 0.0)
+    }
+
+    /// [`Self::solve`] with the roll iteration started at `roll_start` (rad; 0 when it is not
+    /// finite or beyond 0.1 rad).
+    fn solve_from(&self, pose: &WheelsetPose, roll_start: f64) -> Result<Solution, GeometryError> {
         for (name, v) in [("lateral", pose.lateral), ("yaw", pose.yaw)] {
             if !v.is_finite() {
                 return Err(format!("wheelset pose: {name} = {v} is not finite"));
@@ -487,7 +505,7 @@ impl WheelsetGeometryModel {
             }
             Ok(out)
         };
-        let mut phi0 = 0.0;
+        let mut phi0 = if roll_start.is_finite() && roll_start.abs() < 0.1 { roll_start } else { 0.0 };
         let mut scanned = scan_both(phi0, &no_skip)?;
         let mut phi = 0.0;
         let mut verified = false;

@@ -108,3 +108,30 @@ fn contacts_are_stationary_points_of_the_distance() {
     }
     assert!(checked >= 148, "{checked} contacts");
 }
+
+/// A search started from another roll (a neighbour's, as the contact table's build does, or a
+/// far one, 0.01 rad) finds what the search from zero roll finds, over a sweep across the
+/// flange jump with and without yaw: the same contacts, roll and height within 1e-12 (the
+/// verification's balance tolerance), contact positions within 1e-12 m.
+#[test]
+fn search_from_a_roll_equals_search() {
+    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(40.0)).unwrap();
+    for &yaw in &[0.0, 4e-3] {
+        let mut previous = 0.0;
+        for i in 0..=40 {
+            let pose = WheelsetPose { lateral: -10e-3 + 0.5e-3 * i as f64, yaw, ..Default::default() };
+            let plain = m.search(&pose).unwrap();
+            for start in [previous, 0.01] {
+                let g = m.search_from(&pose, start).unwrap();
+                assert!((g.roll - plain.roll).abs() < 1e-12 && (g.height - plain.height).abs() < 1e-12, "{pose:?} from {start}");
+                for side in [LEFT, RIGHT] {
+                    assert_eq!(g.wheels[side].count, plain.wheels[side].count, "{pose:?} from {start}");
+                    for (p, q) in g.wheels[side].valid().iter().zip(plain.wheels[side].valid()) {
+                        assert!((p.wheel_y - q.wheel_y).abs() < 1e-12, "{pose:?} from {start}: {} vs {}", p.wheel_y, q.wheel_y);
+                    }
+                }
+            }
+            previous = plain.roll;
+        }
+    }
+}

@@ -56,7 +56,13 @@ impl ContactTable {
         for &p in psi {
             for i in 0..n {
                 let pose = WheelsetPose { lateral: a + dy * i as f64, yaw: p, ..Default::default() };
-                nodes.push(model.search(&pose).map_err(|e| format!("contact table node y = {} m, psi = {p} rad: {e}", pose.lateral))?);
+                // Each node's roll iteration starts from the previous node's roll.
+                let roll = if i > 0 { nodes.last().map(|g: &WheelsetGeometry| g.roll).unwrap_or(0.0) } else { 0.0 };
+                nodes.push(
+                    model
+                        .search_from(&pose, roll)
+                        .map_err(|e| format!("contact table node y = {} m, psi = {p} rad: {e}", pose.lateral))?,
+                );
             }
         }
         let rail_spacing = model.rail_nominal(LEFT).u0 + model.rail_nominal(RIGHT).u0;
