@@ -30,6 +30,7 @@
 
 use super::placement::{side_sign, RailFrame, RailNominal, TrackPlacement};
 use super::{ContactPoint, WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, MAX_CONTACTS, RIGHT};
+use crate::profile::spline::CurvePoint;
 use crate::profile::{golden_min, Profile, ProfileKind, WearDepth};
 use serde::{Deserialize, Serialize};
 
@@ -40,6 +41,57 @@ type ScanResult = (Vec<Option<Probe>>, Vec<Probe>);
 /// Bound on the rail slope |dZ/dY| under a wheel point used to skip far samples in the
 /// verification scan (a 79 degree flank; steeper parts cannot carry the tread or flange).
 const PRUNE_SLOPE: f64 = 5.0;
+
+/// Lateral shift (m) of the nearest circle point from the lowest one up to which the coarse
+/// scan takes the distance from a second-order expansion in theta (see `probe_from`).
+const COARSE_SHIFT: f64 = 1e-4;
+
+/// Secant step in theta (rad) at which the nearest point on a wheel circle is accepted: the
+/// iterate's error is then of the order of the step's square (superlinear convergence); the
+/// contact point moves by rho * 1e-12 rad < 1e-12 m.
+const THETA_STEP: f64 = 1e-12;
+
+/// Half-width (m of wheel profile arc length) of the bracket around a golden-section minimum in
+/// which the refinement looks for the root of dD/ds: ten times the golden section's
+/// round-off-limited accuracy in a conformal contact.
+const POLISH_BRACKET: f64 = 1e-8;
+
+/// A rail profile point: its parameter and the spline's point there (profile frame).
+#[derive(Clone, Copy, Debug)]
+struct RailPoint {
+    s: f64,
+    p: CurvePoint,
+}
+
+impl RailPoint {
+    fn at(rail: &Profile, s: f64) -> RailPoint {
+        RailPoint { s, p: rail.at(s) }
+    }
+}
+
+/// The rail surface below a lateral coordinate Y: height Z, slope dZ/dY and rail parameter
+/// there, and the rail point last evaluated (the start for a neighbouring search).
+#[derive(Clone, Copy, Debug)]
+struct Below {
+    z: f64,
+    slope: f64,
+    s: f64,
+    point: RailPoint,
+}
+
+/// Where the search for the rail point below a lateral coordinate starts.
+#[derive(Clone, Copy, Debug)]
+enum RailStart {
+    /// From the rail profile's parameter at the lateral coordinate (no neighbour known).
+    Search,
+    /// From a rail parameter.
+    Param(f64),
+    /// From an already evaluated rail point.
+    Point(RailPoint),
+}
+
+/// Residual |Y(s) - y| (m) at which the rail point below a lateral coordinate is accepted.
+const RAIL_BELOW_TOLERANCE: f64 = 1e-13;
 
 /// Settings of the direct search.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -163,6 +215,10 @@ pub struct WheelsetGeometryModel {
     nominal: [RailNominal; 2],
     /// Scan parameters over each wheel profile.
     scan: [Vec<f64>; 2],
+    /// The wheel profile points at the scan parameters (derived from `wheels` and `scan`, as
+    /// `scan` is; not serialized: a deserialized model evaluates them when it scans).
+    #[serde(skip)]
+    scan_points: [Vec<CurvePoint>; 2],
     /// Wheelset height at the centred pose on undisplaced rails (m).
     reference_height: f64,
 }
@@ -203,7 +259,9 @@ impl WheelsetGeometryModel {
             (0..=n).map(|i| w.length() * i as f64 / n as f64).collect::<Vec<f64>>()
         };
         let scan = [scan_of(&wheels[0]), scan_of(&wheels[1])];
-        let mut model = WheelsetGeometryModel { wheels, rails, placement, settings, nominal, scan, reference_height: 0.0 };
+        let scan_points = [0, 1].map(|side| scan[side].iter().map(|&s| wheels[side].at(s)).collect());
+        let mut model =
+            WheelsetGeometryModel { wheels, rails, placement, settings, nominal, scan, scan_points, reference_height: 0.0 };
         let centred = model.solve(&WheelsetPose::default())?;
         model.reference_height = centred.height;
         Ok(model)
@@ -242,6 +300,18 @@ impl WheelsetGeometryModel {
     /// The direct search for one pose.
     pub fn search(&self, pose: &WheelsetPose) -> Result<WheelsetGeometry, GeometryError> {
         Ok(self.solve_pose(pose)?.geometry)
+    }
+
+    /// The direct search with its roll iteration started from `roll` (rad), e.g. a neighbouring
+    /// pose's roll (a contact table's previous node): the result of [`Self::search`] to
+    /// round-off (the roll balance converges to the same root), with fewer iterations and a
+    /// verification scan that can skip more of the profiles. A start from which the search
+    /// fails is replaced by zero roll.
+    pub fn search_from(&self, pose: &WheelsetPose, roll: f64) -> Result<WheelsetGeometry, GeometryError> {
+        // A start the scan cannot work from (a wheel lifted off its rail) falls back to zero.
+        let mut sol = self.solve_from(pose, roll).or_else(|_| self.solve_from(pose, 0.0))?;
+        sol.geometry.height -= self.reference_height;
+        Ok(sol.geometry)
     }
 
     /// The direct search, keeping what [`Self::gap_grid_of`] needs.
@@ -351,9 +421,13 @@ impl WheelsetGeometryModel {
         // beyond it has no rail under it.
         let (y_first, y_last) = (rail.at(0.0).y, rail.at(rail.length()).y);
         let (head_min, head_max) = (y_first.min(y_last), y_first.max(y_last));
+        let wheel = self.wheel_at_pose(pose, sol, side);
+        let nl = wheel.local(n);
+        // Each row starts its wheel parameter from the previous row's first element.
+        let mut row_start = probe.s_w;
         for j in 0..ny {
             let yj = (j as f64 + 0.5 - ny as f64 / 2.0) * dy;
-            let mut s_w = probe.s_w;
+            let mut s_w = row_start;
             // Rail hit: prismatic rail, so independent of x.
             let p0 = [centre[1] + yj * e2[1], centre[2] + yj * e2[2]];
             let Some((s_r, t_r)) = self.rail_ray(&frame, rail, p0, [n[1], n[2]], probe.s_r + yj) else {
@@ -375,9 +449,11 @@ impl WheelsetGeometryModel {
                 let q = [centre[0] + xi, p0[0], p0[1]];
                 // Start from the quadratic (Hertz) estimate of the gap.
                 let guess = t_r + cp.curvature_a * xi * xi + cp.curvature_b * yj * yj + cp.separation;
-                let t_w = self
-                    .wheel_ray(pose, sol, side, q, n, &mut s_w, guess)
-                    .ok_or(GapGridError::WheelRay { column: i, row: j })?;
+                let t_w =
+                    self.wheel_ray(&wheel, side, q, nl, &mut s_w, guess).ok_or(GapGridError::WheelRay { column: i, row: j })?;
+                if i == 0 {
+                    row_start = s_w;
+                }
                 grid.h[j * nx + i] = t_w - t_r + w;
             }
         }
@@ -391,6 +467,12 @@ impl WheelsetGeometryModel {
 
     /// Solve roll and height for a pose; height relative to the wheelset frame's zero.
     fn solve(&self, pose: &WheelsetPose) -> Result<Solution, GeometryError> {
+        self.solve_from(pose, 0.0)
+    }
+
+    /// [`Self::solve`] with the roll iteration started at `roll_start` (rad; 0 when it is not
+    /// finite or beyond 0.1 rad).
+    fn solve_from(&self, pose: &WheelsetPose, roll_start: f64) -> Result<Solution, GeometryError> {
         for (name, v) in [("lateral", pose.lateral), ("yaw", pose.yaw)] {
             if !v.is_finite() {
                 return Err(format!("wheelset pose: {name} = {v} is not finite"));
@@ -423,7 +505,7 @@ impl WheelsetGeometryModel {
             }
             Ok(out)
         };
-        let mut phi0 = 0.0;
+        let mut phi0 = if roll_start.is_finite() && roll_start.abs() < 0.1 { roll_start } else { 0.0 };
         let mut scanned = scan_both(phi0, &no_skip)?;
         let mut phi = 0.0;
         let mut verified = false;
@@ -523,29 +605,18 @@ impl WheelsetGeometryModel {
             b = a + step;
             gb = g(b)?;
         }
-        let mut kept = 0;
+        let mut bracket = Illinois::new((a, ga), (b, gb));
         let mut phi = b;
         for _ in 0..100 {
-            if gb == 0.0 {
-                return Ok(b);
+            if bracket.fb == 0.0 {
+                return Ok(bracket.b);
             }
-            phi = b - gb * (b - a) / (gb - ga);
+            phi = bracket.next();
             let gp = g(phi)?;
-            if gp.abs() < 1e-14 || (b - a).abs() < 1e-15 {
+            if gp.abs() < 1e-14 || bracket.width() < 1e-15 {
                 break;
             }
-            if gp * gb < 0.0 {
-                a = b;
-                ga = gb;
-                kept = 0;
-            } else {
-                if kept == 1 {
-                    ga *= 0.5;
-                }
-                kept = 1;
-            }
-            b = phi;
-            gb = gp;
+            bracket.update(phi, gp);
         }
         Ok(phi)
     }
@@ -558,6 +629,8 @@ impl WheelsetGeometryModel {
         let len = self.wheels[side].length();
         let rot = Self::rotation(pose, phi);
         let (mut lo, mut hi) = ((c.s_w - h).max(0.0), (c.s_w + h).min(len));
+        // The probes at the final bracket's ends, when known (handed to refine, not repeated).
+        let mut ends = None;
         for _ in 0..4 {
             let pa = self.probe(pose, &rot, side, frame, lo, Some(c.s_r), true);
             let pb = self.probe(pose, &rot, side, frame, hi, Some(c.s_r), true);
@@ -573,10 +646,13 @@ impl WheelsetGeometryModel {
                     h *= 2.0;
                     lo = (lo - h).max(0.0);
                 }
-                _ => break,
+                _ => {
+                    ends = Some((pa, pb));
+                    break;
+                }
             }
         }
-        self.refine(pose, phi, side, frame, lo, hi, c.s_r)
+        self.refine(pose, phi, side, frame, (lo, hi), ends, c.s_r)
     }
 
     /// Axle direction and wheelset rotation: R = Rz(psi) Rx(phi); returns R's columns.
@@ -597,29 +673,50 @@ impl WheelsetGeometryModel {
     }
 
     /// Height of the rail surface below track lateral coordinate Y: (Z, dZ/dY, rail param).
-    fn rail_below(&self, frame: &RailFrame, rail: &Profile, y: f64, s_guess: Option<f64>) -> Option<(f64, f64, f64)> {
-        // Solve Y(s) = y with Y(s) the track lateral coordinate of rail point s.
-        let guess_y = frame.to_profile(y, 0.0)[0];
-        let mut s = match s_guess {
-            Some(s) => s,
-            None => rail.param_at_y(guess_y)?,
+    /// Solves Y(s) = y for the rail parameter to |Y(s) - y| < [`RAIL_BELOW_TOLERANCE`] by
+    /// Chebyshev's third-order iteration (Newton's step corrected by the spline's second
+    /// derivative, Traub 1964, "Iterative methods for the solution of equations", sec. 5.1),
+    /// falling back to Newton's step where the correction is not small.
+    /// `start` is where the iteration begins: a rail point already evaluated (no evaluation
+    /// is repeated there), a parameter, or nothing (the rail profile's parameter at the
+    /// lateral coordinate). Returns the rail point found as well.
+    fn rail_below(&self, frame: &RailFrame, rail: &Profile, y: f64, start: RailStart) -> Option<Below> {
+        let mut cur = match start {
+            RailStart::Point(r) => r,
+            RailStart::Param(s) => RailPoint::at(rail, s),
+            RailStart::Search => RailPoint::at(rail, rail.param_at_y(frame.to_profile(y, 0.0)[0])?),
         };
         let len = rail.length();
         for _ in 0..30 {
-            let p = rail.at(s);
+            let RailPoint { s, p } = cur;
             let q = frame.to_track(p.y, p.z);
             let d = frame.dir_to_track(p.dy, p.dz);
             let f = q[0] - y;
-            if f.abs() < 1e-13 {
-                return if d[0].abs() > 1e-9 { Some((q[1], d[1] / d[0], s)) } else { None };
+            if f.abs() < RAIL_BELOW_TOLERANCE {
+                if d[0].abs() <= 1e-9 {
+                    return None;
+                }
+                // The residual's Newton step, applied to the result to first order (height and
+                // slope by their derivatives along s): what is left is of second order in the
+                // residual, so the result does not depend on where the iteration began.
+                let delta = f / d[0];
+                let dd = frame.dir_to_track(p.ddy, p.ddz);
+                let slope = d[1] / d[0];
+                let dslope = (dd[1] * d[0] - d[1] * dd[0]) / (d[0] * d[0]);
+                return Some(Below { z: q[1] - delta * d[1], slope: slope - delta * dslope, s: s - delta, point: cur });
             }
             if d[0].abs() < 1e-9 {
                 return None;
             }
-            s -= f / d[0];
+            let newton = f / d[0];
+            // Y'' of the track coordinate along the rail parameter.
+            let dd = frame.dir_to_track(p.ddy, p.ddz)[0];
+            let correction = 0.5 * newton * dd / d[0];
+            let s = s - if correction.abs() < 0.5 { newton * (1.0 + correction) } else { newton };
             if !(0.0..=len).contains(&s) {
                 return None;
             }
+            cur = RailPoint::at(rail, s);
         }
         None
     }
@@ -627,72 +724,100 @@ impl WheelsetGeometryModel {
     /// Probe at wheel parameter s: the wheel point whose vertical distance to the rail is
     /// smallest on its circle (iterated from the lowest point in theta), at height 0, with
     /// the derivative of that distance along the wheel profile (envelope theorem: theta held).
-    /// `exact = false` stops after the first Newton step in theta (enough to locate candidate
-    /// minima in the coarse scan; refinements use `exact = true`).
+    /// `exact = false` takes the first Newton step in theta and the distance there to second
+    /// order (one secant step when the point moves far along the circle; enough to locate
+    /// candidate minima in the coarse scan; refinements use `exact = true`).
     #[allow(clippy::too_many_arguments)]
     fn probe(&self, pose: &WheelsetPose, rot: &[[f64; 3]; 3], side: usize, frame: &RailFrame, s_w: f64, s_guess: Option<f64>, exact: bool) -> Option<Probe> {
-        let w = self.wheels[side].at(s_w);
+        let start = s_guess.map(RailStart::Param).unwrap_or(RailStart::Search);
+        self.probe_from(pose, rot, side, frame, (s_w, self.wheels[side].at(s_w)), start, exact).map(|(p, _)| p)
+    }
+
+    /// [`Self::probe`] at the wheel profile parameter s_w with its profile point `w`, starting
+    /// the rail search from `start`; returns the probe's rail point too (the start for a
+    /// neighbouring probe).
+    #[allow(clippy::too_many_arguments)]
+    fn probe_from(
+        &self,
+        pose: &WheelsetPose,
+        rot: &[[f64; 3]; 3],
+        side: usize,
+        frame: &RailFrame,
+        (s_w, w): (f64, CurvePoint),
+        start: RailStart,
+        exact: bool,
+    ) -> Option<(Probe, RailPoint)> {
         let (c, a, rho) = self.circle(pose, rot, side, w.y, w.z);
         // Lowest point direction e (unit, perpendicular to a, max Z) and tangent t = a x e.
         let cf = (1.0 - a[2] * a[2]).sqrt();
         let e = [-a[2] * a[0] / cf, -a[2] * a[1] / cf, (1.0 - a[2] * a[2]) / cf];
         let t = [a[1] * e[2] - a[2] * e[1], a[2] * e[0] - a[0] * e[2], a[0] * e[1] - a[1] * e[0]];
+        // Radial direction u(theta) = cos(theta) e + sin(theta) t and its theta derivative,
+        // from one sin/cos.
         let radial = |th: f64| {
-            let (ct, st) = (th.cos(), th.sin());
-            [ct * e[0] + st * t[0], ct * e[1] + st * t[1], ct * e[2] + st * t[2]]
+            let (st, ct) = th.sin_cos();
+            let u = [ct * e[0] + st * t[0], ct * e[1] + st * t[1], ct * e[2] + st * t[2]];
+            let du = [-st * e[0] + ct * t[0], -st * e[1] + ct * t[1], -st * e[2] + ct * t[2]];
+            (u, du)
         };
         let rail = &self.rails[side];
         let m = side_sign(side);
-        let finish = |theta: f64, below: Option<(f64, f64, f64)>, s_hint: f64| -> Option<Probe> {
-            let u = radial(theta);
+        let finish = |u: [f64; 3], below: Option<Below>, hint: RailPoint| -> Option<(Probe, RailPoint)> {
             let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
-            let (zr, slope, s_r) = match below {
+            let b = match below {
                 Some(b) => b,
-                None => self.rail_below(frame, rail, p[1], Some(s_hint))?,
+                None => self.rail_below(frame, rail, p[1], RailStart::Point(hint))?,
             };
             // d(point)/ds = m y_w' a + z_w' u.
             let dy = m * w.dy * a[1] + w.dz * u[1];
             let dz = m * w.dy * a[2] + w.dz * u[2];
-            Some(Probe { s_w, point: p, s_r, d: zr - p[2], dd: slope * dy - dz })
+            Some((Probe { s_w, point: p, s_r: b.s, d: b.z - p[2], dd: b.slope * dy - dz }, b.point))
         };
         let p0 = [c[0] + rho * e[0], c[1] + rho * e[1], c[2] + rho * e[2]];
-        let below0 = self.rail_below(frame, rail, p0[1], s_guess)?;
-        let (_, slope, s_r0) = below0;
+        let below0 = self.rail_below(frame, rail, p0[1], start)?;
+        let (slope, r0) = (below0.slope, below0.point);
         // D(th) = Zr(Y(th)) - Z(th); D' = Zr' rho t_Y - rho t_Z, D'' ~ -Zr' rho e_Y + rho e_Z.
         let d1 = slope * rho * t[1] - rho * t[2];
         let d2 = -slope * rho * e[1] + rho * e[2];
         let theta = if d2 > 0.0 { -d1 / d2 } else { 0.0 };
         if theta == 0.0 {
             // No yaw (t has no Y or Z part): the lowest point is the probe.
-            return finish(0.0, Some(below0), s_r0);
+            return finish(e, Some(below0), r0);
+        }
+        if !exact && (rho * theta * t[1]).abs() < COARSE_SHIFT {
+            // Coarse scan: D at the Newton estimate theta to second order, D0 + d1 theta +
+            // d2 theta^2 / 2 = D0 + d1 theta / 2, from the lowest point's rail height and slope.
+            // It neglects the rail's curvature over the circle point's lateral shift
+            // dY = rho theta t_Y: 0.5 Zr'' dY^2 < 3e-6 m for dY < COARSE_SHIFT and |Zr''| < 600 /m,
+            // far inside the scan's margins (0.1 mm and more). The scan only picks candidate
+            // minima; the contacts come from exact probes.
+            let (u, _) = radial(theta);
+            let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
+            let d = below0.z - p0[2] + 0.5 * d1 * theta;
+            let dy = m * w.dy * a[1] + w.dz * u[1];
+            let dz = m * w.dy * a[2] + w.dz * u[2];
+            return Some((Probe { s_w, point: p, s_r: below0.s, d, dd: slope * dy - dz }, r0));
         }
         // Secant iterations on dD/dtheta = Zr'(Y) Y'(theta) - Z'(theta) = 0 (the Newton step
         // above ignores the rail's curvature, which matters in flange contact).
-        let dd_theta = |th: f64, slope: f64| {
-            let (ct, st) = (th.cos(), th.sin());
-            slope * rho * (-st * e[1] + ct * t[1]) - rho * (-st * e[2] + ct * t[2])
-        };
         let (mut th0, mut g0) = (0.0, d1);
         let mut th1 = theta;
-        let mut below = None;
-        let mut s_hint = s_r0;
+        let mut hint = r0;
         for _ in 0..if exact { 12 } else { 1 } {
-            let u = radial(th1);
+            let (u, du) = radial(th1);
             let y1 = c[1] + rho * u[1];
-            let b = self.rail_below(frame, rail, y1, Some(s_hint))?;
-            s_hint = b.2;
-            below = Some(b);
-            let g1 = dd_theta(th1, b.1);
-            if g1 == 0.0 || (th1 - th0).abs() < 1e-14 || g1 == g0 {
-                break;
+            let b = self.rail_below(frame, rail, y1, RailStart::Point(hint))?;
+            hint = b.point;
+            let g1 = b.slope * rho * du[1] - rho * du[2];
+            if g1 == 0.0 || (th1 - th0).abs() < THETA_STEP || g1 == g0 {
+                return finish(u, Some(b), hint);
             }
             let th2 = th1 - g1 * (th1 - th0) / (g1 - g0);
             th0 = th1;
             g0 = g1;
             th1 = th2;
-            below = None;
         }
-        finish(th1, below, s_hint)
+        finish(radial(th1).0, None, hint)
     }
 
     /// Scan the wheel profile: probes at the scan parameters (None off the rail).
@@ -708,9 +833,11 @@ impl WheelsetGeometryModel {
                     guess = None;
                     return None;
                 }
-                let p = self.probe(pose, &rot, side, frame, s, guess, false);
-                guess = p.map(|p| p.s_r);
-                p
+                let start = guess.map(RailStart::Point).unwrap_or(RailStart::Search);
+                let w = self.scan_points[side].get(i).copied().unwrap_or_else(|| self.wheels[side].at(s));
+                let p = self.probe_from(pose, &rot, side, frame, (s, w), start, false);
+                guess = p.map(|p| p.1);
+                p.map(|p| p.0)
             })
             .collect()
     }
@@ -718,46 +845,66 @@ impl WheelsetGeometryModel {
     /// Refine a local minimum between scan parameters lo and hi: a root of dD/ds by
     /// safeguarded secant (Illinois) when dD/ds changes sign there, else golden section.
     /// A root of the derivative locates the contact to round-off, where minimising D by its
-    /// values alone would stop at sqrt(machine epsilon).
+    /// values alone would stop at sqrt(machine epsilon). `ends` are the probes at lo and hi
+    /// when the caller has them.
     #[allow(clippy::too_many_arguments)]
-    fn refine(&self, pose: &WheelsetPose, phi: f64, side: usize, frame: &RailFrame, lo: f64, hi: f64, s_r: f64) -> Option<Probe> {
+    fn refine(
+        &self,
+        pose: &WheelsetPose,
+        phi: f64,
+        side: usize,
+        frame: &RailFrame,
+        (lo, hi): (f64, f64),
+        ends: Option<(Option<Probe>, Option<Probe>)>,
+        s_r: f64,
+    ) -> Option<Probe> {
         let rot = Self::rotation(pose, phi);
-        let at = |s: f64| self.probe(pose, &rot, side, frame, s, Some(s_r), true);
-        let (pa, pb) = (at(lo), at(hi));
+        // Each probe starts its rail search from the previous probe's rail point.
+        let last = std::cell::Cell::new(RailStart::Param(s_r));
+        let at = |s: f64| {
+            let (p, r) = self.probe_from(pose, &rot, side, frame, (s, self.wheels[side].at(s)), last.get(), true)?;
+            last.set(RailStart::Point(r));
+            Some(p)
+        };
+        let (pa, pb) = ends.unwrap_or_else(|| (at(lo), at(hi)));
         if let (Some(pa), Some(pb)) = (pa, pb) {
             if pa.dd < 0.0 && pb.dd > 0.0 {
-                let (mut a, mut fa, mut b, mut fb) = (lo, pa.dd, hi, pb.dd);
-                let mut best = if pa.d < pb.d { pa } else { pb };
-                let mut kept = 0;
-                for _ in 0..100 {
-                    let s = b - fb * (b - a) / (fb - fa);
-                    let Some(p) = at(s) else { break };
-                    best = p;
-                    if p.dd == 0.0 || (b - a).abs() < 1e-15 {
-                        break;
-                    }
-                    if p.dd * fb < 0.0 {
-                        a = b;
-                        fa = fb;
-                        kept = 0;
-                    } else {
-                        if kept == 1 {
-                            fa *= 0.5;
-                        }
-                        kept = 1;
-                    }
-                    b = s;
-                    fb = p.dd;
-                    if (b - a).abs() < 1e-14 {
-                        break;
-                    }
-                }
-                return Some(best);
+                return Some(Self::derivative_root(&at, (lo, pa), (hi, pb)));
             }
         }
+        // No sign change of dD/ds at the ends (the bracket also holds a local maximum, or the
+        // minimum is at an end): golden section on D, which locates a minimum only to about
+        // sqrt(round-off / D'') (1e-9 m in a conformal contact), then the root of dD/ds in a
+        // small bracket around it when there is one, which locates it to round-off.
         let f = |s: f64| at(s).map(|p| p.d).unwrap_or(f64::MAX);
         let (s, _) = golden_min(f, lo, hi, 1e-11);
+        let (a, b) = ((s - POLISH_BRACKET).max(lo), (s + POLISH_BRACKET).min(hi));
+        if let (Some(pa), Some(pb)) = (at(a), at(b)) {
+            if pa.dd < 0.0 && pb.dd > 0.0 {
+                return Some(Self::derivative_root(&at, (a, pa), (b, pb)));
+            }
+        }
         at(s)
+    }
+
+    /// The root of dD/ds between a (dD/ds < 0) and b (> 0) by safeguarded secant (Illinois):
+    /// the probe there.
+    fn derivative_root(at: &impl Fn(f64) -> Option<Probe>, (lo, pa): (f64, Probe), (hi, pb): (f64, Probe)) -> Probe {
+        let mut bracket = Illinois::new((lo, pa.dd), (hi, pb.dd));
+        let mut best = if pa.d < pb.d { pa } else { pb };
+        for _ in 0..100 {
+            let s = bracket.next();
+            let Some(p) = at(s) else { break };
+            best = p;
+            if p.dd == 0.0 || bracket.width() < 1e-15 {
+                break;
+            }
+            bracket.update(s, p.dd);
+            if bracket.width() < 1e-14 {
+                break;
+            }
+        }
+        best
     }
 
     /// Local minima of the distance over the scan, refined, sorted by distance.
@@ -780,7 +927,7 @@ impl WheelsetGeometryModel {
             if p.d <= left && p.d < right {
                 let lo = sc[i.saturating_sub(1)];
                 let hi = sc[(i + 1).min(sc.len() - 1)];
-                if let Some(r) = self.refine(pose, phi, side, frame, lo, hi, p.s_r) {
+                if let Some(r) = self.refine(pose, phi, side, frame, (lo, hi), None, p.s_r) {
                     out.push(r);
                 }
             }
@@ -868,61 +1015,124 @@ impl WheelsetGeometryModel {
         None
     }
 
+    /// The wheel of a side at a solved pose, as the wheel-ray search needs it (the same for
+    /// every element of a gap grid).
+    fn wheel_at_pose(&self, pose: &WheelsetPose, sol: &Solution, side: usize) -> WheelAtPose {
+        WheelAtPose {
+            rot: Self::rotation(pose, sol.roll),
+            centre: [0.0, pose.lateral, sol.height],
+            m: side_sign(side),
+            l: self.placement.datum_offset(),
+            r0: self.placement.nominal_radius,
+        }
+    }
+
     /// Distance t along the line q + t n (track frame) to the wheel surface (solved height).
-    /// `t_init` is a first estimate (e.g. the quadratic gap), `s_init` a wheel parameter near
-    /// the hit.
-    #[allow(clippy::too_many_arguments)]
-    fn wheel_ray(&self, pose: &WheelsetPose, sol: &Solution, side: usize, q: [f64; 3], n: [f64; 3], s_w: &mut f64, t_init: f64) -> Option<f64> {
-        let rot = Self::rotation(pose, sol.roll);
+    /// `t_init` is a first estimate (e.g. the quadratic gap), `s_w` a wheel parameter near
+    /// the hit, updated to the hit's. Newton's method on both unknowns at once (t, and the
+    /// wheel profile parameter s whose circle the point lies on):
+    /// F1 = radial distance - (r0 + z_w(s)) = 0, F2 = y_w(s) - axial position = 0,
+    /// stopped when both steps are below [`WHEEL_RAY_STEP`] (quadratic convergence: the
+    /// remaining error is of the order of the squared step).
+    fn wheel_ray(&self, wp: &WheelAtPose, side: usize, q: [f64; 3], nl: [f64; 3], s_w: &mut f64, t_init: f64) -> Option<f64> {
         let wheel = &self.wheels[side];
-        let m = side_sign(side);
-        let l = self.placement.datum_offset();
-        let r0 = self.placement.nominal_radius;
-        let centre = [0.0, pose.lateral, sol.height];
-        let local = |v: [f64; 3]| -> [f64; 3] {
-            [
-                rot[0][0] * v[0] + rot[0][1] * v[1] + rot[0][2] * v[2],
-                rot[1][0] * v[0] + rot[1][1] * v[1] + rot[1][2] * v[2],
-                rot[2][0] * v[0] + rot[2][1] * v[1] + rot[2][2] * v[2],
-            ]
-        };
-        let x0 = local([q[0] - centre[0], q[1] - centre[1], q[2] - centre[2]]);
-        let nl = local(n);
-        // Newton on F(t) = radial distance - wheel radius at the axial position, with
-        // F' = d(radial)/dt - z_w'(y_w) m n'_y.
+        let len = wheel.length();
+        let x0 = wp.local([q[0] - wp.centre[0], q[1] - wp.centre[1], q[2] - wp.centre[2]]);
         let mut t = t_init;
-        for _ in 0..30 {
+        for _ in 0..50 {
             let p = [x0[0] + t * nl[0], x0[1] + t * nl[1], x0[2] + t * nl[2]];
-            let y_w = m * p[1] - l;
             let radial = (p[0] * p[0] + p[2] * p[2]).sqrt();
-            // Wheel parameter with y(s) = y_w, Newton from the previous one.
-            let mut w = wheel.at(*s_w);
-            for _ in 0..30 {
-                let ds = (w.y - y_w) / w.dy;
-                if !ds.is_finite() {
-                    return None;
-                }
-                *s_w -= ds;
-                if !(0.0..=wheel.length()).contains(s_w) {
-                    return None;
-                }
-                w = wheel.at(*s_w);
-                if ds.abs() < 1e-13 {
-                    break;
-                }
-            }
-            let f = radial - r0 - w.z;
-            let df = (p[0] * nl[0] + p[2] * nl[2]) / radial - (w.dz / w.dy) * m * nl[1];
-            if df == 0.0 || !df.is_finite() {
+            let w = wheel.at(*s_w);
+            let f1 = radial - wp.r0 - w.z;
+            let f2 = w.y - (wp.m * p[1] - wp.l);
+            // Jacobian of (F1, F2) in (t, s): [[dr, -z_w'], [-m n_y, y_w']].
+            let dr = (p[0] * nl[0] + p[2] * nl[2]) / radial;
+            let det = dr * w.dy - w.dz * wp.m * nl[1];
+            let dt = (f1 * w.dy + w.dz * f2) / det;
+            let ds = (dr * f2 + wp.m * nl[1] * f1) / det;
+            if !(dt.is_finite() && ds.is_finite()) {
                 return None;
             }
-            let dt = f / df;
             t -= dt;
-            if dt.abs() < 1e-15 || f.abs() < 1e-15 {
+            *s_w -= ds;
+            if !(0.0..=len).contains(s_w) {
+                return None;
+            }
+            if dt.abs() < WHEEL_RAY_STEP && ds.abs() < WHEEL_RAY_STEP {
                 return Some(t);
             }
         }
         None
+    }
+}
+
+/// Step size (m, of the ray distance and the wheel profile parameter) at which the wheel-ray
+/// Newton iteration stops: the error left is of the order of its square over the profile's
+/// radius of curvature, far below 1e-15 m.
+const WHEEL_RAY_STEP: f64 = 1e-12;
+
+/// A wheel at a solved pose: rotation (columns R ex, R ey, R ez), centre, side sign, tread
+/// datum offset and nominal radius.
+struct WheelAtPose {
+    rot: [[f64; 3]; 3],
+    centre: [f64; 3],
+    m: f64,
+    l: f64,
+    r0: f64,
+}
+
+impl WheelAtPose {
+    /// A track-frame vector in the wheelset frame (R^T v).
+    fn local(&self, v: [f64; 3]) -> [f64; 3] {
+        let r = &self.rot;
+        [
+            r[0][0] * v[0] + r[0][1] * v[1] + r[0][2] * v[2],
+            r[1][0] * v[0] + r[1][1] * v[1] + r[1][2] * v[2],
+            r[2][0] * v[0] + r[2][1] * v[1] + r[2][2] * v[2],
+        ]
+    }
+}
+
+/// The bracket [a, b] of a root of f (f(a), f(b) of opposite signs) in the Illinois variant of
+/// regula falsi (Dowell and Jarratt 1971, BIT 11): the end kept twice in a row has its value
+/// halved, which restores superlinear convergence.
+struct Illinois {
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    /// The end a has been kept in the last update.
+    kept: bool,
+}
+
+impl Illinois {
+    fn new((a, fa): (f64, f64), (b, fb): (f64, f64)) -> Illinois {
+        Illinois { a, fa, b, fb, kept: false }
+    }
+
+    /// The secant point of the bracket.
+    fn next(&self) -> f64 {
+        self.b - self.fb * (self.b - self.a) / (self.fb - self.fa)
+    }
+
+    fn width(&self) -> f64 {
+        (self.b - self.a).abs()
+    }
+
+    /// Take the new point s with value fs as the end b.
+    fn update(&mut self, s: f64, fs: f64) {
+        if fs * self.fb < 0.0 {
+            self.a = self.b;
+            self.fa = self.fb;
+            self.kept = false;
+        } else {
+            if self.kept {
+                self.fa *= 0.5;
+            }
+            self.kept = true;
+        }
+        self.b = s;
+        self.fb = fs;
     }
 }
 
@@ -962,6 +1172,10 @@ impl GraphCurvature for crate::profile::spline::CurvePoint {
         }
     }
 }
+
+#[cfg(test)]
+#[path = "search_tests.rs"]
+mod tests;
 
 impl super::ContactGeometry for WheelsetGeometryModel {
     /// The direct search; a pose the search cannot solve gives no contacts (count 0).
