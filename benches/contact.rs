@@ -4,7 +4,7 @@
 //! Run: `cargo bench --bench contact`. The machine may be shared: each figure is the minimum
 //! wall time over repetitions (the least disturbed run), the median in brackets.
 
-use railwear::contact::fft::Convolver;
+use railwear::contact::fft::{Convolver, Spectrum2};
 use railwear::contact::influence::Kernels;
 use railwear::contact::*;
 use std::time::Instant;
@@ -32,12 +32,13 @@ fn fft_versus_direct(grid: Grid, m: &Material, reps: usize) -> (f64, f64) {
         conv.spectrum(&k.a12),
         conv.spectrum(&k.a22),
     ];
+    let spec = Spectrum2::new([&spec[0], &spec[1], &spec[2]]);
     let n = grid.len();
     let p1: Vec<f64> = (0..n).map(|e| (e % 7) as f64).collect();
     let p2: Vec<f64> = (0..n).map(|e| (e % 5) as f64).collect();
     let (mut u1, mut u2) = (vec![0.0; n], vec![0.0; n]);
     let (t_fft, _, _) = time(reps, || {
-        conv.convolve2([&spec[0], &spec[1], &spec[2]], &p1, &p2, &mut u1, &mut u2)
+        conv.convolve2(&spec, &p1, &p2, &mut u1, &mut u2)
     });
     let (nx, ny) = (grid.nx as isize, grid.ny as isize);
     let (t_direct, _, _) = time(reps, || {
@@ -91,7 +92,12 @@ fn main() {
     println!("tangential columns: (iterations / FFT products); Newton = active-set Newton-GMRES (default),");
     println!("GS = line Gauss-Seidel; warm columns: normal + tangential");
     println!("grid    | normal cold (CG it) | Newton cold          | GS cold              | Newton warm          | GS warm              | xi, eta, phi");
-    for n in [21usize, 41, 61] {
+    // CONTACT_BENCH_GRIDS="21" (comma-separated sides) restricts the grids, for profiling.
+    let grids: Vec<usize> = std::env::var("CONTACT_BENCH_GRIDS")
+        .ok()
+        .map(|v| v.split(',').filter_map(|t| t.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![21, 41, 61]);
+    for n in grids {
         let grid = Grid {
             nx: n,
             ny: n,
@@ -102,7 +108,7 @@ fn main() {
             21 => 40,
             41 => 8,
             _ => 3,
-        };
+        } * std::env::var("CONTACT_BENCH_REPEAT").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
         let (tf, td) = fft_versus_direct(grid, &m, reps);
         println!("{n} x {n} | one 2-component influence product: FFT {tf:.3} ms, dense direct {td:.3} ms");
         let mut s = ContactSolver::new(grid, m).expect("solver");
@@ -122,7 +128,13 @@ fn main() {
                 s.solve_normal(&h, None, load, None, &nopt).expect("normal")
             });
             let mut cols = Vec::new();
-            for opts in [&newton, &gs] {
+            // CONTACT_BENCH_NEWTON_ONLY=1 times the default solver only (profiling).
+            let methods = if std::env::var_os("CONTACT_BENCH_NEWTON_ONLY").is_some() {
+                vec![&newton, &newton]
+            } else {
+                vec![&newton, &gs]
+            };
+            for opts in methods {
                 let (t_min, t_med, tang) = time(reps, || {
                     s.solve_tangential(&normal, &c, &fr, &roll, None, opts)
                         .expect("tangential")

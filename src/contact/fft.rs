@@ -171,15 +171,79 @@ impl Convolver {
     }
 }
 
+/// The spectra of a symmetric 2 x 2 kernel (k11, k12 = k21, k22) combined for `convolve2`:
+/// alpha = (K11 + K22) / 2 and beta = (K11 - K22) / 2 + i K12 (see there).
+#[derive(Clone, Debug)]
+pub struct Spectrum2 {
+    alpha: Vec<Complex<f64>>,
+    beta: Vec<Complex<f64>>,
+}
+
+impl Spectrum2 {
+    /// Combine the spectra of k11, k12 and k22 (same convolver).
+    pub fn new(spec: [&Spectrum; 3]) -> Self {
+        let [a, b, c] = spec;
+        let alpha = a.0.iter().zip(&c.0).map(|(x, z)| (x + z) * 0.5).collect();
+        let beta =
+            a.0.iter()
+                .zip(&b.0)
+                .zip(&c.0)
+                .map(|((x, y), z)| (x - z) * 0.5 + Complex::new(-y.im, y.re))
+                .collect();
+        Spectrum2 { alpha, beta }
+    }
+}
+
+/// buf[k] = alpha[k] z[k] + beta[k] conj(z[-k]) over the transposed px x py spectrum, -k the
+/// index of the negated frequencies (row c -> px - c, entry r -> py - r, modulo px, py).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn combine(
+    z: &[Complex<f64>],
+    spec: &Spectrum2,
+    out: &mut [Complex<f64>],
+    px: usize,
+    py: usize,
+) {
+    for c in 0..px {
+        let cm = if c == 0 { 0 } else { px - c };
+        let (zr, zm) = (&z[c * py..(c + 1) * py], &z[cm * py..(cm + 1) * py]);
+        let (al, be) = (
+            &spec.alpha[c * py..(c + 1) * py],
+            &spec.beta[c * py..(c + 1) * py],
+        );
+        let o = &mut out[c * py..(c + 1) * py];
+        // r = 0 pairs with 0, r > 0 with py - r.
+        let mul = |a: Complex<f64>, b: Complex<f64>, x: Complex<f64>, y: Complex<f64>| {
+            // a x + b conj(y), written out (no FMA: the same rounding on every target).
+            Complex::new(
+                a.re * x.re - a.im * x.im + (b.re * y.re + b.im * y.im),
+                a.re * x.im + a.im * x.re + (b.im * y.re - b.re * y.im),
+            )
+        };
+        o[0] = mul(al[0], be[0], zr[0], zm[0]);
+        for (r, ((ov, (a, b)), x)) in o[1..]
+            .iter_mut()
+            .zip(al[1..].iter().zip(&be[1..]))
+            .zip(&zr[1..])
+            .enumerate()
+        {
+            *ov = mul(*a, *b, *x, zm[py - 1 - r]);
+        }
+    }
+}
+
 impl Convolver {
     /// Two-component convolution with a symmetric 2 x 2 kernel (k11, k12 = k21, k22):
     /// out1 = k11 * in1 + k12 * in2, out2 = k12 * in1 + k22 * in2, with one forward and one
-    /// inverse complex transform: z = in1 + i in2 is transformed, the spectra of the two real
-    /// fields separated by Hermitian symmetry, P1 = (Z(k) + conj Z(-k)) / 2,
-    /// P2 = (Z(k) - conj Z(-k)) / (2 i), and out1 + i out2 transformed back.
+    /// inverse complex transform: z = in1 + i in2 is transformed; with the spectra of the two
+    /// real fields P1 = (Z(k) + conj Z(-k)) / 2, P2 = (Z(k) - conj Z(-k)) / (2 i) (Hermitian
+    /// symmetry), the spectrum of out1 + i out2 = (K11 P1 + K12 P2) + i (K12 P1 + K22 P2)
+    /// collects to alpha Z(k) + beta conj Z(-k), alpha = (K11 + K22) / 2,
+    /// beta = (K11 - K22) / 2 + i K12 (two complex products per frequency), and is
+    /// transformed back.
     pub fn convolve2(
         &mut self,
-        spec: [&Spectrum; 3],
+        spec: &Spectrum2,
         in1: &[f64],
         in2: &[f64],
         out1: &mut [f64],
@@ -187,23 +251,7 @@ impl Convolver {
     ) {
         let (px, py) = (self.px, self.py);
         self.forward(|k| Complex::new(in1[k], in2[k]));
-        // Separate, multiply, recombine into buf (both k and -k are read from tbuf).
-        let half = Complex::new(0.5, 0.0);
-        let mhalf_i = Complex::new(0.0, -0.5);
-        for c in 0..px {
-            let cm = if c == 0 { 0 } else { px - c };
-            for r in 0..py {
-                let rm = if r == 0 { 0 } else { py - r };
-                let k = c * py + r;
-                let z = self.tbuf[k];
-                let zm = self.tbuf[cm * py + rm].conj();
-                let p1 = (z + zm) * half;
-                let p2 = (z - zm) * mhalf_i;
-                let s1 = spec[0].0[k] * p1 + spec[1].0[k] * p2;
-                let s2 = spec[1].0[k] * p1 + spec[2].0[k] * p2;
-                self.buf[k] = s1 + Complex::new(-s2.im, s2.re);
-            }
-        }
+        combine(&self.tbuf, spec, &mut self.buf, px, py);
         std::mem::swap(&mut self.buf, &mut self.tbuf);
         self.inverse();
         let (nx, px) = (self.nx, self.px);
@@ -281,7 +329,7 @@ mod tests {
             conv.spectrum(&k3),
         );
         let (mut o1, mut o2) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
-        conv.convolve2([&s1, &s2, &s3], &input, &in2, &mut o1, &mut o2);
+        conv.convolve2(&Spectrum2::new([&s1, &s2, &s3]), &input, &in2, &mut o1, &mut o2);
         let mut t = vec![0.0; nx * ny];
         let mut r1 = vec![0.0; nx * ny];
         let mut r2 = vec![0.0; nx * ny];

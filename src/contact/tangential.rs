@@ -29,7 +29,7 @@
 //! `tolerance` times the largest |p_t|, and no element changing between stick and slip;
 //! more than `max_sweeps` sweeps is an error.
 
-use super::fft::{Convolver, Spectrum};
+use super::fft::{Convolver, Spectrum2};
 use super::influence::Kernels;
 use super::normal::NormalSolution;
 use super::{newton, ContactSolver, Grid};
@@ -510,7 +510,7 @@ fn solve_row(
 #[derive(Clone, Debug)]
 pub(crate) struct TangKernel {
     pub(crate) k: Kernels,
-    spec: [Spectrum; 3],
+    spec: Spectrum2,
 }
 
 impl TangKernel {
@@ -520,6 +520,7 @@ impl TangKernel {
             conv.spectrum(&k.a12),
             conv.spectrum(&k.a22),
         ];
+        let spec = Spectrum2::new([&spec[0], &spec[1], &spec[2]]);
         TangKernel { k, spec }
     }
 
@@ -533,7 +534,7 @@ impl TangKernel {
         out2: &mut [f64],
     ) {
         conv.convolve2(
-            [&self.spec[0], &self.spec[1], &self.spec[2]],
+            &self.spec,
             p1,
             p2,
             out1,
