@@ -92,25 +92,50 @@ fn main() {
     println!("tangential columns: (iterations / FFT products); Newton = active-set Newton-GMRES (default),");
     println!("GS = line Gauss-Seidel; warm columns: normal + tangential");
     println!("grid    | normal cold (CG it) | Newton cold          | GS cold              | Newton warm          | GS warm              | xi, eta, phi");
-    // CONTACT_BENCH_GRIDS="21" (comma-separated sides) restricts the grids, for profiling.
-    let grids: Vec<usize> = std::env::var("CONTACT_BENCH_GRIDS")
+    // Grids: n x n elements over 1.1 times the Hertz ellipse, and "21c", the coupled run's grid
+    // (21 x 21 elements of 0.8 mm, `coupling::ContactLoopParams`, the patch about 15 x 12
+    // elements of it). CONTACT_BENCH_GRIDS="21,21c" (comma-separated) restricts them;
+    // CONTACT_BENCH_REPEAT multiplies the repetitions (profiling).
+    let grids: Vec<String> = std::env::var("CONTACT_BENCH_GRIDS")
         .ok()
-        .map(|v| v.split(',').filter_map(|t| t.trim().parse().ok()).collect())
-        .unwrap_or_else(|| vec![21, 41, 61]);
-    for n in grids {
-        let grid = Grid {
-            nx: n,
-            ny: n,
-            dx: 2.2 * hz.a / n as f64,
-            dy: 2.2 * hz.b / n as f64,
+        .map(|v| v.split(',').map(|t| t.trim().to_string()).collect())
+        .unwrap_or_else(|| ["21", "21c", "41", "61"].map(String::from).to_vec());
+    let repeat: usize = std::env::var("CONTACT_BENCH_REPEAT")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
+    for label in grids {
+        let coupled = label.ends_with('c');
+        let Ok(n) = label.trim_end_matches('c').parse::<usize>() else {
+            eprintln!("CONTACT_BENCH_GRIDS: {label:?} is not a grid side (21, 21c, 41, 61)");
+            continue;
         };
-        let reps = match n {
-            21 => 40,
-            41 => 8,
+        let grid = if coupled {
+            Grid {
+                nx: n,
+                ny: n,
+                dx: 0.8e-3,
+                dy: 0.8e-3,
+            }
+        } else {
+            Grid {
+                nx: n,
+                ny: n,
+                dx: 2.2 * hz.a / n as f64,
+                dy: 2.2 * hz.b / n as f64,
+            }
+        };
+        let n = label.as_str();
+        let reps = match grid.nx {
+            0..=21 => 40,
+            22..=41 => 8,
             _ => 3,
-        } * std::env::var("CONTACT_BENCH_REPEAT").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
+        } * repeat;
         let (tf, td) = fft_versus_direct(grid, &m, reps);
-        println!("{n} x {n} | one 2-component influence product: FFT {tf:.3} ms, dense direct {td:.3} ms");
+        println!(
+            "{n:>3} x {} | one 2-component influence product over the whole grid: FFT {tf:.3} ms, dense direct {td:.3} ms",
+            grid.ny
+        );
         let mut s = ContactSolver::new(grid, m).expect("solver");
         let h = grid.quadratic_gap(a1, b1);
         for &(xi, eta, phi) in &[(1e-3, 0.0, 0.0), (1e-3, -5e-4, 0.3), (3e-3, 1e-3, 1.0)] {
@@ -158,8 +183,10 @@ fn main() {
                 ));
             }
             println!(
-                "{n} x {n} | {n_min:7.3} [{n_med:7.3}] ({:2}) | {} | {} | {} | {} | {xi:e}, {eta:e}, {phi}",
-                normal.iterations, cols[0], cols[2], cols[1], cols[3]
+                "{n:>3} x {} | {n_min:7.3} [{n_med:7.3}] ({:2}) | {} | {} | {} | {} | {xi:e}, {eta:e}, {phi}",
+                grid.ny,
+                normal.iterations,
+                cols[0], cols[2], cols[1], cols[3]
             );
         }
     }

@@ -112,16 +112,17 @@ impl Convolver {
         Spectrum(self.tbuf.iter().map(|c| c * scale).collect())
     }
 
-    /// Load a field (`value(j * nx + i)`) zero-padded and transform it: the result is in `tbuf`
-    /// in the transposed layout. Rows j >= ny are zero, so only ny rows are transformed in x.
-    fn forward(&mut self, value: impl Fn(usize) -> Complex<f64>) {
+    /// Load a field (`value(i, j)`, i < nx, j < ny) zero-padded and transform it: the result is
+    /// in `tbuf` in the transposed layout. Rows j >= ny are zero, so only ny rows are
+    /// transformed in x.
+    fn forward(&mut self, value: impl Fn(usize, usize) -> Complex<f64>) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
         self.buf[..ny * px]
             .iter_mut()
             .for_each(|c| *c = Complex::new(0.0, 0.0));
         for j in 0..ny {
             for i in 0..nx {
-                self.buf[j * px + i] = value(j * nx + i);
+                self.buf[j * px + i] = value(i, j);
             }
         }
         self.fx
@@ -157,7 +158,8 @@ impl Convolver {
 
     /// out = kernel * input (linear convolution on the grid), fields nx x ny, x fastest.
     pub fn convolve(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64]) {
-        self.forward(|k| Complex::new(input[k], 0.0));
+        let nx = self.nx;
+        self.forward(|i, j| Complex::new(input[j * nx + i], 0.0));
         for (t, s) in self.tbuf.iter_mut().zip(&spec.0) {
             *t *= s;
         }
@@ -249,17 +251,38 @@ impl Convolver {
         out1: &mut [f64],
         out2: &mut [f64],
     ) {
+        let at = Placement {
+            stride: self.nx,
+            i0: 0,
+            j0: 0,
+        };
+        self.convolve2_placed(spec, [in1, in2], [out1, out2], at);
+    }
+
+    /// `convolve2` of the nx x ny window at (`at.i0`, `at.j0`) of larger fields with row
+    /// length `at.stride`: reads the inputs and writes the outputs inside the window only.
+    pub fn convolve2_placed(
+        &mut self,
+        spec: &Spectrum2,
+        input: [&[f64]; 2],
+        output: [&mut [f64]; 2],
+        at: Placement,
+    ) {
+        let [in1, in2] = input;
+        let [out1, out2] = output;
         let (px, py) = (self.px, self.py);
-        self.forward(|k| Complex::new(in1[k], in2[k]));
+        let base = at.j0 * at.stride + at.i0;
+        self.forward(|i, j| {
+            let k = base + j * at.stride + i;
+            Complex::new(in1[k], in2[k])
+        });
         combine(&self.tbuf, spec, &mut self.buf, px, py);
         std::mem::swap(&mut self.buf, &mut self.tbuf);
         self.inverse();
-        let (nx, px) = (self.nx, self.px);
-        for (j, (o1, o2)) in out1
-            .chunks_exact_mut(nx)
-            .zip(out2.chunks_exact_mut(nx))
-            .enumerate()
-        {
+        let nx = self.nx;
+        for j in 0..self.ny {
+            let o = base + j * at.stride;
+            let (o1, o2) = (&mut out1[o..o + nx], &mut out2[o..o + nx]);
             for ((a, b), v) in o1
                 .iter_mut()
                 .zip(o2.iter_mut())
@@ -270,6 +293,19 @@ impl Convolver {
             }
         }
     }
+
+    /// The field size (nx, ny) of the convolver.
+    pub fn dims(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+}
+
+/// Where a convolver's nx x ny window lies in larger fields: row length and first element.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Placement {
+    pub stride: usize,
+    pub i0: usize,
+    pub j0: usize,
 }
 
 /// dst[c * ld + r] = src[r * px + c] for r < rows (px columns).

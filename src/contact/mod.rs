@@ -128,11 +128,13 @@ pub struct ContactSolver {
     conv: fft::Convolver,
     normal_spectrum: fft::Spectrum,
     /// Kernels shifted by one step length in x, cached by step length (m).
-    shifted: Vec<(f64, tangential::TangKernel)>,
+    shifted: Vec<(f64, tangential::KernelSet)>,
     /// The steady-state kernel A(x) - A(x + dx), once built.
-    steady: Option<tangential::TangKernel>,
+    steady: Option<tangential::KernelSet>,
     /// The unshifted tangential kernel with spectra, once built.
-    plain: Option<tangential::TangKernel>,
+    plain: Option<tangential::KernelSet>,
+    /// Convolvers of the contact windows of the tangential products, by window size.
+    window_convs: Vec<((usize, usize), fft::Convolver)>,
 }
 
 impl ContactSolver {
@@ -152,6 +154,7 @@ impl ContactSolver {
             shifted: Vec::new(),
             steady: None,
             plain: None,
+            window_convs: Vec::new(),
         })
     }
 
@@ -164,14 +167,14 @@ impl ContactSolver {
     }
 
     /// Kernels of the field point shifted by `step` in x (the previous position of a particle).
-    fn shifted_kernels(&mut self, step: f64) -> &tangential::TangKernel {
+    fn shifted_kernels(&mut self, step: f64) -> &tangential::KernelSet {
         let pos = self.shifted.iter().position(|(s, _)| *s == step);
         let idx = match pos {
             Some(k) => k,
             None => {
                 let g = self.grid;
                 let k = influence::Kernels::new(g.nx, g.ny, g.dx, g.dy, step, &self.material);
-                let k = tangential::TangKernel::new(k, &mut self.conv);
+                let k = tangential::KernelSet::new(k);
                 if self.shifted.len() >= 4 {
                     self.shifted.remove(0);
                 }

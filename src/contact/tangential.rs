@@ -29,7 +29,7 @@
 //! `tolerance` times the largest |p_t|, and no element changing between stick and slip;
 //! more than `max_sweeps` sweeps is an error.
 
-use super::fft::{Convolver, Spectrum2};
+use super::fft::{Convolver, Placement, Spectrum2};
 use super::influence::Kernels;
 use super::normal::NormalSolution;
 use super::{newton, ContactSolver, Grid};
@@ -506,25 +506,119 @@ fn solve_row(
     Ok(())
 }
 
-/// A tangential kernel with its spectra (k11, k12, k22) for FFT convolution.
-#[derive(Clone, Debug)]
-pub(crate) struct TangKernel {
-    pub(crate) k: Kernels,
-    spec: Spectrum2,
+/// The bounding box of the contact area (columns i0..i0 + w, rows j0..j0 + h): the tangential
+/// products need tractions and slip there only, so they are convolutions on this window,
+/// zero-padded to (2 w - 1) x (2 h - 1) or more instead of (2 nx - 1) x (2 ny - 1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Window {
+    pub(crate) i0: usize,
+    pub(crate) j0: usize,
+    pub(crate) w: usize,
+    pub(crate) h: usize,
 }
 
-impl TangKernel {
-    pub(crate) fn new(k: Kernels, conv: &mut Convolver) -> Self {
-        let spec = [
-            conv.spectrum(&k.a11),
-            conv.spectrum(&k.a12),
-            conv.spectrum(&k.a22),
-        ];
-        let spec = Spectrum2::new([&spec[0], &spec[1], &spec[2]]);
-        TangKernel { k, spec }
+impl Window {
+    /// The bounding box of `contact` on grid `g` (the whole grid when nothing is in contact).
+    pub(crate) fn of(g: &Grid, contact: &[bool]) -> Window {
+        let (mut i0, mut i1, mut j0, mut j1) = (g.nx, 0, g.ny, 0);
+        for j in 0..g.ny {
+            for i in 0..g.nx {
+                if contact[j * g.nx + i] {
+                    i0 = i0.min(i);
+                    i1 = i1.max(i);
+                    j0 = j0.min(j);
+                    j1 = j1.max(j);
+                }
+            }
+        }
+        if i0 > i1 {
+            return Window {
+                i0: 0,
+                j0: 0,
+                w: g.nx,
+                h: g.ny,
+            };
+        }
+        Window {
+            i0,
+            j0,
+            w: i1 - i0 + 1,
+            h: j1 - j0 + 1,
+        }
+    }
+}
+
+/// The offsets -(w-1)..=w-1, -(h-1)..=h-1 of a kernel stored over a larger grid (row length
+/// `k.width`), in the layout `Convolver::spectrum` reads for a w x h convolver.
+fn sub_kernel(k: &Kernels, field: &[f64], w: usize, h: usize) -> Vec<f64> {
+    let mut out = Vec::with_capacity((2 * w - 1) * (2 * h - 1));
+    for dj in -(h as isize - 1)..h as isize {
+        let base = k.index(-(w as isize - 1), dj);
+        out.extend_from_slice(&field[base..base + 2 * w - 1]);
+    }
+    out
+}
+
+/// A tangential kernel (k11, k12, k22) with the spectra of its window sizes, built on demand.
+#[derive(Clone, Debug)]
+pub(crate) struct KernelSet {
+    pub(crate) k: Kernels,
+    spectra: Vec<((usize, usize), Spectrum2)>,
+}
+
+impl KernelSet {
+    pub(crate) fn new(k: Kernels) -> Self {
+        KernelSet {
+            k,
+            spectra: Vec::new(),
+        }
     }
 
-    /// out = K p (exact, by FFT).
+    /// Compute (once) the spectrum for `conv`'s window size; at most 8 sizes are kept.
+    pub(crate) fn prepare(&mut self, conv: &mut Convolver) {
+        let (w, h) = conv.dims();
+        if self.spectra.iter().any(|(d, _)| *d == (w, h)) {
+            return;
+        }
+        let k = &self.k;
+        let s: Vec<_> = [&k.a11, &k.a12, &k.a22]
+            .iter()
+            .map(|f| conv.spectrum(&sub_kernel(k, f, w, h)))
+            .collect();
+        if self.spectra.len() >= 8 {
+            self.spectra.remove(0);
+        }
+        self.spectra
+            .push(((w, h), Spectrum2::new([&s[0], &s[1], &s[2]])));
+    }
+
+    /// The kernel on window `win` (its size prepared before).
+    pub(crate) fn on(&self, win: Window) -> Result<TangKernel<'_>, String> {
+        let spec = self
+            .spectra
+            .iter()
+            .find(|(d, _)| *d == (win.w, win.h))
+            .map(|(_, s)| s)
+            .ok_or_else(|| "tangential problem: kernel spectrum not prepared".to_string())?;
+        Ok(TangKernel {
+            k: &self.k,
+            spec,
+            win,
+        })
+    }
+}
+
+/// A tangential kernel on the contact window: products by FFT on the window's convolver.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TangKernel<'a> {
+    pub(crate) k: &'a Kernels,
+    spec: &'a Spectrum2,
+    win: Window,
+}
+
+impl TangKernel<'_> {
+    /// out = K p (exact, by FFT) inside the window, zero outside; p is read inside the window
+    /// only (it vanishes outside the contact). `conv` is the window's convolver.
     pub(super) fn product(
         &self,
         conv: &mut Convolver,
@@ -533,13 +627,14 @@ impl TangKernel {
         out1: &mut [f64],
         out2: &mut [f64],
     ) {
-        conv.convolve2(
-            &self.spec,
-            p1,
-            p2,
-            out1,
-            out2,
-        );
+        out1.iter_mut().for_each(|v| *v = 0.0);
+        out2.iter_mut().for_each(|v| *v = 0.0);
+        let at = Placement {
+            stride: self.k.nx,
+            i0: self.win.i0,
+            j0: self.win.j0,
+        };
+        conv.convolve2_placed(self.spec, [p1, p2], [out1, out2], at);
     }
 
     /// out = b + K p (exact, by FFT).
@@ -911,6 +1006,23 @@ fn solve_step(
     Ok((iterations + sw, products + pr, s1, s2))
 }
 
+/// The convolver of a window's size from the solver's cache (built on first use; at most 8
+/// sizes are kept, the oldest dropped).
+fn window_convolver(cache: &mut Vec<((usize, usize), Convolver)>, win: Window) -> &mut Convolver {
+    let dims = (win.w, win.h);
+    let idx = match cache.iter().position(|(d, _)| *d == dims) {
+        Some(k) => k,
+        None => {
+            if cache.len() >= 8 {
+                cache.remove(0);
+            }
+            cache.push((dims, Convolver::new(win.w, win.h)));
+            cache.len() - 1
+        }
+    };
+    &mut cache[idx].1
+}
+
 impl ContactSolver {
     /// Steady-state kernel A(x) - A(x + dx), built once per solver.
     fn ensure_steady_kernels(&mut self) {
@@ -918,14 +1030,14 @@ impl ContactSolver {
             let dx = self.grid.dx;
             let sh = self.shifted_kernels(dx).k.clone();
             let k = self.kernels.minus(&sh);
-            self.steady = Some(TangKernel::new(k, &mut self.conv));
+            self.steady = Some(KernelSet::new(k));
         }
     }
 
     /// The unshifted kernel A with spectra (transient rolling).
     fn ensure_plain_kernels(&mut self) {
         if self.plain.is_none() {
-            self.plain = Some(TangKernel::new(self.kernels.clone(), &mut self.conv));
+            self.plain = Some(KernelSet::new(self.kernels.clone()));
         }
     }
 
@@ -959,6 +1071,7 @@ impl ContactSolver {
         }
         let n = g.len();
         let contact: Vec<bool> = normal.pressure.iter().map(|p| *p > 0.0).collect();
+        let win = Window::of(&g, &contact);
         let bs: Vec<f64> = normal
             .pressure
             .iter()
@@ -1001,8 +1114,10 @@ impl ContactSolver {
         let (s1, s2, step_length, sweeps, products, steps) = match rolling.mode {
             RollingMode::Steady => {
                 self.ensure_steady_kernels();
-                let k = self.steady.as_ref().expect("built above");
-                let conv = &mut self.conv;
+                let conv = window_convolver(&mut self.window_convs, win);
+                let k = self.steady.as_mut().expect("built above");
+                k.prepare(conv);
+                let k = &k.on(win)?;
                 let (w1, w2) = rigid(g.dx);
                 let step = newton::Step {
                     b1: &w1,
@@ -1016,14 +1131,18 @@ impl ContactSolver {
             RollingMode::Transient { steps, step_length } => {
                 self.shifted_kernels(step_length);
                 self.ensure_plain_kernels();
-                let shifted = &self
+                let conv = window_convolver(&mut self.window_convs, win);
+                let shifted = &mut self
                     .shifted
-                    .iter()
+                    .iter_mut()
                     .find(|(s, _)| *s == step_length)
                     .expect("cached above")
                     .1;
-                let plain = self.plain.as_ref().expect("built above");
-                let conv = &mut self.conv;
+                shifted.prepare(conv);
+                let shifted = &shifted.on(win)?;
+                let plain = self.plain.as_mut().expect("built above");
+                plain.prepare(conv);
+                let plain = &plain.on(win)?;
                 let (w1, w2) = rigid(step_length);
                 // From rest: zero traction, everything sticking.
                 p1.iter_mut().for_each(|v| *v = 0.0);
@@ -1076,6 +1195,59 @@ impl ContactSolver {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn window_product_equals_the_direct_sum() {
+        // Reference: the direct double sum of the full-grid kernel over a field that vanishes
+        // outside the window; tolerance 1e-12 relative to the largest value (round-off only).
+        let g = Grid {
+            nx: 9,
+            ny: 7,
+            dx: 1.0e-3,
+            dy: 0.8e-3,
+        };
+        let m = super::super::Material {
+            shear_modulus: 8.0769e10,
+            poisson: 0.3,
+        };
+        let full = Kernels::new(g.nx, g.ny, g.dx, g.dy, 0.0, &m);
+        let shifted = Kernels::new(g.nx, g.ny, g.dx, g.dy, g.dx, &m);
+        let mut set = KernelSet::new(full.minus(&shifted));
+        let contact: Vec<bool> = (0..g.len())
+            .map(|e| (2..6).contains(&(e % g.nx)) && (1..4).contains(&(e / g.nx)))
+            .collect();
+        let win = Window::of(&g, &contact);
+        assert_eq!((win.i0, win.j0, win.w, win.h), (2, 1, 4, 3));
+        let mut conv = Convolver::new(win.w, win.h);
+        set.prepare(&mut conv);
+        let tk = set.on(win).expect("prepared");
+        let p1: Vec<f64> = (0..g.len())
+            .map(|e| if contact[e] { ((e * 7 % 5) as f64) - 1.5 } else { 0.0 })
+            .collect();
+        let p2: Vec<f64> = (0..g.len())
+            .map(|e| if contact[e] { ((e * 3 % 4) as f64) * 0.7 } else { 0.0 })
+            .collect();
+        let (mut o1, mut o2) = (vec![1.0; g.len()], vec![1.0; g.len()]);
+        tk.product(&mut conv, &p1, &p2, &mut o1, &mut o2);
+        let k = &set.k;
+        let scale = k.a11.iter().fold(0.0f64, |a, b| a.max(b.abs())) * 3.0;
+        for e in 0..g.len() {
+            let (i, j) = ((e % g.nx) as isize, (e / g.nx) as isize);
+            let (mut r1, mut r2) = (0.0, 0.0);
+            for f in 0..g.len() {
+                let (ii, jj) = ((f % g.nx) as isize, (f / g.nx) as isize);
+                let c = k.index(i - ii, j - jj);
+                r1 += k.a11[c] * p1[f] + k.a12[c] * p2[f];
+                r2 += k.a12[c] * p1[f] + k.a22[c] * p2[f];
+            }
+            if !contact[e] {
+                // Outside the window (here the contact rectangle) the product is zero.
+                (r1, r2) = (0.0, 0.0);
+            }
+            assert!((o1[e] - r1).abs() <= 1e-12 * scale, "{e}: {} vs {r1}", o1[e]);
+            assert!((o2[e] - r2).abs() <= 1e-12 * scale, "{e}: {} vs {r2}", o2[e]);
+        }
+    }
 
     #[test]
     fn local_slip_solution_satisfies_coulomb() {
