@@ -157,17 +157,78 @@ impl Convolver {
     }
 
     /// out = kernel * input (linear convolution on the grid), fields nx x ny, x fastest.
+    ///
+    /// Real input, real output: half the transforms of a complex product. Rows 2m and 2m + 1
+    /// are transformed in x together as the real and imaginary part of one complex row and
+    /// separated by Hermitian symmetry, X_2m(c) = (Z(c) + conj Z(-c)) / 2,
+    /// X_2m+1(c) = (Z(c) - conj Z(-c)) / (2 i); only the columns c <= px / 2 are transformed
+    /// in y and multiplied (the spectrum of a real field is Hermitian, F(-c, -r) = conj F(c, r),
+    /// so after the inverse y transform G(-c, j) = conj G(c, j)); the inverse x transform again
+    /// takes two real output rows as one complex row.
     pub fn convolve(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64]) {
-        let nx = self.nx;
-        self.forward(|i, j| Complex::new(input[j * nx + i], 0.0));
-        for (t, s) in self.tbuf.iter_mut().zip(&spec.0) {
+        let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
+        let pairs = ny.div_ceil(2);
+        let cols = px / 2 + 1;
+        let zero = Complex::new(0.0, 0.0);
+        let row = |j: usize, i: usize| if j < ny { input[j * nx + i] } else { 0.0 };
+        for m in 0..pairs {
+            let b = &mut self.buf[m * px..(m + 1) * px];
+            for (i, v) in b.iter_mut().enumerate() {
+                *v = if i < nx {
+                    Complex::new(row(2 * m, i), row(2 * m + 1, i))
+                } else {
+                    zero
+                };
+            }
+        }
+        self.fx
+            .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
+        for c in 0..cols {
+            let cm = (px - c) % px;
+            let t = &mut self.tbuf[c * py..(c + 1) * py];
+            t[ny..].iter_mut().for_each(|v| *v = zero);
+            for m in 0..pairs {
+                let z = self.buf[m * px + c];
+                let zm = self.buf[m * px + cm].conj();
+                t[2 * m] = (z + zm) * 0.5;
+                if 2 * m + 1 < ny {
+                    let d = z - zm;
+                    t[2 * m + 1] = Complex::new(0.5 * d.im, -0.5 * d.re);
+                }
+            }
+        }
+        let half = &mut self.tbuf[..cols * py];
+        self.fy.process_with_scratch(half, &mut self.scratch);
+        for (t, s) in half.iter_mut().zip(&spec.0) {
             *t *= s;
         }
-        self.inverse();
-        let (nx, px) = (self.nx, self.px);
-        for (j, o) in out.chunks_exact_mut(nx).enumerate() {
-            for (a, v) in o.iter_mut().zip(&self.buf[j * px..j * px + nx]) {
-                *a = v.re;
+        self.iy.process_with_scratch(half, &mut self.scratch);
+        for m in 0..pairs {
+            let b = &mut self.buf[m * px..(m + 1) * px];
+            for (c, v) in b.iter_mut().enumerate() {
+                let (col, conj) = if c < cols { (c, false) } else { (px - c, true) };
+                let t = &self.tbuf[col * py..(col + 1) * py];
+                let g0 = if conj { t[2 * m].conj() } else { t[2 * m] };
+                let g1 = if 2 * m + 1 >= ny {
+                    zero
+                } else if conj {
+                    t[2 * m + 1].conj()
+                } else {
+                    t[2 * m + 1]
+                };
+                // g0 + i g1
+                *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
+            }
+        }
+        self.ix
+            .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
+        for j in 0..ny {
+            let b = &self.buf[(j / 2) * px..(j / 2) * px + nx];
+            let o = &mut out[j * nx..(j + 1) * nx];
+            if j % 2 == 0 {
+                o.iter_mut().zip(b).for_each(|(a, v)| *a = v.re);
+            } else {
+                o.iter_mut().zip(b).for_each(|(a, v)| *a = v.im);
             }
         }
     }
@@ -323,8 +384,14 @@ mod tests {
 
     #[test]
     fn fft_convolution_equals_direct_sum() {
+        // Odd and even row counts (the real product pairs rows).
+        for (nx, ny) in [(7usize, 5usize), (6, 4), (5, 8)] {
+            check_against_direct_sum(nx, ny);
+        }
+    }
+
+    fn check_against_direct_sum(nx: usize, ny: usize) {
         // Reference: the direct double sum; tolerance 1e-12 relative (round-off only).
-        let (nx, ny) = (7usize, 5usize);
         let width = 2 * nx - 1;
         let kernel: Vec<f64> = (0..width * (2 * ny - 1))
             .map(|k| ((k * 37 % 11) as f64) - 4.3)
@@ -355,6 +422,10 @@ mod tests {
             }
         }
         assert_eq!(smooth_size(41), 45);
+        // A dirty output buffer must be overwritten everywhere.
+        let mut dirty = vec![f64::NAN; nx * ny];
+        conv.convolve(&spec, &input, &mut dirty);
+        assert_eq!(dirty, out);
         // Two-component version against two single convolutions (tolerance 1e-12 relative).
         let k2: Vec<f64> = kernel.iter().map(|v| v * 0.3 + 1.0).collect();
         let k3: Vec<f64> = kernel.iter().rev().cloned().collect();
