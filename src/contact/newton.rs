@@ -28,7 +28,7 @@
 
 use super::fft::Convolver;
 use super::influence::Kernels;
-use super::tangential::{dot, local_solve, self_influence, Lu, TangKernel};
+use super::tangential::{dot, local_solve, self_influence, TangKernel};
 use super::Grid;
 
 /// Newton iterations before the caller falls back to the line Gauss-Seidel.
@@ -98,21 +98,91 @@ struct Work {
 /// D = diag(B11_HH, B22_HH). Factors: LU of B11_HH and B22_HH and of the slip Schur complement
 /// G - F D^-1 E (Schur complement elimination, e.g. Golub & Van Loan, Matrix Computations,
 /// sec. 3.2): about 2 h^3 / 3 + s^3 / 3 flops instead of (2 h + s)^3 / 3 for h stick and s
-/// slip elements.
+/// slip elements. The three factors are kept as explicit inverses (Gauss-Jordan): applied as
+/// matrix-vector products of independent row dot products, not as triangular solves whose
+/// steps wait for each other (the preconditioner is applied once per GMRES iteration).
 #[derive(Clone, Debug)]
 struct LineFactor {
     /// Local indices of the stick x and y unknowns and of the slip unknowns.
     ix: Vec<usize>,
     iy: Vec<usize>,
     is: Vec<usize>,
-    b11: Option<Lu>,
-    b22: Option<Lu>,
+    b11: Option<Inverse>,
+    b22: Option<Inverse>,
     /// D^-1 E for the x and y rows (h x s, row-major) and F (s x h).
     dex: Vec<f64>,
     dey: Vec<f64>,
     fx: Vec<f64>,
     fy: Vec<f64>,
-    schur: Option<Lu>,
+    schur: Option<Inverse>,
+}
+
+/// The explicit inverse of a small dense matrix (n x n, row-major), by Gauss-Jordan
+/// elimination with partial pivoting (Golub & Van Loan, Matrix Computations, sec. 3.2/3.4).
+#[derive(Clone, Debug)]
+struct Inverse {
+    n: usize,
+    inv: Vec<f64>,
+}
+
+impl Inverse {
+    fn new(mut a: Vec<f64>, n: usize) -> Result<Inverse, String> {
+        let mut inv = vec![0.0; n * n];
+        for r in 0..n {
+            inv[r * n + r] = 1.0;
+        }
+        for c in 0..n {
+            let (mut best, mut big) = (c, a[c * n + c].abs());
+            for r in c + 1..n {
+                if a[r * n + c].abs() > big {
+                    best = r;
+                    big = a[r * n + c].abs();
+                }
+            }
+            if big == 0.0 || !big.is_finite() {
+                return Err("tangential problem: singular line block".to_string());
+            }
+            if best != c {
+                for k in 0..n {
+                    a.swap(c * n + k, best * n + k);
+                    inv.swap(c * n + k, best * n + k);
+                }
+            }
+            let d = 1.0 / a[c * n + c];
+            a[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
+            inv[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
+            let (pa, pi) = (a[c * n..(c + 1) * n].to_vec(), inv[c * n..(c + 1) * n].to_vec());
+            for r in (0..n).filter(|&r| r != c) {
+                let l = a[r * n + c];
+                if l != 0.0 {
+                    a[r * n..(r + 1) * n]
+                        .iter_mut()
+                        .zip(&pa)
+                        .for_each(|(v, p)| *v -= l * p);
+                    inv[r * n..(r + 1) * n]
+                        .iter_mut()
+                        .zip(&pi)
+                        .for_each(|(v, p)| *v -= l * p);
+                }
+            }
+        }
+        Ok(Inverse { n, inv })
+    }
+
+    /// out = A^-1 b.
+    fn apply(&self, b: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        for (o, row) in out[..n].iter_mut().zip(self.inv.chunks_exact(n)) {
+            *o = dot(row, &b[..n]);
+        }
+    }
+
+    /// b <- A^-1 b, `tmp` work space.
+    fn apply_in_place(&self, b: &mut [f64], tmp: &mut Vec<f64>) {
+        tmp.clear();
+        tmp.extend_from_slice(&b[..self.n]);
+        self.apply(tmp, b);
+    }
 }
 
 impl LineFactor {
@@ -138,8 +208,8 @@ impl LineFactor {
         };
         let (b11, b22) = if h > 0 {
             (
-                Some(Lu::factor(dense(&ix, &|a, b| coef(a, b).0), h)?),
-                Some(Lu::factor(dense(&iy, &|a, b| coef(a, b).2), h)?),
+                Some(Inverse::new(dense(&ix, &|a, b| coef(a, b).0), h)?),
+                Some(Inverse::new(dense(&iy, &|a, b| coef(a, b).2), h)?),
             )
         } else {
             (None, None)
@@ -155,7 +225,7 @@ impl LineFactor {
         }
         if h > 0 && ns > 0 {
             let (l11, l22) = (b11.as_ref().expect("h > 0"), b22.as_ref().expect("h > 0"));
-            let mut col = vec![0.0; h];
+            let (mut col, mut tmp) = (vec![0.0; h], Vec::with_capacity(h));
             for (y, &b) in is.iter().enumerate() {
                 for (comp, (lu, idx, de)) in [(l11, &ix, &mut dex), (l22, &iy, &mut dey)]
                     .into_iter()
@@ -169,7 +239,7 @@ impl LineFactor {
                             k22 * un[b].q[1]
                         };
                     }
-                    lu.solve(&mut col);
+                    lu.apply_in_place(&mut col, &mut tmp);
                     for x in 0..h {
                         de[x * ns + y] = col[x];
                     }
@@ -192,7 +262,7 @@ impl LineFactor {
             }
         }
         let schur = if ns > 0 {
-            Some(Lu::factor(g, ns)?)
+            Some(Inverse::new(g, ns)?)
         } else {
             None
         };
@@ -213,28 +283,34 @@ impl LineFactor {
     /// v <- (line block)^-1 v; `scratch` is work space.
     fn solve(&self, v: &mut [f64], scratch: &mut Vec<f64>) {
         let (h, ns) = (self.ix.len(), self.is.len());
+        let m = 2 * h + ns;
         scratch.clear();
         scratch.extend(self.ix.iter().map(|&a| v[a]));
         scratch.extend(self.iy.iter().map(|&a| v[a]));
         scratch.extend(self.is.iter().map(|&a| v[a]));
-        let (x, rest) = scratch.split_at_mut(h);
+        scratch.resize(2 * m, 0.0);
+        // Input (gathered) in the first m entries, the solution in the last m.
+        let (inp, sol) = scratch.split_at_mut(m);
+        let (x, rest) = sol.split_at_mut(h);
         let (y, r) = rest.split_at_mut(h);
         if let (Some(l11), Some(l22)) = (&self.b11, &self.b22) {
-            l11.solve(x);
-            l22.solve(y);
+            l11.apply(&inp[..h], x);
+            l22.apply(&inp[h..2 * h], y);
         }
         if let Some(sc) = &self.schur {
-            for (k, rk) in r.iter_mut().enumerate() {
+            // r = S^-1 (v_s - F D^-1 v_h), then x -= D^-1 E r (likewise y).
+            let vs = &mut inp[2 * h..];
+            for (k, rk) in vs.iter_mut().enumerate() {
                 *rk -= dot(&self.fx[k * h..(k + 1) * h], x) + dot(&self.fy[k * h..(k + 1) * h], y);
             }
-            sc.solve(r);
+            sc.apply(vs, r);
             for l in 0..h {
                 x[l] -= dot(&self.dex[l * ns..(l + 1) * ns], r);
                 y[l] -= dot(&self.dey[l * ns..(l + 1) * ns], r);
             }
         }
         let all = self.ix.iter().chain(&self.iy).chain(&self.is);
-        for (&a, val) in all.zip(scratch.iter()) {
+        for (&a, val) in all.zip(sol.iter()) {
             v[a] = *val;
         }
     }
@@ -683,4 +759,37 @@ pub(super) fn solve(
         s1: Vec::new(),
         s2: Vec::new(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_jordan_inverse_times_matrix_is_identity() {
+        // Reference: A^-1 A = I (tolerance 1e-12, round-off); the matrix needs row swaps (zero
+        // leading entry) and is non-symmetric like the steady kernel's line blocks.
+        let n = 5;
+        let a: Vec<f64> = (0..n * n)
+            .map(|k| {
+                let (r, c) = (k / n, k % n);
+                if r == 0 && c == 0 {
+                    0.0
+                } else {
+                    1.0 / (1.0 + (r as f64 - 0.7 * c as f64).abs()) + if r == c { 2.0 } else { 0.0 }
+                }
+            })
+            .collect();
+        let inv = Inverse::new(a.clone(), n).expect("regular");
+        for c in 0..n {
+            let col: Vec<f64> = (0..n).map(|r| a[r * n + c]).collect();
+            let mut out = vec![0.0; n];
+            inv.apply(&col, &mut out);
+            for (r, v) in out.iter().enumerate() {
+                let e = if r == c { 1.0 } else { 0.0 };
+                assert!((v - e).abs() < 1e-12, "({r}, {c}): {v}");
+            }
+        }
+        assert!(Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(), "singular");
+    }
 }
