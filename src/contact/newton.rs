@@ -90,6 +90,31 @@ struct Work {
     dp2: Vec<f64>,
     w1: Vec<f64>,
     w2: Vec<f64>,
+    /// GMRES vectors, kept between Newton steps (no allocation per iteration).
+    gm: Krylov,
+}
+
+/// GMRES work space: basis V, preconditioned basis Z, the slip products K Q z (two grid
+/// fields each), Hessenberg columns; `Vec`s grown on demand and reused.
+#[derive(Default)]
+struct Krylov {
+    v: Vec<Vec<f64>>,
+    z: Vec<Vec<f64>>,
+    k1: Vec<Vec<f64>>,
+    k2: Vec<Vec<f64>>,
+    h: Vec<Vec<f64>>,
+    r: Vec<f64>,
+    w: Vec<f64>,
+}
+
+/// Slot `j` of `pool`, grown to hold it, resized to `len` (contents unspecified).
+fn slot(pool: &mut Vec<Vec<f64>>, j: usize, len: usize) -> &mut Vec<f64> {
+    while pool.len() <= j {
+        pool.push(Vec::new());
+    }
+    let v = &mut pool[j];
+    v.resize(len, 0.0);
+    v
 }
 
 /// The inverse of one line block of the Jacobian, by its structure: within a line the kernel
@@ -128,6 +153,7 @@ struct Inverse {
 impl Inverse {
     fn new(mut a: Vec<f64>, n: usize) -> Result<Inverse, String> {
         let mut inv = vec![0.0; n * n];
+        let (mut pa, mut pi) = (vec![0.0; n], vec![0.0; n]);
         for r in 0..n {
             inv[r * n + r] = 1.0;
         }
@@ -151,13 +177,15 @@ impl Inverse {
             let d = 1.0 / a[c * n + c];
             a[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
             inv[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
-            let (pa, pi) = (a[c * n..(c + 1) * n].to_vec(), inv[c * n..(c + 1) * n].to_vec());
+            pa.copy_from_slice(&a[c * n..(c + 1) * n]);
+            pi.copy_from_slice(&inv[c * n..(c + 1) * n]);
             for r in (0..n).filter(|&r| r != c) {
                 let l = a[r * n + c];
                 if l != 0.0 {
-                    a[r * n..(r + 1) * n]
+                    // Columns left of c are zero in the pivot row by now.
+                    a[r * n + c..(r + 1) * n]
                         .iter_mut()
-                        .zip(&pa)
+                        .zip(&pa[c..])
                         .for_each(|(v, p)| *v -= l * p);
                     inv[r * n..(r + 1) * n]
                         .iter_mut()
@@ -363,7 +391,7 @@ impl Work {
                         slip: false,
                     });
                 } else {
-                    let norm = p[0][e].hypot(p[1][e]);
+                    let norm = norm2(p[0][e], p[1][e]);
                     let t = [p[0][e] / norm, p[1][e] / norm];
                     let gm = st.bound_kinetic[e];
                     let ts = -(t[0] * s[0][e] + t[1] * s[1][e]);
@@ -454,41 +482,48 @@ fn gmres(
 ) -> usize {
     let [ks1, ks2] = ks;
     let n = rhs.len();
+    let grid = work.dp1.len();
     x.iter_mut().for_each(|v| *v = 0.0);
     ks1.iter_mut().for_each(|v| *v = 0.0);
     ks2.iter_mut().for_each(|v| *v = 0.0);
-    let mut r = rhs.to_vec();
-    let mut w = vec![0.0; n];
+    let mut gm = std::mem::take(&mut work.gm);
+    gm.r.resize(n, 0.0);
+    gm.w.resize(n, 0.0);
     let mut total = 0;
-    loop {
+    let result = 'outer: loop {
         // r = rhs - J x from the accumulated K Q x.
         for (k, un) in work.unknowns.iter().enumerate() {
-            r[k] = rhs[k] - (un.q[0] * ks1[un.e] + un.q[1] * ks2[un.e] + un.c * x[k]);
+            gm.r[k] = rhs[k] - (un.q[0] * ks1[un.e] + un.q[1] * ks2[un.e] + un.c * x[k]);
         }
-        let beta = dot(&r, &r).sqrt();
+        let beta = dot(&gm.r, &gm.r).sqrt();
         if beta <= tol || total >= MAX_GMRES {
-            return total;
+            break total;
         }
-        let mut v: Vec<Vec<f64>> = vec![r.iter().map(|a| a / beta).collect()];
-        let mut z: Vec<Vec<f64>> = Vec::new();
-        let mut kz: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
-        // Hessenberg columns, Givens rotations, and the rotated right-hand side.
-        let mut h: Vec<Vec<f64>> = Vec::new();
-        let (mut cs, mut sn): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
-        let mut gv = vec![beta];
+        {
+            let v0 = slot(&mut gm.v, 0, n);
+            v0.iter_mut().zip(&gm.r).for_each(|(a, b)| *a = b / beta);
+        }
+        // Givens rotations and the rotated right-hand side.
+        let (mut cs, mut sn) = ([0.0; RESTART], [0.0; RESTART]);
+        let mut gv = [0.0; RESTART + 1];
+        gv[0] = beta;
         for j in 0..RESTART {
-            let mut zj = v[j].clone();
-            work.precondition(&mut zj);
-            work.apply(tk, conv, &zj, &mut w);
-            kz.push((work.w1.clone(), work.w2.clone()));
-            total += 1;
-            let mut col = vec![0.0; j + 2];
-            for (i, vi) in v.iter().enumerate() {
-                let hij = dot(&w, vi);
-                col[i] = hij;
-                w.iter_mut().zip(vi).for_each(|(a, b)| *a -= hij * b);
+            {
+                let zj = slot(&mut gm.z, j, n);
+                zj.copy_from_slice(&gm.v[j]);
+                work.precondition(zj);
             }
-            let hn = dot(&w, &w).sqrt();
+            work.apply(tk, conv, &gm.z[j], &mut gm.w);
+            slot(&mut gm.k1, j, grid).copy_from_slice(&work.w1);
+            slot(&mut gm.k2, j, grid).copy_from_slice(&work.w2);
+            total += 1;
+            let col = slot(&mut gm.h, j, j + 2);
+            for (i, vi) in gm.v[..=j].iter().enumerate() {
+                let hij = dot(&gm.w, vi);
+                col[i] = hij;
+                gm.w.iter_mut().zip(vi).for_each(|(a, b)| *a -= hij * b);
+            }
+            let hn = dot(&gm.w, &gm.w).sqrt();
             col[j + 1] = hn;
             for i in 0..j {
                 let (a, b) = (col[i], col[i + 1]);
@@ -503,40 +538,49 @@ fn gmres(
             };
             col[j] = rho;
             col[j + 1] = 0.0;
-            cs.push(c);
-            sn.push(s);
-            gv.push(-s * gv[j]);
+            cs[j] = c;
+            sn[j] = s;
+            gv[j + 1] = -s * gv[j];
             gv[j] *= c;
-            h.push(col);
-            z.push(zj);
             let resid = gv[j + 1].abs();
             let done = resid <= tol || total >= MAX_GMRES || hn == 0.0 || rho == 0.0;
             if !done {
-                v.push(w.iter().map(|a| a / hn).collect());
+                let vn = slot(&mut gm.v, j + 1, n);
+                vn.iter_mut().zip(&gm.w).for_each(|(a, b)| *a = b / hn);
             }
             if done || j + 1 == RESTART {
                 // Back substitution H y = g, x += Z y, K Q x += (K Z) y.
-                let m = h.len();
-                let mut y = vec![0.0; m];
+                let m = j + 1;
+                let mut y = [0.0; RESTART];
                 for i in (0..m).rev() {
                     let mut t = gv[i];
                     for l in i + 1..m {
-                        t -= h[l][i] * y[l];
+                        t -= gm.h[l][i] * y[l];
                     }
-                    y[i] = if h[i][i] != 0.0 { t / h[i][i] } else { 0.0 };
+                    y[i] = if gm.h[i][i] != 0.0 { t / gm.h[i][i] } else { 0.0 };
                 }
-                for ((zi, (k1, k2)), yi) in z.iter().zip(&kz).zip(&y) {
-                    x.iter_mut().zip(zi).for_each(|(a, b)| *a += yi * b);
-                    ks1.iter_mut().zip(k1).for_each(|(a, b)| *a += yi * b);
-                    ks2.iter_mut().zip(k2).for_each(|(a, b)| *a += yi * b);
+                for l in 0..m {
+                    let yi = y[l];
+                    x.iter_mut().zip(&gm.z[l]).for_each(|(a, b)| *a += yi * b);
+                    ks1.iter_mut().zip(&gm.k1[l]).for_each(|(a, b)| *a += yi * b);
+                    ks2.iter_mut().zip(&gm.k2[l]).for_each(|(a, b)| *a += yi * b);
                 }
                 if done {
-                    return total;
+                    break 'outer total;
                 }
                 break;
             }
         }
-    }
+    };
+    work.gm = gm;
+    result
+}
+
+/// |(x, y)| without `hypot`'s overflow guard (several times slower): tractions (Pa) and
+/// slips (m) here are far from the square root of the overflow and underflow limits.
+#[inline]
+fn norm2(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
 }
 
 /// Update the active set from the slip s of the current tractions (see the module doc): a
@@ -558,7 +602,7 @@ fn update_active_set(
         }
         let (x, y) = (p1[e], p2[e]);
         if stick[e] {
-            let t = x.hypot(y);
+            let t = norm2(x, y);
             if t > st.bound_static[e] {
                 stick[e] = false;
                 let sc = st.bound_kinetic[e] / t;
@@ -577,7 +621,7 @@ fn update_active_set(
                 changed = true;
             }
         }
-        moved = moved.max((p1[e] - x).hypot(p2[e] - y));
+        moved = moved.max(norm2(p1[e] - x, p2[e] - y));
     }
     (changed, moved)
 }
@@ -606,7 +650,7 @@ pub(super) fn solve(
             p2[e] = 0.0;
             stick[e] = false;
         } else if !stick[e] {
-            let t = p1[e].hypot(p2[e]);
+            let t = norm2(p1[e], p2[e]);
             if t > 0.0 {
                 let sc = st.bound_kinetic[e] / t;
                 p1[e] *= sc;
@@ -627,6 +671,7 @@ pub(super) fn solve(
         dp2: vec![0.0; n],
         w1: vec![0.0; n],
         w2: vec![0.0; n],
+        gm: Krylov::default(),
     };
     let (mut s1, mut s2) = (vec![0.0; n], vec![0.0; n]);
     let (mut ks1, mut ks2) = (vec![0.0; n], vec![0.0; n]);
@@ -651,7 +696,7 @@ pub(super) fn solve(
     }
     loop {
         let pmax = (0..n)
-            .map(|e| p1[e].hypot(p2[e]))
+            .map(|e| norm2(p1[e], p2[e]))
             .fold(0.0, f64::max)
             .max(1e-12 * gmax);
         let tol = tolerance * pmax;
@@ -731,11 +776,11 @@ pub(super) fn solve(
                 let (x, y) = (p1[e], p2[e]);
                 let a = (u[k] / gk).clamp(-MAX_ROTATION, MAX_ROTATION);
                 let (sa, ca) = a.sin_cos();
-                let sc = gk / x.hypot(y);
+                let sc = gk / norm2(x, y);
                 let (nx, ny) = (sc * (ca * x - sa * y), sc * (sa * x + ca * y));
                 let (dx, dy) = (nx - x, ny - y);
-                last_step = last_step.max(dx.hypot(dy));
-                off = off.max((dx - un.q[0] * u[k]).hypot(dy - un.q[1] * u[k]));
+                last_step = last_step.max(norm2(dx, dy));
+                off = off.max(norm2(dx - un.q[0] * u[k], dy - un.q[1] * u[k]));
                 p1[e] = nx;
                 p2[e] = ny;
             }
