@@ -90,8 +90,8 @@ fn main() {
         newton.tolerance
     );
     println!("tangential columns: (iterations / FFT products); Newton = active-set Newton-GMRES (default),");
-    println!("GS = line Gauss-Seidel; warm columns: normal + tangential");
-    println!("grid    | normal cold (CG it) | Newton cold          | GS cold              | Newton warm          | GS warm              | xi, eta, phi");
+    println!("GS = line Gauss-Seidel; N+T = normal + tangential warm (one contact sample)");
+    println!("grid     | normal cold (CG it)  | normal warm (CG it)  | Newton cold               | Newton warm tang.         | Newton N+T warm                  | GS cold                   | GS N+T warm                      | xi, eta, phi");
     // Grids: n x n elements over 1.1 times the Hertz ellipse, and "21c", the coupled run's grid
     // (21 x 21 elements of 0.8 mm, `coupling::ContactLoopParams`, the patch about 15 x 12
     // elements of it). CONTACT_BENCH_GRIDS="21,21c" (comma-separated) restricts them;
@@ -152,6 +152,10 @@ fn main() {
             let (n_min, n_med, normal) = time(reps, || {
                 s.solve_normal(&h, None, load, None, &nopt).expect("normal")
             });
+            let (nw_min, nw_med, n2) = time(reps, || {
+                s.solve_normal(&h, None, load * 1.01, Some(&normal), &nopt)
+                    .expect("normal")
+            });
             let mut cols = Vec::new();
             // CONTACT_BENCH_NEWTON_ONLY=1 times the default solver only (profiling).
             let methods = if std::env::var_os("CONTACT_BENCH_NEWTON_ONLY").is_some() {
@@ -168,6 +172,14 @@ fn main() {
                     "{t_min:7.3} [{t_med:7.3}] ({:2}/{:3})",
                     tang.sweeps, tang.products
                 ));
+                let (tw_min, tw_med, tw) = time(reps, || {
+                    s.solve_tangential(&n2, &c2, &fr, &roll, Some(&tang), opts)
+                        .expect("tangential")
+                });
+                cols.push(format!(
+                    "{tw_min:7.3} [{tw_med:7.3}] ({:2}/{:3})",
+                    tw.sweeps, tw.products
+                ));
                 let (w_min, w_med, warm) = time(reps, || {
                     let n2 = s
                         .solve_normal(&h, None, load * 1.01, Some(&normal), &nopt)
@@ -183,10 +195,15 @@ fn main() {
                 ));
             }
             println!(
-                "{n:>3} x {} | {n_min:7.3} [{n_med:7.3}] ({:2}) | {} | {} | {} | {} | {xi:e}, {eta:e}, {phi}",
+                "{n:>3} x {} | {n_min:6.3} [{n_med:6.3}] ({:2}) | {nw_min:6.3} [{nw_med:6.3}] ({:2}) | {} | {} | {} | {} | {} | {xi:e}, {eta:e}, {phi}",
                 grid.ny,
                 normal.iterations,
-                cols[0], cols[2], cols[1], cols[3]
+                n2.iterations,
+                cols[0],
+                cols[1],
+                cols[2],
+                cols[3],
+                cols[5]
             );
         }
     }

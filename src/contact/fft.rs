@@ -166,11 +166,29 @@ impl Convolver {
     /// so after the inverse y transform G(-c, j) = conj G(c, j)); the inverse x transform again
     /// takes two real output rows as one complex row.
     pub fn convolve(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64]) {
+        let at = Placement {
+            stride: self.nx,
+            i0: 0,
+            j0: 0,
+        };
+        self.convolve_placed(spec, input, out, at);
+    }
+
+    /// `convolve` of the nx x ny window at (`at.i0`, `at.j0`) of larger fields with row length
+    /// `at.stride`: reads the input and writes the output inside the window only.
+    pub fn convolve_placed(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64], at: Placement) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
+        let base = at.j0 * at.stride + at.i0;
         let pairs = ny.div_ceil(2);
         let cols = px / 2 + 1;
         let zero = Complex::new(0.0, 0.0);
-        let row = |j: usize, i: usize| if j < ny { input[j * nx + i] } else { 0.0 };
+        let row = |j: usize, i: usize| {
+            if j < ny {
+                input[base + j * at.stride + i]
+            } else {
+                0.0
+            }
+        };
         for m in 0..pairs {
             let b = &mut self.buf[m * px..(m + 1) * px];
             for (i, v) in b.iter_mut().enumerate() {
@@ -224,7 +242,7 @@ impl Convolver {
             .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
         for j in 0..ny {
             let b = &self.buf[(j / 2) * px..(j / 2) * px + nx];
-            let o = &mut out[j * nx..(j + 1) * nx];
+            let o = &mut out[base + j * at.stride..base + j * at.stride + nx];
             if j % 2 == 0 {
                 o.iter_mut().zip(b).for_each(|(a, v)| *a = v.re);
             } else {

@@ -133,8 +133,10 @@ pub struct ContactSolver {
     steady: Option<tangential::KernelSet>,
     /// The unshifted tangential kernel with spectra, once built.
     plain: Option<tangential::KernelSet>,
-    /// Convolvers of the contact windows of the tangential products, by window size.
+    /// Convolvers of the contact windows of the products, by window size.
     window_convs: Vec<((usize, usize), fft::Convolver)>,
+    /// Spectra of the normal kernel for the windows of the normal iteration, by window size.
+    normal_spectra: Vec<((usize, usize), fft::Spectrum)>,
 }
 
 impl ContactSolver {
@@ -155,6 +157,7 @@ impl ContactSolver {
             steady: None,
             plain: None,
             window_convs: Vec::new(),
+            normal_spectra: Vec::new(),
         })
     }
 

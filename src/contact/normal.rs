@@ -5,7 +5,12 @@
 //! Solved by the projected conjugate gradient method with load constraint of Polonsky and Keer
 //! (Wear 231, 1999, 206-219), the matrix product by FFT convolution.
 
+use super::fft::Placement;
+use super::tangential::{sub_kernel, window_convolver, Window};
 use super::{ContactSolver, Grid};
+
+/// Elements of margin around the pressure's support in the window of the normal iteration.
+const MARGIN: usize = 2;
 use serde::{Deserialize, Serialize};
 
 /// Solver controls.
@@ -84,7 +89,48 @@ fn add_normal_column(kern: &super::influence::Kernels, g: &Grid, k: usize, c: f6
     }
 }
 
+/// The mean of u + h over the contact set p > 0 (the approach q; nonempty set).
+fn mean_gap(p: &[f64], u: &[f64], h: &[f64]) -> f64 {
+    let (mut sum, mut nc) = (0.0, 0usize);
+    for k in (0..p.len()).filter(|&k| p[k] > 0.0) {
+        sum += u[k] + h[k];
+        nc += 1;
+    }
+    sum / nc.max(1) as f64
+}
+
 impl ContactSolver {
+    /// out = A33 * input inside window `win` (input read there only; output outside untouched):
+    /// on the whole grid by the solver's convolver, otherwise on the window's convolver with
+    /// the kernel's spectrum for the window size (built on first use, at most 8 kept).
+    fn normal_product(&mut self, win: Window, input: &[f64], out: &mut [f64]) {
+        let g = self.grid;
+        if win == Window::full(&g) {
+            self.conv.convolve(&self.normal_spectrum, input, out);
+            return;
+        }
+        let conv = window_convolver(&mut self.window_convs, win);
+        let dims = (win.w, win.h);
+        let idx = match self.normal_spectra.iter().position(|(d, _)| *d == dims) {
+            Some(k) => k,
+            None => {
+                let k = &self.kernels;
+                let spec = conv.spectrum(&sub_kernel(k, &k.a33, win.w, win.h));
+                if self.normal_spectra.len() >= 8 {
+                    self.normal_spectra.remove(0);
+                }
+                self.normal_spectra.push((dims, spec));
+                self.normal_spectra.len() - 1
+            }
+        };
+        let at = Placement {
+            stride: g.nx,
+            i0: win.i0,
+            j0: win.j0,
+        };
+        conv.convolve_placed(&self.normal_spectra[idx].1, input, out, at);
+    }
+
     /// Solve the normal problem for undeformed gap `gap` (m), optional rail wear depth `wear` (m,
     /// added to the gap as in eq. 5) and total load `load` (N). `warm` (a previous solution on
     /// the same grid) is the starting pressure. Errors: bad input, non-convergence, or a contact
@@ -128,6 +174,15 @@ impl ContactSolver {
         let mut gres = vec![0.0; n];
         let mut p_old = vec![0.0; n];
         let mut corrections: Vec<(usize, f64)> = Vec::new();
+        // The products act on a window: the pressure's support grown by MARGIN elements (the
+        // whole grid from a uniform cold start). Only elements inside may enter the contact; the
+        // window follows the support (grown when the support nears its edge, shrunk when it
+        // falls below 0.8 of its area), and at convergence a product over the whole grid
+        // confirms that no element outside penetrates (else the iteration goes on over the
+        // whole grid). Up to round-off the iterates are those of the whole-grid iteration.
+        let full = Window::full(&g);
+        let mut win = Window::around(&g, |k| p[k] > 0.0, MARGIN);
+        let mut inside: Vec<bool> = (0..n).map(|k| win.has(k, g.nx)).collect();
         let mut u_valid = false;
         let mut g_old = 1.0;
         let mut delta = 0.0;
@@ -138,13 +193,13 @@ impl ContactSolver {
             // u = A p: by FFT at the start, every 8th iteration and after large set changes;
             // otherwise updated from the previous iteration (see below).
             if !u_valid || it % 8 == 0 {
-                self.conv.convolve(&self.normal_spectrum, &p, &mut u);
+                self.normal_product(win, &p, &mut u);
             }
             // Gap residual, shifted to zero mean over the current contact set (gives q).
             let mut sum = 0.0;
             let mut nc = 0usize;
             for k in 0..n {
-                gres[k] = u[k] + h[k];
+                gres[k] = if inside[k] { u[k] + h[k] } else { 0.0 };
                 if p[k] > 0.0 {
                     sum += gres[k];
                     nc += 1;
@@ -168,7 +223,7 @@ impl ContactSolver {
                 };
             }
             g_old = gg;
-            self.conv.convolve(&self.normal_spectrum, &t, &mut r);
+            self.normal_product(win, &t, &mut r);
             let rbar = (0..n).filter(|&k| p[k] > 0.0).map(|k| r[k]).sum::<f64>() / nc as f64;
             let (mut gt, mut rt) = (0.0, 0.0);
             for k in 0..n {
@@ -198,7 +253,7 @@ impl ContactSolver {
                         corrections.push((k, -trial));
                     }
                     p[k] = trial.max(0.0);
-                } else if gres[k] < 0.0 {
+                } else if inside[k] && gres[k] < 0.0 {
                     // Penetration outside the contact set: let the element enter.
                     p[k] = -tau * gres[k];
                     corrections.push((k, p[k]));
@@ -226,8 +281,26 @@ impl ContactSolver {
                 }
                 u.iter_mut().for_each(|v| *v *= scale);
             }
+            // Follow the support with the window (u is then recomputed on the new one).
+            let want = Window::around(&g, |k| p[k] > 0.0, MARGIN);
+            if !win.contains(&want) || 5 * want.w * want.h <= 4 * win.w * win.h {
+                win = want;
+                inside.iter_mut().enumerate().for_each(|(k, v)| *v = win.has(k, g.nx));
+                u_valid = false;
+            }
             // Polonsky-Keer measure: A0 sum |p - p_old| / P.
             if change * a0 / load < opts.tolerance {
+                if win != full {
+                    // Confirm over the whole grid: no penetration outside the window.
+                    self.conv.convolve(&self.normal_spectrum, &p, &mut u);
+                    let q = mean_gap(&p, &u, &h);
+                    if (0..n).any(|k| !inside[k] && u[k] + h[k] < q) {
+                        win = full;
+                        inside.iter_mut().for_each(|v| *v = true);
+                        u_valid = false;
+                        continue;
+                    }
+                }
                 converged = true;
                 break;
             }
@@ -238,15 +311,11 @@ impl ContactSolver {
                 opts.tolerance, opts.max_iterations
             ));
         }
-        self.conv.convolve(&self.normal_spectrum, &p, &mut u);
-        let (mut sum, mut nc) = (0.0, 0usize);
-        for k in 0..n {
-            if p[k] > 0.0 {
-                sum += u[k] + h[k];
-                nc += 1;
-            }
+        if win == full {
+            // (Otherwise u is the whole-grid product of the confirmation above.)
+            self.conv.convolve(&self.normal_spectrum, &p, &mut u);
         }
-        let approach = sum / nc as f64;
+        let approach = mean_gap(&p, &u, &h);
         // The patch must not reach the edge of the grid.
         for j in 0..g.ny {
             for i in 0..g.nx {

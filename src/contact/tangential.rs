@@ -520,10 +520,16 @@ pub(crate) struct Window {
 impl Window {
     /// The bounding box of `contact` on grid `g` (the whole grid when nothing is in contact).
     pub(crate) fn of(g: &Grid, contact: &[bool]) -> Window {
+        Window::around(g, |e| contact[e], 0)
+    }
+
+    /// The bounding box of the elements e with `inside(e)`, grown by `margin` elements on
+    /// every side and clipped to the grid (the whole grid when there are none).
+    pub(crate) fn around(g: &Grid, inside: impl Fn(usize) -> bool, margin: usize) -> Window {
         let (mut i0, mut i1, mut j0, mut j1) = (g.nx, 0, g.ny, 0);
         for j in 0..g.ny {
             for i in 0..g.nx {
-                if contact[j * g.nx + i] {
+                if inside(j * g.nx + i) {
                     i0 = i0.min(i);
                     i1 = i1.max(i);
                     j0 = j0.min(j);
@@ -532,13 +538,10 @@ impl Window {
             }
         }
         if i0 > i1 {
-            return Window {
-                i0: 0,
-                j0: 0,
-                w: g.nx,
-                h: g.ny,
-            };
+            return Window::full(g);
         }
+        let (i0, j0) = (i0.saturating_sub(margin), j0.saturating_sub(margin));
+        let (i1, j1) = ((i1 + margin).min(g.nx - 1), (j1 + margin).min(g.ny - 1));
         Window {
             i0,
             j0,
@@ -546,11 +549,35 @@ impl Window {
             h: j1 - j0 + 1,
         }
     }
+
+    /// The whole grid.
+    pub(crate) fn full(g: &Grid) -> Window {
+        Window {
+            i0: 0,
+            j0: 0,
+            w: g.nx,
+            h: g.ny,
+        }
+    }
+
+    /// Whether `other` lies inside this window.
+    pub(crate) fn contains(&self, other: &Window) -> bool {
+        other.i0 >= self.i0
+            && other.j0 >= self.j0
+            && other.i0 + other.w <= self.i0 + self.w
+            && other.j0 + other.h <= self.j0 + self.h
+    }
+
+    /// Whether grid element e of a grid with rows of `nx` lies inside.
+    pub(crate) fn has(&self, e: usize, nx: usize) -> bool {
+        let (i, j) = (e % nx, e / nx);
+        i >= self.i0 && i < self.i0 + self.w && j >= self.j0 && j < self.j0 + self.h
+    }
 }
 
 /// The offsets -(w-1)..=w-1, -(h-1)..=h-1 of a kernel stored over a larger grid (row length
 /// `k.width`), in the layout `Convolver::spectrum` reads for a w x h convolver.
-fn sub_kernel(k: &Kernels, field: &[f64], w: usize, h: usize) -> Vec<f64> {
+pub(crate) fn sub_kernel(k: &Kernels, field: &[f64], w: usize, h: usize) -> Vec<f64> {
     let mut out = Vec::with_capacity((2 * w - 1) * (2 * h - 1));
     for dj in -(h as isize - 1)..h as isize {
         let base = k.index(-(w as isize - 1), dj);
@@ -1008,7 +1035,10 @@ fn solve_step(
 
 /// The convolver of a window's size from the solver's cache (built on first use; at most 8
 /// sizes are kept, the oldest dropped).
-fn window_convolver(cache: &mut Vec<((usize, usize), Convolver)>, win: Window) -> &mut Convolver {
+pub(crate) fn window_convolver(
+    cache: &mut Vec<((usize, usize), Convolver)>,
+    win: Window,
+) -> &mut Convolver {
     let dims = (win.w, win.h);
     let idx = match cache.iter().position(|(d, _)| *d == dims) {
         Some(k) => k,
