@@ -585,3 +585,45 @@ fn newton_agrees_with_line_gauss_seidel() {
         assert!((nw.mz() - gs.mz()).abs() <= 1e-6 * f * arm, "{c:?}");
     }
 }
+
+#[test]
+fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
+    // The normal products act on a window around the pressure's support; a warm start from a
+    // one-patch solution must still find a second patch that only a larger load brings into
+    // contact, far outside that window (the whole-grid confirmation at convergence).
+    // Reference: the cold solve, whose window is the whole grid at the start; the solutions of
+    // the same discrete problem agree to the solver tolerance (1e-6 of the peak pressure, 1e-6
+    // of the approach).
+    let grid = Grid {
+        nx: 31,
+        ny: 17,
+        dx: 0.5e-3,
+        dy: 0.5e-3,
+    };
+    let mut s = ContactSolver::new(grid, STEEL).unwrap();
+    // Two bumps (radius 0.25 m) 8 mm apart in x, the right one 15 um higher (Hertz approach
+    // of one bump: 9 um at 2 kN, so only the left bump touches; 26 um at 10 kN).
+    let (c, xl, xr, d) = (2.0, -4.0e-3, 4.0e-3, 15.0e-6);
+    let h: Vec<f64> = (0..grid.len())
+        .map(|k| {
+            let (x, y) = (grid.x(k % grid.nx), grid.y(k / grid.nx));
+            (c * ((x - xl).powi(2) + y * y)).min(c * ((x - xr).powi(2) + y * y) + d)
+        })
+        .collect();
+    let opts = NormalOptions::default();
+    let right = |sol: &NormalSolution| {
+        (0..grid.len())
+            .filter(|&k| sol.pressure[k] > 0.0 && grid.x(k % grid.nx) > 0.0)
+            .count()
+    };
+    let small = s.solve_normal(&h, None, 2e3, None, &opts).unwrap();
+    assert_eq!(right(&small), 0, "the small load must touch the left bump only");
+    let cold = s.solve_normal(&h, None, 10e3, None, &opts).unwrap();
+    assert!(right(&cold) > 0, "the large load must touch both bumps");
+    let warm = s.solve_normal(&h, None, 10e3, Some(&small), &opts).unwrap();
+    let pmax = cold.max_pressure();
+    for (a, b) in warm.pressure.iter().zip(&cold.pressure) {
+        assert!((a - b).abs() <= 1e-6 * pmax, "{a} vs {b}");
+    }
+    assert!((warm.approach - cold.approach).abs() <= 1e-6 * cold.approach);
+}
