@@ -28,7 +28,7 @@
 
 use super::fft::Convolver;
 use super::influence::Kernels;
-use super::tangential::{dot, local_solve, self_influence, TangKernel};
+use super::tangential::{dot, local_solve, pivot, self_influence, TangKernel};
 use super::Grid;
 
 /// Newton iterations before the caller falls back to the line Gauss-Seidel.
@@ -158,16 +158,7 @@ impl Inverse {
             inv[r * n + r] = 1.0;
         }
         for c in 0..n {
-            let (mut best, mut big) = (c, a[c * n + c].abs());
-            for r in c + 1..n {
-                if a[r * n + c].abs() > big {
-                    best = r;
-                    big = a[r * n + c].abs();
-                }
-            }
-            if big == 0.0 || !big.is_finite() {
-                return Err("tangential problem: singular line block".to_string());
-            }
+            let best = pivot(&a, n, c, "line block")?;
             if best != c {
                 for k in 0..n {
                     a.swap(c * n + k, best * n + k);

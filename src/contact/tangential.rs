@@ -327,20 +327,27 @@ pub(super) struct Lu {
     inv_diag: Vec<f64>,
 }
 
+/// Partial pivoting: the row r >= c of the n x n row-major matrix `a` with the largest
+/// |a[r][c]|; an error naming `what` when that is zero or not finite (singular).
+pub(super) fn pivot(a: &[f64], n: usize, c: usize, what: &str) -> Result<usize, String> {
+    let (mut best, mut big) = (c, a[c * n + c].abs());
+    for r in c + 1..n {
+        if a[r * n + c].abs() > big {
+            best = r;
+            big = a[r * n + c].abs();
+        }
+    }
+    if big == 0.0 || !big.is_finite() {
+        return Err(format!("tangential problem: singular {what}"));
+    }
+    Ok(best)
+}
+
 impl Lu {
     pub(super) fn factor(mut a: Vec<f64>, n: usize) -> Result<Lu, String> {
         let mut piv = vec![0; n];
         for c in 0..n {
-            let (mut best, mut big) = (c, a[c * n + c].abs());
-            for r in c + 1..n {
-                if a[r * n + c].abs() > big {
-                    best = r;
-                    big = a[r * n + c].abs();
-                }
-            }
-            if big == 0.0 || !big.is_finite() {
-                return Err("tangential problem: singular row matrix".to_string());
-            }
+            let best = pivot(&a, n, c, "row matrix")?;
             piv[c] = best;
             if best != c {
                 for k in 0..n {
