@@ -37,9 +37,7 @@ fn fft_versus_direct(grid: Grid, m: &Material, reps: usize) -> (f64, f64) {
     let p1: Vec<f64> = (0..n).map(|e| (e % 7) as f64).collect();
     let p2: Vec<f64> = (0..n).map(|e| (e % 5) as f64).collect();
     let (mut u1, mut u2) = (vec![0.0; n], vec![0.0; n]);
-    let (t_fft, _, _) = time(reps, || {
-        conv.convolve2(&spec, &p1, &p2, &mut u1, &mut u2)
-    });
+    let (t_fft, _, _) = time(reps, || conv.convolve2(&spec, &p1, &p2, &mut u1, &mut u2));
     let (nx, ny) = (grid.nx as isize, grid.ny as isize);
     let (t_direct, _, _) = time(reps, || {
         for j in 0..ny {

@@ -176,7 +176,13 @@ impl Convolver {
 
     /// `convolve` of the nx x ny window at (`at.i0`, `at.j0`) of larger fields with row length
     /// `at.stride`: reads the input and writes the output inside the window only.
-    pub fn convolve_placed(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64], at: Placement) {
+    pub fn convolve_placed(
+        &mut self,
+        spec: &Spectrum,
+        input: &[f64],
+        out: &mut [f64],
+        at: Placement,
+    ) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
         let base = at.j0 * at.stride + at.i0;
         let pairs = ny.div_ceil(2);
@@ -278,13 +284,7 @@ impl Spectrum2 {
 /// buf[k] = alpha[k] z[k] + beta[k] conj(z[-k]) over the transposed px x py spectrum, -k the
 /// index of the negated frequencies (row c -> px - c, entry r -> py - r, modulo px, py).
 #[multiversion::multiversion(targets("x86_64+avx2"))]
-fn combine(
-    z: &[Complex<f64>],
-    spec: &Spectrum2,
-    out: &mut [Complex<f64>],
-    px: usize,
-    py: usize,
-) {
+fn combine(z: &[Complex<f64>], spec: &Spectrum2, out: &mut [Complex<f64>], px: usize, py: usize) {
     for c in 0..px {
         let cm = if c == 0 { 0 } else { px - c };
         let (zr, zm) = (&z[c * py..(c + 1) * py], &z[cm * py..(cm + 1) * py]);
@@ -454,7 +454,13 @@ mod tests {
             conv.spectrum(&k3),
         );
         let (mut o1, mut o2) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
-        conv.convolve2(&Spectrum2::new([&s1, &s2, &s3]), &input, &in2, &mut o1, &mut o2);
+        conv.convolve2(
+            &Spectrum2::new([&s1, &s2, &s3]),
+            &input,
+            &in2,
+            &mut o1,
+            &mut o2,
+        );
         let mut t = vec![0.0; nx * ny];
         let mut r1 = vec![0.0; nx * ny];
         let mut r2 = vec![0.0; nx * ny];

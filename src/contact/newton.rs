@@ -545,16 +545,23 @@ fn gmres(
                 let mut y = [0.0; RESTART];
                 for i in (0..m).rev() {
                     let mut t = gv[i];
-                    for l in i + 1..m {
-                        t -= gm.h[l][i] * y[l];
+                    for (hl, yl) in gm.h[i + 1..m].iter().zip(&y[i + 1..m]) {
+                        t -= hl[i] * yl;
                     }
-                    y[i] = if gm.h[i][i] != 0.0 { t / gm.h[i][i] } else { 0.0 };
+                    y[i] = if gm.h[i][i] != 0.0 {
+                        t / gm.h[i][i]
+                    } else {
+                        0.0
+                    };
                 }
-                for l in 0..m {
-                    let yi = y[l];
+                for (l, &yi) in y[..m].iter().enumerate() {
                     x.iter_mut().zip(&gm.z[l]).for_each(|(a, b)| *a += yi * b);
-                    ks1.iter_mut().zip(&gm.k1[l]).for_each(|(a, b)| *a += yi * b);
-                    ks2.iter_mut().zip(&gm.k2[l]).for_each(|(a, b)| *a += yi * b);
+                    ks1.iter_mut()
+                        .zip(&gm.k1[l])
+                        .for_each(|(a, b)| *a += yi * b);
+                    ks2.iter_mut()
+                        .zip(&gm.k2[l])
+                        .for_each(|(a, b)| *a += yi * b);
                 }
                 if done {
                     break 'outer total;
@@ -826,6 +833,9 @@ mod tests {
                 assert!((v - e).abs() < 1e-12, "({r}, {c}): {v}");
             }
         }
-        assert!(Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(), "singular");
+        assert!(
+            Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(),
+            "singular"
+        );
     }
 }

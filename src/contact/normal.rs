@@ -285,7 +285,10 @@ impl ContactSolver {
             let want = Window::around(&g, |k| p[k] > 0.0, MARGIN);
             if !win.contains(&want) || 5 * want.w * want.h <= 4 * win.w * win.h {
                 win = want;
-                inside.iter_mut().enumerate().for_each(|(k, v)| *v = win.has(k, g.nx));
+                inside
+                    .iter_mut()
+                    .enumerate()
+                    .for_each(|(k, v)| *v = win.has(k, g.nx));
                 u_valid = false;
             }
             // Polonsky-Keer measure: A0 sum |p - p_old| / P.

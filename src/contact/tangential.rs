@@ -1259,10 +1259,22 @@ mod tests {
         set.prepare(&mut conv);
         let tk = set.on(win).expect("prepared");
         let p1: Vec<f64> = (0..g.len())
-            .map(|e| if contact[e] { ((e * 7 % 5) as f64) - 1.5 } else { 0.0 })
+            .map(|e| {
+                if contact[e] {
+                    ((e * 7 % 5) as f64) - 1.5
+                } else {
+                    0.0
+                }
+            })
             .collect();
         let p2: Vec<f64> = (0..g.len())
-            .map(|e| if contact[e] { ((e * 3 % 4) as f64) * 0.7 } else { 0.0 })
+            .map(|e| {
+                if contact[e] {
+                    ((e * 3 % 4) as f64) * 0.7
+                } else {
+                    0.0
+                }
+            })
             .collect();
         let (mut o1, mut o2) = (vec![1.0; g.len()], vec![1.0; g.len()]);
         tk.product(&mut conv, &p1, &p2, &mut o1, &mut o2);
@@ -1281,8 +1293,16 @@ mod tests {
                 // Outside the window (here the contact rectangle) the product is zero.
                 (r1, r2) = (0.0, 0.0);
             }
-            assert!((o1[e] - r1).abs() <= 1e-12 * scale, "{e}: {} vs {r1}", o1[e]);
-            assert!((o2[e] - r2).abs() <= 1e-12 * scale, "{e}: {} vs {r2}", o2[e]);
+            assert!(
+                (o1[e] - r1).abs() <= 1e-12 * scale,
+                "{e}: {} vs {r1}",
+                o1[e]
+            );
+            assert!(
+                (o2[e] - r2).abs() <= 1e-12 * scale,
+                "{e}: {} vs {r2}",
+                o2[e]
+            );
         }
     }
 

@@ -617,7 +617,11 @@ fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
             .count()
     };
     let small = s.solve_normal(&h, None, 2e3, None, &opts).unwrap();
-    assert_eq!(right(&small), 0, "the small load must touch the left bump only");
+    assert_eq!(
+        right(&small),
+        0,
+        "the small load must touch the left bump only"
+    );
     let cold = s.solve_normal(&h, None, 10e3, None, &opts).unwrap();
     assert!(right(&cold) > 0, "the large load must touch both bumps");
     let warm = s.solve_normal(&h, None, 10e3, Some(&small), &opts).unwrap();
