@@ -1,5 +1,7 @@
 //! FFT convolution of grid fields with an influence kernel (2D, zero-padded so that the circular
-//! convolution equals the linear one on the grid). `rustfft` does the transforms.
+//! convolution equals the linear one on the grid). `rustfft` does the transforms. A convolver
+//! of nx x ny also serves an nx x ny window of larger fields (`Placement`): fields vanishing
+//! outside a window (the contact area) are convolved at the window's padded size.
 
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};

@@ -2,7 +2,11 @@
 //! eqs. 4-12), for quasi-identical bodies on a uniform grid of rectangular elements.
 //!
 //! - [`influence`]: half-space influence coefficients as convolution kernels.
-//! - [`fft`]: FFT convolution of grid fields with a kernel.
+//! - [`fft`]: FFT convolution of grid fields with a kernel: real fields (the normal problem)
+//!   by half-size transforms, two-component fields (tangential) as one complex field, both
+//!   also on a window of larger fields. The products act on the contact's bounding box
+//!   (tangential) or the pressure's support grown by two elements (normal iteration, checked
+//!   over the whole grid at convergence), zero-padded to twice the window, not the grid.
 //! - [`hertz`]: the analytic Hertz solution (the reference of the tests, and grid sizing).
 //! - [`normal`]: the normal problem (eqs. 4-6 with eq. 5's wear term), Polonsky-Keer CG.
 //! - [`tangential`]: steady and transient rolling (eqs. 6-8): by default the active-set Newton
@@ -27,20 +31,31 @@
 //! is below the rigid-slip power -(Fx xi + Fy eta + Mz phi) V by 18.5 % on 21 x 21 and 10.2 % on
 //! 41 x 41 for a partial-slip case (first order in dx).
 //!
-//! Speed (`cargo bench --bench contact`, shared 2-core machine under load, minimum wall time
-//! over repetitions; the range over three creepage cases and two runs): 21 x 21 normal 0.47 ms
-//! (24 CG iterations cold, 17 warm); steady tangential cold, Newton 1.25-1.99 ms (7-8 Newton
-//! iterations, 36-47 FFT products) against line Gauss-Seidel 1.41-2.96 ms (8-14 sweeps);
-//! normal + tangential warm (previous sample's solutions, load and creepages 1 % off) Newton
-//! 0.75-1.65 ms (3-5 iterations, 12-34 products) against Gauss-Seidel 1.27-1.88 ms. 41 x 41:
-//! normal 2.4 ms, tangential cold Newton 5.9-18.1 ms against 7.9-20.4 ms, warm 4.9-10.3 ms
-//! against 7.5-16.6 ms. 61 x 61: normal 8.6-13.3 ms, tangential cold Newton 23-62 ms against
-//! 28-96 ms, warm 16-49 ms against 25-84 ms. Within one run Newton is faster in every case but
-//! one (41 x 41, xi only, cold: 18.1 against 14.2 ms under load). The aim of well under 1 ms
-//! for a 21 x 21 normal + tangential solve is met only for the warm start at large creepage:
-//! the line-Jacobi preconditioned GMRES needs 3-9 products per Newton step (a contraction of
-//! about 0.5-0.65 per product: the lines of the steady kernel are strongly coupled), so a
-//! solve costs 12-47 FFT products of 0.02 ms plus the line factorisations.
+//! Speed (`cargo bench --bench contact`, shared 2-core machine, load average 7-9 from other
+//! builds, minimum wall time over repetitions; ranges over three creepage cases and two to
+//! four runs; old = the code before the window / real-product / preconditioner changes, run
+//! back to back). "21c" is the coupled run's grid (21 x 21 of 0.8 mm, the patch about 15 x 12
+//! elements of it), "21" the bench grid of 1.1 times the Hertz ellipse (the patch fills it).
+//! - 21c: normal cold 0.28-0.42 ms (old 0.44-0.62; 22 CG iterations), warm 0.15-0.23 ms (old
+//!   0.30-0.47; 16); Newton tangential cold 0.39-0.84 ms (old 0.95-1.32; 7 iterations, 32-36
+//!   products), warm 0.15-0.41 ms (old 0.33-0.93; 3-4 iterations, 11-23 products); a warm
+//!   normal + tangential sample 0.29-0.65 ms (old 0.64-1.33).
+//! - 21: normal cold 0.32-0.74 ms (old 0.49-1.11; 24), warm 0.22-0.34 ms (old 0.34-0.57; 17);
+//!   Newton cold 0.72-1.72 ms (old 1.33-2.18; 7-8 iterations, 36-47 products); warm normal +
+//!   tangential 0.47-1.01 ms (old 0.78-2.25). One two-component product over the whole grid
+//!   0.013-0.018 ms (old 0.021-0.027).
+//! - 41 x 41: normal cold 1.7-2.5 ms (old 3.0-3.8), Newton cold 5.8-28 ms, warm N + T
+//!   3.9-14 ms; 61 x 61: normal cold 9.5-16.5 ms, Newton cold 81-88 ms, warm N + T 39-59 ms
+//!   (these under the heaviest load of the runs; the earlier quieter figures were 23-62 ms).
+//! The aim, well under 1 ms for a 21 x 21 normal + tangential solve, is met for the warm
+//! samples of the coupled run's grid (0.3-0.65 ms) and, at the bench grid, for the warm start
+//! in most runs (0.47-1.0 ms); a cold 21 x 21 solve still takes 0.7-1.3 ms (21c) and 1.0-2.4
+//! ms (21). Where the time goes (perf, 21c): FFT butterflies about a third, the spectral
+//! multiply and transposes a tenth, the Newton bookkeeping, line factorisations and the
+//! preconditioner a third, the normal CG's own loops a tenth. The products per solve are set
+//! by the line-Jacobi preconditioned GMRES (a contraction of about 0.55 per product) and the
+//! inexact Newton forcing (0.05-0.3); a smaller forcing term (0.01) was tried and needed more
+//! products.
 
 pub mod fft;
 pub mod hertz;
