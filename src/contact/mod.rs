@@ -44,9 +44,10 @@
 //!   Newton cold 0.72-1.72 ms (old 1.33-2.18; 7-8 iterations, 36-47 products); warm normal +
 //!   tangential 0.47-1.01 ms (old 0.78-2.25). One two-component product over the whole grid
 //!   0.013-0.018 ms (old 0.021-0.027).
-//! - 41 x 41: normal cold 1.7-2.5 ms (old 3.0-3.8), Newton cold 5.8-28 ms, warm N + T
-//!   3.9-14 ms; 61 x 61: normal cold 9.5-16.5 ms, Newton cold 81-88 ms, warm N + T 39-59 ms
-//!   (these under the heaviest load of the runs; the earlier quieter figures were 23-62 ms).
+//! - 41 x 41 (two runs each): normal cold 1.7-2.5 ms (old 3.0-3.8), Newton cold 5.6-28 ms
+//!   (old 13-30), warm normal + tangential 3.9-16 ms (old 9.2-22). 61 x 61: normal cold
+//!   9.5-16.5 ms (old 12.7-25), Newton cold 33-102 ms (old 41-139), warm 19-59 ms (old
+//!   28-117). The larger grids gain less: their patch fills the grid like "21".
 //! The aim, well under 1 ms for a 21 x 21 normal + tangential solve, is met for the warm
 //! samples of the coupled run's grid (0.3-0.65 ms) and, at the bench grid, for the warm start
 //! in most runs (0.47-1.0 ms); a cold 21 x 21 solve still takes 0.7-1.3 ms (21c) and 1.0-2.4
