@@ -51,9 +51,10 @@
 //! The aim, well under 1 ms for a 21 x 21 normal + tangential solve, is met for the warm
 //! samples of the coupled run's grid (0.3-0.65 ms) and, at the bench grid, for the warm start
 //! in most runs (0.47-1.0 ms); a cold 21 x 21 solve still takes 0.7-1.3 ms (21c) and 1.0-2.4
-//! ms (21). Where the time goes (perf, 21c): FFT butterflies about a third, the spectral
-//! multiply and transposes a tenth, the Newton bookkeeping, line factorisations and the
-//! preconditioner a third, the normal CG's own loops a tenth. The products per solve are set
+//! ms (21). Where the time goes (perf, 21c, warm and cold): FFT butterflies about 27 %, the
+//! spectral multiply 6 % and the loading / transposing / unpacking around the transforms 11 %,
+//! the Newton solver's own work (GMRES, line preconditioner, active set) 21 % plus 7 % for the
+//! Gauss-Jordan line factorisations, the normal CG's own loops 11 %, allocation and zeroing 6 %. The products per solve are set
 //! by the line-Jacobi preconditioned GMRES (a contraction of about 0.55 per product) and the
 //! inexact Newton forcing (0.05-0.3); a smaller forcing term (0.01) was tried and needed more
 //! products.
