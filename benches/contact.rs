@@ -4,7 +4,7 @@
 //! Run: `cargo bench --bench contact`. The machine may be shared: each figure is the minimum
 //! wall time over repetitions (the least disturbed run), the median in brackets.
 
-use railwear::contact::fft::Convolver;
+use railwear::contact::fft::{Convolver, Spectrum2};
 use railwear::contact::influence::Kernels;
 use railwear::contact::*;
 use std::time::Instant;
@@ -32,13 +32,12 @@ fn fft_versus_direct(grid: Grid, m: &Material, reps: usize) -> (f64, f64) {
         conv.spectrum(&k.a12),
         conv.spectrum(&k.a22),
     ];
+    let spec = Spectrum2::new([&spec[0], &spec[1], &spec[2]]);
     let n = grid.len();
     let p1: Vec<f64> = (0..n).map(|e| (e % 7) as f64).collect();
     let p2: Vec<f64> = (0..n).map(|e| (e % 5) as f64).collect();
     let (mut u1, mut u2) = (vec![0.0; n], vec![0.0; n]);
-    let (t_fft, _, _) = time(reps, || {
-        conv.convolve2([&spec[0], &spec[1], &spec[2]], &p1, &p2, &mut u1, &mut u2)
-    });
+    let (t_fft, _, _) = time(reps, || conv.convolve2(&spec, &p1, &p2, &mut u1, &mut u2));
     let (nx, ny) = (grid.nx as isize, grid.ny as isize);
     let (t_direct, _, _) = time(reps, || {
         for j in 0..ny {
@@ -89,22 +88,52 @@ fn main() {
         newton.tolerance
     );
     println!("tangential columns: (iterations / FFT products); Newton = active-set Newton-GMRES (default),");
-    println!("GS = line Gauss-Seidel; warm columns: normal + tangential");
-    println!("grid    | normal cold (CG it) | Newton cold          | GS cold              | Newton warm          | GS warm              | xi, eta, phi");
-    for n in [21usize, 41, 61] {
-        let grid = Grid {
-            nx: n,
-            ny: n,
-            dx: 2.2 * hz.a / n as f64,
-            dy: 2.2 * hz.b / n as f64,
+    println!("GS = line Gauss-Seidel; N+T = normal + tangential warm (one contact sample)");
+    println!("grid     | normal cold (CG it)  | normal warm (CG it)  | Newton cold               | Newton warm tang.         | Newton N+T warm                  | GS cold                   | GS N+T warm                      | xi, eta, phi");
+    // Grids: n x n elements over 1.1 times the Hertz ellipse, and "21c", the coupled run's grid
+    // (21 x 21 elements of 0.8 mm, `coupling::ContactLoopParams`, the patch about 15 x 12
+    // elements of it). CONTACT_BENCH_GRIDS="21,21c" (comma-separated) restricts them;
+    // CONTACT_BENCH_REPEAT multiplies the repetitions (profiling).
+    let grids: Vec<String> = std::env::var("CONTACT_BENCH_GRIDS")
+        .ok()
+        .map(|v| v.split(',').map(|t| t.trim().to_string()).collect())
+        .unwrap_or_else(|| ["21", "21c", "41", "61"].map(String::from).to_vec());
+    let repeat: usize = std::env::var("CONTACT_BENCH_REPEAT")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1);
+    for label in grids {
+        let coupled = label.ends_with('c');
+        let Ok(n) = label.trim_end_matches('c').parse::<usize>() else {
+            eprintln!("CONTACT_BENCH_GRIDS: {label:?} is not a grid side (21, 21c, 41, 61)");
+            continue;
         };
-        let reps = match n {
-            21 => 40,
-            41 => 8,
+        let grid = if coupled {
+            Grid {
+                nx: n,
+                ny: n,
+                dx: 0.8e-3,
+                dy: 0.8e-3,
+            }
+        } else {
+            Grid {
+                nx: n,
+                ny: n,
+                dx: 2.2 * hz.a / n as f64,
+                dy: 2.2 * hz.b / n as f64,
+            }
+        };
+        let n = label.as_str();
+        let reps = match grid.nx {
+            0..=21 => 40,
+            22..=41 => 8,
             _ => 3,
-        };
+        } * repeat;
         let (tf, td) = fft_versus_direct(grid, &m, reps);
-        println!("{n} x {n} | one 2-component influence product: FFT {tf:.3} ms, dense direct {td:.3} ms");
+        println!(
+            "{n:>3} x {} | one 2-component influence product over the whole grid: FFT {tf:.3} ms, dense direct {td:.3} ms",
+            grid.ny
+        );
         let mut s = ContactSolver::new(grid, m).expect("solver");
         let h = grid.quadratic_gap(a1, b1);
         for &(xi, eta, phi) in &[(1e-3, 0.0, 0.0), (1e-3, -5e-4, 0.3), (3e-3, 1e-3, 1.0)] {
@@ -121,8 +150,18 @@ fn main() {
             let (n_min, n_med, normal) = time(reps, || {
                 s.solve_normal(&h, None, load, None, &nopt).expect("normal")
             });
+            let (nw_min, nw_med, n2) = time(reps, || {
+                s.solve_normal(&h, None, load * 1.01, Some(&normal), &nopt)
+                    .expect("normal")
+            });
             let mut cols = Vec::new();
-            for opts in [&newton, &gs] {
+            // CONTACT_BENCH_NEWTON_ONLY=1 times the default solver only (profiling).
+            let methods = if std::env::var_os("CONTACT_BENCH_NEWTON_ONLY").is_some() {
+                vec![&newton, &newton]
+            } else {
+                vec![&newton, &gs]
+            };
+            for opts in methods {
                 let (t_min, t_med, tang) = time(reps, || {
                     s.solve_tangential(&normal, &c, &fr, &roll, None, opts)
                         .expect("tangential")
@@ -130,6 +169,14 @@ fn main() {
                 cols.push(format!(
                     "{t_min:7.3} [{t_med:7.3}] ({:2}/{:3})",
                     tang.sweeps, tang.products
+                ));
+                let (tw_min, tw_med, tw) = time(reps, || {
+                    s.solve_tangential(&n2, &c2, &fr, &roll, Some(&tang), opts)
+                        .expect("tangential")
+                });
+                cols.push(format!(
+                    "{tw_min:7.3} [{tw_med:7.3}] ({:2}/{:3})",
+                    tw.sweeps, tw.products
                 ));
                 let (w_min, w_med, warm) = time(reps, || {
                     let n2 = s
@@ -146,8 +193,15 @@ fn main() {
                 ));
             }
             println!(
-                "{n} x {n} | {n_min:7.3} [{n_med:7.3}] ({:2}) | {} | {} | {} | {} | {xi:e}, {eta:e}, {phi}",
-                normal.iterations, cols[0], cols[2], cols[1], cols[3]
+                "{n:>3} x {} | {n_min:6.3} [{n_med:6.3}] ({:2}) | {nw_min:6.3} [{nw_med:6.3}] ({:2}) | {} | {} | {} | {} | {} | {xi:e}, {eta:e}, {phi}",
+                grid.ny,
+                normal.iterations,
+                n2.iterations,
+                cols[0],
+                cols[1],
+                cols[2],
+                cols[3],
+                cols[5]
             );
         }
     }

@@ -1,5 +1,7 @@
 //! FFT convolution of grid fields with an influence kernel (2D, zero-padded so that the circular
-//! convolution equals the linear one on the grid). `rustfft` does the transforms.
+//! convolution equals the linear one on the grid). `rustfft` does the transforms. A convolver
+//! of nx x ny also serves an nx x ny window of larger fields (`Placement`): fields vanishing
+//! outside a window (the contact area) are convolved at the window's padded size.
 
 use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
@@ -112,16 +114,17 @@ impl Convolver {
         Spectrum(self.tbuf.iter().map(|c| c * scale).collect())
     }
 
-    /// Load a field (`value(j * nx + i)`) zero-padded and transform it: the result is in `tbuf`
-    /// in the transposed layout. Rows j >= ny are zero, so only ny rows are transformed in x.
-    fn forward(&mut self, value: impl Fn(usize) -> Complex<f64>) {
+    /// Load a field (`value(i, j)`, i < nx, j < ny) zero-padded and transform it: the result is
+    /// in `tbuf` in the transposed layout. Rows j >= ny are zero, so only ny rows are
+    /// transformed in x.
+    fn forward(&mut self, value: impl Fn(usize, usize) -> Complex<f64>) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
         self.buf[..ny * px]
             .iter_mut()
             .for_each(|c| *c = Complex::new(0.0, 0.0));
         for j in 0..ny {
             for i in 0..nx {
-                self.buf[j * px + i] = value(j * nx + i);
+                self.buf[j * px + i] = value(i, j);
             }
         }
         self.fx
@@ -156,17 +159,158 @@ impl Convolver {
     }
 
     /// out = kernel * input (linear convolution on the grid), fields nx x ny, x fastest.
+    ///
+    /// Real input, real output: half the transforms of a complex product. Rows 2m and 2m + 1
+    /// are transformed in x together as the real and imaginary part of one complex row and
+    /// separated by Hermitian symmetry, X_2m(c) = (Z(c) + conj Z(-c)) / 2,
+    /// X_2m+1(c) = (Z(c) - conj Z(-c)) / (2 i); only the columns c <= px / 2 are transformed
+    /// in y and multiplied (the spectrum of a real field is Hermitian, F(-c, -r) = conj F(c, r),
+    /// so after the inverse y transform G(-c, j) = conj G(c, j)); the inverse x transform again
+    /// takes two real output rows as one complex row.
     pub fn convolve(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64]) {
-        self.forward(|k| Complex::new(input[k], 0.0));
-        for (t, s) in self.tbuf.iter_mut().zip(&spec.0) {
+        let at = Placement {
+            stride: self.nx,
+            i0: 0,
+            j0: 0,
+        };
+        self.convolve_placed(spec, input, out, at);
+    }
+
+    /// `convolve` of the nx x ny window at (`at.i0`, `at.j0`) of larger fields with row length
+    /// `at.stride`: reads the input and writes the output inside the window only.
+    pub fn convolve_placed(
+        &mut self,
+        spec: &Spectrum,
+        input: &[f64],
+        out: &mut [f64],
+        at: Placement,
+    ) {
+        let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
+        let base = at.j0 * at.stride + at.i0;
+        let pairs = ny.div_ceil(2);
+        let cols = px / 2 + 1;
+        let zero = Complex::new(0.0, 0.0);
+        let row = |j: usize, i: usize| {
+            if j < ny {
+                input[base + j * at.stride + i]
+            } else {
+                0.0
+            }
+        };
+        for m in 0..pairs {
+            let b = &mut self.buf[m * px..(m + 1) * px];
+            for (i, v) in b.iter_mut().enumerate() {
+                *v = if i < nx {
+                    Complex::new(row(2 * m, i), row(2 * m + 1, i))
+                } else {
+                    zero
+                };
+            }
+        }
+        self.fx
+            .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
+        for c in 0..cols {
+            let cm = (px - c) % px;
+            let t = &mut self.tbuf[c * py..(c + 1) * py];
+            t[ny..].iter_mut().for_each(|v| *v = zero);
+            for m in 0..pairs {
+                let z = self.buf[m * px + c];
+                let zm = self.buf[m * px + cm].conj();
+                t[2 * m] = (z + zm) * 0.5;
+                if 2 * m + 1 < ny {
+                    let d = z - zm;
+                    t[2 * m + 1] = Complex::new(0.5 * d.im, -0.5 * d.re);
+                }
+            }
+        }
+        let half = &mut self.tbuf[..cols * py];
+        self.fy.process_with_scratch(half, &mut self.scratch);
+        for (t, s) in half.iter_mut().zip(&spec.0) {
             *t *= s;
         }
-        self.inverse();
-        let (nx, px) = (self.nx, self.px);
-        for (j, o) in out.chunks_exact_mut(nx).enumerate() {
-            for (a, v) in o.iter_mut().zip(&self.buf[j * px..j * px + nx]) {
-                *a = v.re;
+        self.iy.process_with_scratch(half, &mut self.scratch);
+        for m in 0..pairs {
+            let b = &mut self.buf[m * px..(m + 1) * px];
+            for (c, v) in b.iter_mut().enumerate() {
+                let (col, conj) = if c < cols { (c, false) } else { (px - c, true) };
+                let t = &self.tbuf[col * py..(col + 1) * py];
+                let g0 = if conj { t[2 * m].conj() } else { t[2 * m] };
+                let g1 = if 2 * m + 1 >= ny {
+                    zero
+                } else if conj {
+                    t[2 * m + 1].conj()
+                } else {
+                    t[2 * m + 1]
+                };
+                // g0 + i g1
+                *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
             }
+        }
+        self.ix
+            .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
+        for j in 0..ny {
+            let b = &self.buf[(j / 2) * px..(j / 2) * px + nx];
+            let o = &mut out[base + j * at.stride..base + j * at.stride + nx];
+            if j % 2 == 0 {
+                o.iter_mut().zip(b).for_each(|(a, v)| *a = v.re);
+            } else {
+                o.iter_mut().zip(b).for_each(|(a, v)| *a = v.im);
+            }
+        }
+    }
+}
+
+/// The spectra of a symmetric 2 x 2 kernel (k11, k12 = k21, k22) combined for `convolve2`:
+/// alpha = (K11 + K22) / 2 and beta = (K11 - K22) / 2 + i K12 (see there).
+#[derive(Clone, Debug)]
+pub struct Spectrum2 {
+    alpha: Vec<Complex<f64>>,
+    beta: Vec<Complex<f64>>,
+}
+
+impl Spectrum2 {
+    /// Combine the spectra of k11, k12 and k22 (same convolver).
+    pub fn new(spec: [&Spectrum; 3]) -> Self {
+        let [a, b, c] = spec;
+        let alpha = a.0.iter().zip(&c.0).map(|(x, z)| (x + z) * 0.5).collect();
+        let beta =
+            a.0.iter()
+                .zip(&b.0)
+                .zip(&c.0)
+                .map(|((x, y), z)| (x - z) * 0.5 + Complex::new(-y.im, y.re))
+                .collect();
+        Spectrum2 { alpha, beta }
+    }
+}
+
+/// buf[k] = alpha[k] z[k] + beta[k] conj(z[-k]) over the transposed px x py spectrum, -k the
+/// index of the negated frequencies (row c -> px - c, entry r -> py - r, modulo px, py).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn combine(z: &[Complex<f64>], spec: &Spectrum2, out: &mut [Complex<f64>], px: usize, py: usize) {
+    for c in 0..px {
+        let cm = if c == 0 { 0 } else { px - c };
+        let (zr, zm) = (&z[c * py..(c + 1) * py], &z[cm * py..(cm + 1) * py]);
+        let (al, be) = (
+            &spec.alpha[c * py..(c + 1) * py],
+            &spec.beta[c * py..(c + 1) * py],
+        );
+        let o = &mut out[c * py..(c + 1) * py];
+        // r = 0 pairs with 0, r > 0 with py - r.
+        let mul = |a: Complex<f64>, b: Complex<f64>, x: Complex<f64>, y: Complex<f64>| {
+            // a x + b conj(y), written out (no FMA: the same rounding on every target).
+            Complex::new(
+                a.re * x.re - a.im * x.im + (b.re * y.re + b.im * y.im),
+                a.re * x.im + a.im * x.re + (b.im * y.re - b.re * y.im),
+            )
+        };
+        o[0] = mul(al[0], be[0], zr[0], zm[0]);
+        for (r, ((ov, (a, b)), x)) in o[1..]
+            .iter_mut()
+            .zip(al[1..].iter().zip(&be[1..]))
+            .zip(&zr[1..])
+            .enumerate()
+        {
+            *ov = mul(*a, *b, *x, zm[py - 1 - r]);
         }
     }
 }
@@ -174,44 +318,52 @@ impl Convolver {
 impl Convolver {
     /// Two-component convolution with a symmetric 2 x 2 kernel (k11, k12 = k21, k22):
     /// out1 = k11 * in1 + k12 * in2, out2 = k12 * in1 + k22 * in2, with one forward and one
-    /// inverse complex transform: z = in1 + i in2 is transformed, the spectra of the two real
-    /// fields separated by Hermitian symmetry, P1 = (Z(k) + conj Z(-k)) / 2,
-    /// P2 = (Z(k) - conj Z(-k)) / (2 i), and out1 + i out2 transformed back.
+    /// inverse complex transform: z = in1 + i in2 is transformed; with the spectra of the two
+    /// real fields P1 = (Z(k) + conj Z(-k)) / 2, P2 = (Z(k) - conj Z(-k)) / (2 i) (Hermitian
+    /// symmetry), the spectrum of out1 + i out2 = (K11 P1 + K12 P2) + i (K12 P1 + K22 P2)
+    /// collects to alpha Z(k) + beta conj Z(-k), alpha = (K11 + K22) / 2,
+    /// beta = (K11 - K22) / 2 + i K12 (two complex products per frequency), and is
+    /// transformed back.
     pub fn convolve2(
         &mut self,
-        spec: [&Spectrum; 3],
+        spec: &Spectrum2,
         in1: &[f64],
         in2: &[f64],
         out1: &mut [f64],
         out2: &mut [f64],
     ) {
+        let at = Placement {
+            stride: self.nx,
+            i0: 0,
+            j0: 0,
+        };
+        self.convolve2_placed(spec, [in1, in2], [out1, out2], at);
+    }
+
+    /// `convolve2` of the nx x ny window at (`at.i0`, `at.j0`) of larger fields with row
+    /// length `at.stride`: reads the inputs and writes the outputs inside the window only.
+    pub fn convolve2_placed(
+        &mut self,
+        spec: &Spectrum2,
+        input: [&[f64]; 2],
+        output: [&mut [f64]; 2],
+        at: Placement,
+    ) {
+        let [in1, in2] = input;
+        let [out1, out2] = output;
         let (px, py) = (self.px, self.py);
-        self.forward(|k| Complex::new(in1[k], in2[k]));
-        // Separate, multiply, recombine into buf (both k and -k are read from tbuf).
-        let half = Complex::new(0.5, 0.0);
-        let mhalf_i = Complex::new(0.0, -0.5);
-        for c in 0..px {
-            let cm = if c == 0 { 0 } else { px - c };
-            for r in 0..py {
-                let rm = if r == 0 { 0 } else { py - r };
-                let k = c * py + r;
-                let z = self.tbuf[k];
-                let zm = self.tbuf[cm * py + rm].conj();
-                let p1 = (z + zm) * half;
-                let p2 = (z - zm) * mhalf_i;
-                let s1 = spec[0].0[k] * p1 + spec[1].0[k] * p2;
-                let s2 = spec[1].0[k] * p1 + spec[2].0[k] * p2;
-                self.buf[k] = s1 + Complex::new(-s2.im, s2.re);
-            }
-        }
+        let base = at.j0 * at.stride + at.i0;
+        self.forward(|i, j| {
+            let k = base + j * at.stride + i;
+            Complex::new(in1[k], in2[k])
+        });
+        combine(&self.tbuf, spec, &mut self.buf, px, py);
         std::mem::swap(&mut self.buf, &mut self.tbuf);
         self.inverse();
-        let (nx, px) = (self.nx, self.px);
-        for (j, (o1, o2)) in out1
-            .chunks_exact_mut(nx)
-            .zip(out2.chunks_exact_mut(nx))
-            .enumerate()
-        {
+        let nx = self.nx;
+        for j in 0..self.ny {
+            let o = base + j * at.stride;
+            let (o1, o2) = (&mut out1[o..o + nx], &mut out2[o..o + nx]);
             for ((a, b), v) in o1
                 .iter_mut()
                 .zip(o2.iter_mut())
@@ -222,6 +374,19 @@ impl Convolver {
             }
         }
     }
+
+    /// The field size (nx, ny) of the convolver.
+    pub fn dims(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+}
+
+/// Where a convolver's nx x ny window lies in larger fields: row length and first element.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Placement {
+    pub stride: usize,
+    pub i0: usize,
+    pub j0: usize,
 }
 
 /// dst[c * ld + r] = src[r * px + c] for r < rows (px columns).
@@ -239,8 +404,14 @@ mod tests {
 
     #[test]
     fn fft_convolution_equals_direct_sum() {
+        // Odd and even row counts (the real product pairs rows).
+        for (nx, ny) in [(7usize, 5usize), (6, 4), (5, 8)] {
+            check_against_direct_sum(nx, ny);
+        }
+    }
+
+    fn check_against_direct_sum(nx: usize, ny: usize) {
         // Reference: the direct double sum; tolerance 1e-12 relative (round-off only).
-        let (nx, ny) = (7usize, 5usize);
         let width = 2 * nx - 1;
         let kernel: Vec<f64> = (0..width * (2 * ny - 1))
             .map(|k| ((k * 37 % 11) as f64) - 4.3)
@@ -271,6 +442,10 @@ mod tests {
             }
         }
         assert_eq!(smooth_size(41), 45);
+        // A dirty output buffer must be overwritten everywhere.
+        let mut dirty = vec![f64::NAN; nx * ny];
+        conv.convolve(&spec, &input, &mut dirty);
+        assert_eq!(dirty, out);
         // Two-component version against two single convolutions (tolerance 1e-12 relative).
         let k2: Vec<f64> = kernel.iter().map(|v| v * 0.3 + 1.0).collect();
         let k3: Vec<f64> = kernel.iter().rev().cloned().collect();
@@ -281,7 +456,13 @@ mod tests {
             conv.spectrum(&k3),
         );
         let (mut o1, mut o2) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
-        conv.convolve2([&s1, &s2, &s3], &input, &in2, &mut o1, &mut o2);
+        conv.convolve2(
+            &Spectrum2::new([&s1, &s2, &s3]),
+            &input,
+            &in2,
+            &mut o1,
+            &mut o2,
+        );
         let mut t = vec![0.0; nx * ny];
         let mut r1 = vec![0.0; nx * ny];
         let mut r2 = vec![0.0; nx * ny];

@@ -28,7 +28,7 @@
 
 use super::fft::Convolver;
 use super::influence::Kernels;
-use super::tangential::{dot, local_solve, self_influence, Lu, TangKernel};
+use super::tangential::{dot, local_solve, pivot, self_influence, TangKernel};
 use super::Grid;
 
 /// Newton iterations before the caller falls back to the line Gauss-Seidel.
@@ -90,6 +90,31 @@ struct Work {
     dp2: Vec<f64>,
     w1: Vec<f64>,
     w2: Vec<f64>,
+    /// GMRES vectors, kept between Newton steps (no allocation per iteration).
+    gm: Krylov,
+}
+
+/// GMRES work space: basis V, preconditioned basis Z, the slip products K Q z (two grid
+/// fields each), Hessenberg columns; `Vec`s grown on demand and reused.
+#[derive(Default)]
+struct Krylov {
+    v: Vec<Vec<f64>>,
+    z: Vec<Vec<f64>>,
+    k1: Vec<Vec<f64>>,
+    k2: Vec<Vec<f64>>,
+    h: Vec<Vec<f64>>,
+    r: Vec<f64>,
+    w: Vec<f64>,
+}
+
+/// Slot `j` of `pool`, grown to hold it, resized to `len` (contents unspecified).
+fn slot(pool: &mut Vec<Vec<f64>>, j: usize, len: usize) -> &mut Vec<f64> {
+    while pool.len() <= j {
+        pool.push(Vec::new());
+    }
+    let v = &mut pool[j];
+    v.resize(len, 0.0);
+    v
 }
 
 /// The inverse of one line block of the Jacobian, by its structure: within a line the kernel
@@ -98,21 +123,85 @@ struct Work {
 /// D = diag(B11_HH, B22_HH). Factors: LU of B11_HH and B22_HH and of the slip Schur complement
 /// G - F D^-1 E (Schur complement elimination, e.g. Golub & Van Loan, Matrix Computations,
 /// sec. 3.2): about 2 h^3 / 3 + s^3 / 3 flops instead of (2 h + s)^3 / 3 for h stick and s
-/// slip elements.
+/// slip elements. The three factors are kept as explicit inverses (Gauss-Jordan): applied as
+/// matrix-vector products of independent row dot products, not as triangular solves whose
+/// steps wait for each other (the preconditioner is applied once per GMRES iteration).
 #[derive(Clone, Debug)]
 struct LineFactor {
     /// Local indices of the stick x and y unknowns and of the slip unknowns.
     ix: Vec<usize>,
     iy: Vec<usize>,
     is: Vec<usize>,
-    b11: Option<Lu>,
-    b22: Option<Lu>,
+    b11: Option<Inverse>,
+    b22: Option<Inverse>,
     /// D^-1 E for the x and y rows (h x s, row-major) and F (s x h).
     dex: Vec<f64>,
     dey: Vec<f64>,
     fx: Vec<f64>,
     fy: Vec<f64>,
-    schur: Option<Lu>,
+    schur: Option<Inverse>,
+}
+
+/// The explicit inverse of a small dense matrix (n x n, row-major), by Gauss-Jordan
+/// elimination with partial pivoting (Golub & Van Loan, Matrix Computations, sec. 3.2/3.4).
+#[derive(Clone, Debug)]
+struct Inverse {
+    n: usize,
+    inv: Vec<f64>,
+}
+
+impl Inverse {
+    fn new(mut a: Vec<f64>, n: usize) -> Result<Inverse, String> {
+        let mut inv = vec![0.0; n * n];
+        let (mut pa, mut pi) = (vec![0.0; n], vec![0.0; n]);
+        for r in 0..n {
+            inv[r * n + r] = 1.0;
+        }
+        for c in 0..n {
+            let best = pivot(&a, n, c, "line block")?;
+            if best != c {
+                for k in 0..n {
+                    a.swap(c * n + k, best * n + k);
+                    inv.swap(c * n + k, best * n + k);
+                }
+            }
+            let d = 1.0 / a[c * n + c];
+            a[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
+            inv[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
+            pa.copy_from_slice(&a[c * n..(c + 1) * n]);
+            pi.copy_from_slice(&inv[c * n..(c + 1) * n]);
+            for r in (0..n).filter(|&r| r != c) {
+                let l = a[r * n + c];
+                if l != 0.0 {
+                    // Columns left of c are zero in the pivot row by now.
+                    a[r * n + c..(r + 1) * n]
+                        .iter_mut()
+                        .zip(&pa[c..])
+                        .for_each(|(v, p)| *v -= l * p);
+                    inv[r * n..(r + 1) * n]
+                        .iter_mut()
+                        .zip(&pi)
+                        .for_each(|(v, p)| *v -= l * p);
+                }
+            }
+        }
+        Ok(Inverse { n, inv })
+    }
+
+    /// out = A^-1 b.
+    fn apply(&self, b: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        for (o, row) in out[..n].iter_mut().zip(self.inv.chunks_exact(n)) {
+            *o = dot(row, &b[..n]);
+        }
+    }
+
+    /// b <- A^-1 b, `tmp` work space.
+    fn apply_in_place(&self, b: &mut [f64], tmp: &mut Vec<f64>) {
+        tmp.clear();
+        tmp.extend_from_slice(&b[..self.n]);
+        self.apply(tmp, b);
+    }
 }
 
 impl LineFactor {
@@ -138,8 +227,8 @@ impl LineFactor {
         };
         let (b11, b22) = if h > 0 {
             (
-                Some(Lu::factor(dense(&ix, &|a, b| coef(a, b).0), h)?),
-                Some(Lu::factor(dense(&iy, &|a, b| coef(a, b).2), h)?),
+                Some(Inverse::new(dense(&ix, &|a, b| coef(a, b).0), h)?),
+                Some(Inverse::new(dense(&iy, &|a, b| coef(a, b).2), h)?),
             )
         } else {
             (None, None)
@@ -155,7 +244,7 @@ impl LineFactor {
         }
         if h > 0 && ns > 0 {
             let (l11, l22) = (b11.as_ref().expect("h > 0"), b22.as_ref().expect("h > 0"));
-            let mut col = vec![0.0; h];
+            let (mut col, mut tmp) = (vec![0.0; h], Vec::with_capacity(h));
             for (y, &b) in is.iter().enumerate() {
                 for (comp, (lu, idx, de)) in [(l11, &ix, &mut dex), (l22, &iy, &mut dey)]
                     .into_iter()
@@ -169,7 +258,7 @@ impl LineFactor {
                             k22 * un[b].q[1]
                         };
                     }
-                    lu.solve(&mut col);
+                    lu.apply_in_place(&mut col, &mut tmp);
                     for x in 0..h {
                         de[x * ns + y] = col[x];
                     }
@@ -192,7 +281,7 @@ impl LineFactor {
             }
         }
         let schur = if ns > 0 {
-            Some(Lu::factor(g, ns)?)
+            Some(Inverse::new(g, ns)?)
         } else {
             None
         };
@@ -213,28 +302,34 @@ impl LineFactor {
     /// v <- (line block)^-1 v; `scratch` is work space.
     fn solve(&self, v: &mut [f64], scratch: &mut Vec<f64>) {
         let (h, ns) = (self.ix.len(), self.is.len());
+        let m = 2 * h + ns;
         scratch.clear();
         scratch.extend(self.ix.iter().map(|&a| v[a]));
         scratch.extend(self.iy.iter().map(|&a| v[a]));
         scratch.extend(self.is.iter().map(|&a| v[a]));
-        let (x, rest) = scratch.split_at_mut(h);
+        scratch.resize(2 * m, 0.0);
+        // Input (gathered) in the first m entries, the solution in the last m.
+        let (inp, sol) = scratch.split_at_mut(m);
+        let (x, rest) = sol.split_at_mut(h);
         let (y, r) = rest.split_at_mut(h);
         if let (Some(l11), Some(l22)) = (&self.b11, &self.b22) {
-            l11.solve(x);
-            l22.solve(y);
+            l11.apply(&inp[..h], x);
+            l22.apply(&inp[h..2 * h], y);
         }
         if let Some(sc) = &self.schur {
-            for (k, rk) in r.iter_mut().enumerate() {
+            // r = S^-1 (v_s - F D^-1 v_h), then x -= D^-1 E r (likewise y).
+            let vs = &mut inp[2 * h..];
+            for (k, rk) in vs.iter_mut().enumerate() {
                 *rk -= dot(&self.fx[k * h..(k + 1) * h], x) + dot(&self.fy[k * h..(k + 1) * h], y);
             }
-            sc.solve(r);
+            sc.apply(vs, r);
             for l in 0..h {
                 x[l] -= dot(&self.dex[l * ns..(l + 1) * ns], r);
                 y[l] -= dot(&self.dey[l * ns..(l + 1) * ns], r);
             }
         }
         let all = self.ix.iter().chain(&self.iy).chain(&self.is);
-        for (&a, val) in all.zip(scratch.iter()) {
+        for (&a, val) in all.zip(sol.iter()) {
             v[a] = *val;
         }
     }
@@ -287,7 +382,7 @@ impl Work {
                         slip: false,
                     });
                 } else {
-                    let norm = p[0][e].hypot(p[1][e]);
+                    let norm = norm2(p[0][e], p[1][e]);
                     let t = [p[0][e] / norm, p[1][e] / norm];
                     let gm = st.bound_kinetic[e];
                     let ts = -(t[0] * s[0][e] + t[1] * s[1][e]);
@@ -378,41 +473,48 @@ fn gmres(
 ) -> usize {
     let [ks1, ks2] = ks;
     let n = rhs.len();
+    let grid = work.dp1.len();
     x.iter_mut().for_each(|v| *v = 0.0);
     ks1.iter_mut().for_each(|v| *v = 0.0);
     ks2.iter_mut().for_each(|v| *v = 0.0);
-    let mut r = rhs.to_vec();
-    let mut w = vec![0.0; n];
+    let mut gm = std::mem::take(&mut work.gm);
+    gm.r.resize(n, 0.0);
+    gm.w.resize(n, 0.0);
     let mut total = 0;
-    loop {
+    let result = 'outer: loop {
         // r = rhs - J x from the accumulated K Q x.
         for (k, un) in work.unknowns.iter().enumerate() {
-            r[k] = rhs[k] - (un.q[0] * ks1[un.e] + un.q[1] * ks2[un.e] + un.c * x[k]);
+            gm.r[k] = rhs[k] - (un.q[0] * ks1[un.e] + un.q[1] * ks2[un.e] + un.c * x[k]);
         }
-        let beta = dot(&r, &r).sqrt();
+        let beta = dot(&gm.r, &gm.r).sqrt();
         if beta <= tol || total >= MAX_GMRES {
-            return total;
+            break total;
         }
-        let mut v: Vec<Vec<f64>> = vec![r.iter().map(|a| a / beta).collect()];
-        let mut z: Vec<Vec<f64>> = Vec::new();
-        let mut kz: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
-        // Hessenberg columns, Givens rotations, and the rotated right-hand side.
-        let mut h: Vec<Vec<f64>> = Vec::new();
-        let (mut cs, mut sn): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
-        let mut gv = vec![beta];
+        {
+            let v0 = slot(&mut gm.v, 0, n);
+            v0.iter_mut().zip(&gm.r).for_each(|(a, b)| *a = b / beta);
+        }
+        // Givens rotations and the rotated right-hand side.
+        let (mut cs, mut sn) = ([0.0; RESTART], [0.0; RESTART]);
+        let mut gv = [0.0; RESTART + 1];
+        gv[0] = beta;
         for j in 0..RESTART {
-            let mut zj = v[j].clone();
-            work.precondition(&mut zj);
-            work.apply(tk, conv, &zj, &mut w);
-            kz.push((work.w1.clone(), work.w2.clone()));
-            total += 1;
-            let mut col = vec![0.0; j + 2];
-            for (i, vi) in v.iter().enumerate() {
-                let hij = dot(&w, vi);
-                col[i] = hij;
-                w.iter_mut().zip(vi).for_each(|(a, b)| *a -= hij * b);
+            {
+                let zj = slot(&mut gm.z, j, n);
+                zj.copy_from_slice(&gm.v[j]);
+                work.precondition(zj);
             }
-            let hn = dot(&w, &w).sqrt();
+            work.apply(tk, conv, &gm.z[j], &mut gm.w);
+            slot(&mut gm.k1, j, grid).copy_from_slice(&work.w1);
+            slot(&mut gm.k2, j, grid).copy_from_slice(&work.w2);
+            total += 1;
+            let col = slot(&mut gm.h, j, j + 2);
+            for (i, vi) in gm.v[..=j].iter().enumerate() {
+                let hij = dot(&gm.w, vi);
+                col[i] = hij;
+                gm.w.iter_mut().zip(vi).for_each(|(a, b)| *a -= hij * b);
+            }
+            let hn = dot(&gm.w, &gm.w).sqrt();
             col[j + 1] = hn;
             for i in 0..j {
                 let (a, b) = (col[i], col[i + 1]);
@@ -427,40 +529,56 @@ fn gmres(
             };
             col[j] = rho;
             col[j + 1] = 0.0;
-            cs.push(c);
-            sn.push(s);
-            gv.push(-s * gv[j]);
+            cs[j] = c;
+            sn[j] = s;
+            gv[j + 1] = -s * gv[j];
             gv[j] *= c;
-            h.push(col);
-            z.push(zj);
             let resid = gv[j + 1].abs();
             let done = resid <= tol || total >= MAX_GMRES || hn == 0.0 || rho == 0.0;
             if !done {
-                v.push(w.iter().map(|a| a / hn).collect());
+                let vn = slot(&mut gm.v, j + 1, n);
+                vn.iter_mut().zip(&gm.w).for_each(|(a, b)| *a = b / hn);
             }
             if done || j + 1 == RESTART {
                 // Back substitution H y = g, x += Z y, K Q x += (K Z) y.
-                let m = h.len();
-                let mut y = vec![0.0; m];
+                let m = j + 1;
+                let mut y = [0.0; RESTART];
                 for i in (0..m).rev() {
                     let mut t = gv[i];
-                    for l in i + 1..m {
-                        t -= h[l][i] * y[l];
+                    for (hl, yl) in gm.h[i + 1..m].iter().zip(&y[i + 1..m]) {
+                        t -= hl[i] * yl;
                     }
-                    y[i] = if h[i][i] != 0.0 { t / h[i][i] } else { 0.0 };
+                    y[i] = if gm.h[i][i] != 0.0 {
+                        t / gm.h[i][i]
+                    } else {
+                        0.0
+                    };
                 }
-                for ((zi, (k1, k2)), yi) in z.iter().zip(&kz).zip(&y) {
-                    x.iter_mut().zip(zi).for_each(|(a, b)| *a += yi * b);
-                    ks1.iter_mut().zip(k1).for_each(|(a, b)| *a += yi * b);
-                    ks2.iter_mut().zip(k2).for_each(|(a, b)| *a += yi * b);
+                for (l, &yi) in y[..m].iter().enumerate() {
+                    x.iter_mut().zip(&gm.z[l]).for_each(|(a, b)| *a += yi * b);
+                    ks1.iter_mut()
+                        .zip(&gm.k1[l])
+                        .for_each(|(a, b)| *a += yi * b);
+                    ks2.iter_mut()
+                        .zip(&gm.k2[l])
+                        .for_each(|(a, b)| *a += yi * b);
                 }
                 if done {
-                    return total;
+                    break 'outer total;
                 }
                 break;
             }
         }
-    }
+    };
+    work.gm = gm;
+    result
+}
+
+/// |(x, y)| without `hypot`'s overflow guard (several times slower): tractions (Pa) and
+/// slips (m) here are far from the square root of the overflow and underflow limits.
+#[inline]
+fn norm2(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
 }
 
 /// Update the active set from the slip s of the current tractions (see the module doc): a
@@ -482,7 +600,7 @@ fn update_active_set(
         }
         let (x, y) = (p1[e], p2[e]);
         if stick[e] {
-            let t = x.hypot(y);
+            let t = norm2(x, y);
             if t > st.bound_static[e] {
                 stick[e] = false;
                 let sc = st.bound_kinetic[e] / t;
@@ -501,7 +619,7 @@ fn update_active_set(
                 changed = true;
             }
         }
-        moved = moved.max((p1[e] - x).hypot(p2[e] - y));
+        moved = moved.max(norm2(p1[e] - x, p2[e] - y));
     }
     (changed, moved)
 }
@@ -530,7 +648,7 @@ pub(super) fn solve(
             p2[e] = 0.0;
             stick[e] = false;
         } else if !stick[e] {
-            let t = p1[e].hypot(p2[e]);
+            let t = norm2(p1[e], p2[e]);
             if t > 0.0 {
                 let sc = st.bound_kinetic[e] / t;
                 p1[e] *= sc;
@@ -551,6 +669,7 @@ pub(super) fn solve(
         dp2: vec![0.0; n],
         w1: vec![0.0; n],
         w2: vec![0.0; n],
+        gm: Krylov::default(),
     };
     let (mut s1, mut s2) = (vec![0.0; n], vec![0.0; n]);
     let (mut ks1, mut ks2) = (vec![0.0; n], vec![0.0; n]);
@@ -575,7 +694,7 @@ pub(super) fn solve(
     }
     loop {
         let pmax = (0..n)
-            .map(|e| p1[e].hypot(p2[e]))
+            .map(|e| norm2(p1[e], p2[e]))
             .fold(0.0, f64::max)
             .max(1e-12 * gmax);
         let tol = tolerance * pmax;
@@ -655,11 +774,11 @@ pub(super) fn solve(
                 let (x, y) = (p1[e], p2[e]);
                 let a = (u[k] / gk).clamp(-MAX_ROTATION, MAX_ROTATION);
                 let (sa, ca) = a.sin_cos();
-                let sc = gk / x.hypot(y);
+                let sc = gk / norm2(x, y);
                 let (nx, ny) = (sc * (ca * x - sa * y), sc * (sa * x + ca * y));
                 let (dx, dy) = (nx - x, ny - y);
-                last_step = last_step.max(dx.hypot(dy));
-                off = off.max((dx - un.q[0] * u[k]).hypot(dy - un.q[1] * u[k]));
+                last_step = last_step.max(norm2(dx, dy));
+                off = off.max(norm2(dx - un.q[0] * u[k], dy - un.q[1] * u[k]));
                 p1[e] = nx;
                 p2[e] = ny;
             }
@@ -683,4 +802,40 @@ pub(super) fn solve(
         s1: Vec::new(),
         s2: Vec::new(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gauss_jordan_inverse_times_matrix_is_identity() {
+        // Reference: A^-1 A = I (tolerance 1e-12, round-off); the matrix needs row swaps (zero
+        // leading entry) and is non-symmetric like the steady kernel's line blocks.
+        let n = 5;
+        let a: Vec<f64> = (0..n * n)
+            .map(|k| {
+                let (r, c) = (k / n, k % n);
+                if r == 0 && c == 0 {
+                    0.0
+                } else {
+                    1.0 / (1.0 + (r as f64 - 0.7 * c as f64).abs()) + if r == c { 2.0 } else { 0.0 }
+                }
+            })
+            .collect();
+        let inv = Inverse::new(a.clone(), n).expect("regular");
+        for c in 0..n {
+            let col: Vec<f64> = (0..n).map(|r| a[r * n + c]).collect();
+            let mut out = vec![0.0; n];
+            inv.apply(&col, &mut out);
+            for (r, v) in out.iter().enumerate() {
+                let e = if r == c { 1.0 } else { 0.0 };
+                assert!((v - e).abs() < 1e-12, "({r}, {c}): {v}");
+            }
+        }
+        assert!(
+            Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(),
+            "singular"
+        );
+    }
 }
