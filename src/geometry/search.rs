@@ -692,26 +692,22 @@ impl WheelsetGeometryModel {
             let q = frame.to_track(p.y, p.z);
             let d = frame.dir_to_track(p.dy, p.dz);
             let f = q[0] - y;
+            if d[0].abs() <= 1e-9 {
+                return None;
+            }
+            let inv = 1.0 / d[0];
+            let newton = f * inv;
+            // Y'' and Z'' of the track coordinates along the rail parameter.
+            let dd = frame.dir_to_track(p.ddy, p.ddz);
             if f.abs() < RAIL_BELOW_TOLERANCE {
-                if d[0].abs() <= 1e-9 {
-                    return None;
-                }
                 // The residual's Newton step, applied to the result to first order (height and
                 // slope by their derivatives along s): what is left is of second order in the
                 // residual, so the result does not depend on where the iteration began.
-                let delta = f / d[0];
-                let dd = frame.dir_to_track(p.ddy, p.ddz);
-                let slope = d[1] / d[0];
-                let dslope = (dd[1] * d[0] - d[1] * dd[0]) / (d[0] * d[0]);
-                return Some(Below { z: q[1] - delta * d[1], slope: slope - delta * dslope, s: s - delta, point: cur });
+                let slope = d[1] * inv;
+                let dslope = (dd[1] - slope * dd[0]) * inv;
+                return Some(Below { z: q[1] - newton * d[1], slope: slope - newton * dslope, s: s - newton, point: cur });
             }
-            if d[0].abs() < 1e-9 {
-                return None;
-            }
-            let newton = f / d[0];
-            // Y'' of the track coordinate along the rail parameter.
-            let dd = frame.dir_to_track(p.ddy, p.ddz)[0];
-            let correction = 0.5 * newton * dd / d[0];
+            let correction = 0.5 * newton * dd[0] * inv;
             let s = s - if correction.abs() < 0.5 { newton * (1.0 + correction) } else { newton };
             if !(0.0..=len).contains(&s) {
                 return None;
