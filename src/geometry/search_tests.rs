@@ -135,3 +135,17 @@ fn search_from_a_roll_equals_search() {
         }
     }
 }
+
+/// A model sent through serde (as an FMU state snapshot carries it) rebuilds what is not
+/// serialized (the splines' evaluation tables, the wheel points at the scan parameters) and
+/// searches bit-identically: roll, height and contacts of yawed and flange poses, exact equality.
+#[test]
+fn deserialized_model_searches_identically() {
+    let m = model();
+    let text = serde_json::to_string(&m).unwrap();
+    let back: WheelsetGeometryModel = serde_json::from_str(&text).unwrap();
+    for i in 0..12 {
+        let pose = WheelsetPose { lateral: -8e-3 + 1.5e-3 * i as f64, yaw: 2e-3 * ((i % 3) as f64 - 1.0), ..Default::default() };
+        assert_eq!(m.search(&pose).unwrap(), back.search(&pose).unwrap(), "{pose:?}");
+    }
+}
