@@ -1,5 +1,7 @@
 //! Geometry benchmark: time of one direct contact search and of one table look-up per wheelset
 //! position (S1002 on 60E1 1:40, 1435 mm). Run: `cargo bench --bench geometry`.
+//! `RAILWEAR_GEOMETRY_DUMP=path cargo bench --bench geometry` writes the search results of a pose
+//! sweep instead (see `dump`), to compare two builds number by number.
 
 use railwear::geometry::{ContactGeometry, ContactTable, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
 use railwear::profile::standard::{rail_60e1, s1002};
