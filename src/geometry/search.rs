@@ -42,10 +42,6 @@ type ScanResult = (Vec<Option<Probe>>, Vec<Probe>);
 /// verification scan (a 79 degree flank; steeper parts cannot carry the tread or flange).
 const PRUNE_SLOPE: f64 = 5.0;
 
-/// Lateral shift (m) of the nearest circle point from the lowest one up to which the coarse
-/// scan takes the distance from a second-order expansion in theta (see `probe_from`).
-const COARSE_SHIFT: f64 = 1e-4;
-
 /// Secant step in theta (rad) at which the nearest point on a wheel circle is accepted: the
 /// iterate's error is then of the order of the step's square (superlinear convergence); the
 /// contact point moves by rho * 1e-12 rad < 1e-12 m.
@@ -499,7 +495,7 @@ impl WheelsetGeometryModel {
                 let probes = self.scan_skipping(pose, phi, side, &frames[side], &skip[side]);
                 let minima = self.local_minima_of(pose, phi, side, &frames[side], &probes);
                 if minima.is_empty() {
-                    return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m)", pose.lateral));
+                    return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, rails {:?}, roll {phi} rad)", pose.lateral, pose.yaw, pose.rails));
                 }
                 out[side] = (probes, minima);
             }
@@ -780,20 +776,11 @@ impl WheelsetGeometryModel {
             // No yaw (t has no Y or Z part): the lowest point is the probe.
             return finish(e, Some(below0), r0);
         }
-        if !exact && (rho * theta * t[1]).abs() < COARSE_SHIFT {
-            // Coarse scan: D at the Newton estimate theta to second order, D0 + d1 theta +
-            // d2 theta^2 / 2 = D0 + d1 theta / 2, from the lowest point's rail height and slope.
-            // It neglects the rail's curvature over the circle point's lateral shift
-            // dY = rho theta t_Y: 0.5 Zr'' dY^2 < 3e-6 m for dY < COARSE_SHIFT and |Zr''| < 600 /m,
-            // far inside the scan's margins (0.1 mm and more). The scan only picks candidate
-            // minima; the contacts come from exact probes.
-            let (u, _) = radial(theta);
-            let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
-            let d = below0.z - p0[2] + 0.5 * d1 * theta;
-            let dy = m * w.dy * a[1] + w.dz * u[1];
-            let dz = m * w.dy * a[2] + w.dz * u[2];
-            return Some((Probe { s_w, point: p, s_r: below0.s, d, dd: slope * dy - dz }, r0));
-        }
+        // (A second-order shortcut for the coarse scan, D0 + d1 theta / 2 from the lowest
+        // point's rail height, was tried and removed: where the rail search from the
+        // neighbour's point lands on another part of the 60E1 head, one bogus sample far below
+        // the others set the candidates' cutoff and hid the real minima, so the search failed
+        // at cant 1:20; `yawed_pose_near_the_root_contact_at_cant_1_in_20_is_found`.)
         // Secant iterations on dD/dtheta = Zr'(Y) Y'(theta) - Z'(theta) = 0 (the Newton step
         // above ignores the rail's curvature, which matters in flange contact).
         let (mut th0, mut g0) = (0.0, d1);

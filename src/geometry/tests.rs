@@ -695,3 +695,15 @@ fn vertical_support_is_continuous_across_the_flange_jump() {
         assert!(top > 0.0 && step < 0.02 * top, "psi {psi}: support step {step} against {top}");
     }
 }
+/// A pose from the coupled run at cant 1:20 (reduced case, s = 78.75 m) where the coarse scan
+/// of the yawed wheelset once found no candidate on the left wheel ("not above its rail"): the
+/// search must find both wheels' contacts, as at the same lateral position without yaw.
+#[test]
+fn yawed_pose_near_the_root_contact_at_cant_1_in_20_is_found() {
+    let m = standard_model(20.0);
+    for yaw in [0.0, 3.3213623989192064e-4] {
+        let pose = WheelsetPose { lateral: -4.035635471077966e-3, yaw, ..Default::default() };
+        let g = m.search(&pose).unwrap_or_else(|e| panic!("yaw {yaw}: {e}"));
+        assert!(g.wheels[LEFT].count > 0 && g.wheels[RIGHT].count > 0, "{g:?}");
+    }
+}
