@@ -88,6 +88,8 @@ pub struct Simulation {
     outputs: Outputs,
     /// The contacts' linearised creep damping at the current state (implicit update).
     links: Vec<system::CreepLink>,
+    /// Work space of the implicit update (the velocity impulse), reused between sub-steps.
+    impulse: Vec<f64>,
 }
 
 impl Simulation {
@@ -146,7 +148,7 @@ impl Simulation {
         if model.track.dof() > 0 && !converged {
             return Err("start-up: vehicle and track static equilibria did not converge in 20 rounds".into());
         }
-        let mut sim = Simulation { model, state, outputs: Outputs::default(), links: Vec::new() };
+        let mut sim = Simulation { model, state, outputs: Outputs::default(), links: Vec::new(), impulse: Vec::new() };
         sim.refresh()?;
         Ok(sim)
     }
@@ -164,9 +166,7 @@ impl Simulation {
         let links = if implicit { Some(&mut self.links) } else { None };
         self.outputs = self.model.evaluate_links(st.time, st.s, st.speed, &st.q, &st.v, &st.wear_depth, &mut a, links)?;
         if implicit {
-            for l in &self.links {
-                self.model.add_link_response(l, l.c * l.slip, &mut a);
-            }
+            self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut a);
         }
         st.a = a;
         Ok(())
@@ -274,7 +274,6 @@ impl Simulation {
         let implicit_on = self.implicit();
         let implicit = implicit_on && !self.links.is_empty();
         let st = &mut self.state;
-        let q_old = if implicit { st.q.clone() } else { Vec::new() };
         for i in 0..st.q.len() {
             let (a, am) = (st.a[i], st.a_prev[i]);
             st.q[i] += st.v[i] * h + (0.5 + psi) * a * h * h - psi * am * h * h;
@@ -285,7 +284,8 @@ impl Simulation {
             let n = self.links.len();
             let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
             let mut rhs = nalgebra::DVector::<f64>::zeros(n);
-            let rails = m.track.rail_under_wheels(&q_old[NDOF..], &st.v[NDOF..]);
+            // Only the heads' velocities enter the slips (the offsets' q is immaterial).
+            let rails = m.track.rail_under_wheels(&st.q[NDOF..], &st.v[NDOF..]);
             for (r, la) in self.links.iter().enumerate() {
                 rhs[r] = m.link_slip(la, &st.v, &rails);
                 for (c, lb) in self.links.iter().enumerate() {
@@ -293,11 +293,11 @@ impl Simulation {
                 }
             }
             let slip = sys.lu().solve(&rhs).ok_or("implicit creep update: singular slip system")?;
-            let mut dv = vec![0.0; st.v.len()];
-            for (l, s_new) in self.links.iter().zip(slip.iter()) {
-                m.add_link_response(l, -h * l.c * s_new, &mut dv);
-            }
-            for ((v, q), d) in st.v.iter_mut().zip(st.q.iter_mut()).zip(&dv) {
+            let dv = &mut self.impulse;
+            dv.clear();
+            dv.resize(st.v.len(), 0.0);
+            m.add_links_response(self.links.iter().zip(slip.iter()).map(|(l, s_new)| (l, -h * l.c * s_new)), dv);
+            for ((v, q), d) in st.v.iter_mut().zip(st.q.iter_mut()).zip(dv.iter()) {
                 *v += d;
                 *q += 0.5 * h * d;
             }
@@ -309,9 +309,7 @@ impl Simulation {
         let links = if implicit_on { Some(&mut self.links) } else { None };
         self.model.evaluate_links(st.time, st.s, st.speed, &st.q, &st.v, &st.wear_depth, &mut st.a, links)?;
         if implicit_on {
-            for l in &self.links {
-                self.model.add_link_response(l, l.c * l.slip, &mut st.a);
-            }
+            self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut st.a);
         }
         Ok(())
     }

@@ -150,6 +150,9 @@ pub struct Model {
     /// (0 lateral, 1 vertical), index 2 w + d: the columns M^-1 g of the rail-head force
     /// directions (the track is linear), for the implicit creep update.
     pub rail_response: Vec<Vec<f64>>,
+    /// The nonzero entries of each `rail_response` column as index ranges (a wheel force
+    /// excites only its rail's modal coordinates): the implicit update touches these alone.
+    pub rail_response_runs: Vec<Vec<std::ops::Range<usize>>>,
     /// Head velocity (direction d at wheel w, row 2 w + d) under the velocity field
     /// `rail_response[col]`: the rail heads' point and transfer inertances (1/kg).
     pub rail_cross: [[f64; 8]; 8],
@@ -216,6 +219,21 @@ fn rail_inertance(track: &dyn TrackModel) -> RailProbe {
     (out, responses, cross)
 }
 
+/// The index ranges of the nonzero entries of `x`.
+fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    for (i, v) in x.iter().enumerate() {
+        if *v == 0.0 {
+            continue;
+        }
+        match runs.last_mut() {
+            Some(r) if r.end == i => r.end = i + 1,
+            _ => runs.push(i..i + 1),
+        }
+    }
+    runs
+}
+
 /// The contact of one wheelset: geometry and per-wheel, per-point approaches.
 struct WheelsetContact {
     geo: WheelsetGeometry,
@@ -232,7 +250,19 @@ impl Model {
         let connections = params.vehicle.connections(params.gravity);
         let mass = params.vehicle.mass_diagonal();
         let (rail_inertance, rail_response, rail_cross) = rail_inertance(track.as_ref());
-        Ok(Model { route: params.route.clone(), connections, mass, track, geometry, params, rail_inertance, rail_response, rail_cross })
+        let rail_response_runs = rail_response.iter().map(|r| nonzero_runs(r)).collect();
+        Ok(Model {
+            route: params.route.clone(),
+            connections,
+            mass,
+            track,
+            geometry,
+            params,
+            rail_inertance,
+            rail_response,
+            rail_response_runs,
+            rail_cross,
+        })
     }
 
     /// Position of a contact point relative to the wheelset centre in the track frame (m):
@@ -510,16 +540,31 @@ impl Model {
     /// out += scale M^-1 g for a creep link (g = b, its generalised force direction): the
     /// wheelset entries over their masses, the rail heads' through `rail_response`.
     pub fn add_link_response(&self, link: &CreepLink, scale: f64, out: &mut [f64]) {
-        for &(d, b) in &link.veh {
-            out[d] += scale * b / self.mass[d];
+        self.add_links_response([(link, scale)], out);
+    }
+
+    /// out += sum over the (link, scale) terms of scale M^-1 g (`add_link_response` for each): the
+    /// rail heads' parts are first summed per response column, then added over the column's
+    /// nonzero entries only (`rail_response_runs`).
+    pub fn add_links_response<'a>(&self, terms: impl IntoIterator<Item = (&'a CreepLink, f64)>, out: &mut [f64]) {
+        let mut column = [0.0; 8];
+        for (link, sc) in terms {
+            for &(d, b) in &link.veh {
+                out[d] += sc * b / self.mass[d];
+            }
+            column[2 * link.wheel] -= sc * link.tau[0];
+            column[2 * link.wheel + 1] -= sc * link.tau[1];
         }
-        if self.rail_response.is_empty() {
-            return;
-        }
-        let (rl, rv) = (&self.rail_response[2 * link.wheel], &self.rail_response[2 * link.wheel + 1]);
-        let (tl, tv) = (-scale * link.tau[0], -scale * link.tau[1]);
-        for ((o, a), b) in out[NDOF..].iter_mut().zip(rl).zip(rv) {
-            *o += tl * a + tv * b;
+        let track = &mut out[NDOF..];
+        for ((resp, runs), &t) in self.rail_response.iter().zip(&self.rail_response_runs).zip(&column) {
+            if t == 0.0 {
+                continue;
+            }
+            for run in runs {
+                for (o, r) in track[run.clone()].iter_mut().zip(&resp[run.clone()]) {
+                    *o += t * r;
+                }
+            }
         }
     }
 

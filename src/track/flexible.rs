@@ -31,6 +31,7 @@
 use std::sync::{Mutex, OnceLock};
 
 use super::params::{TrackError, TrackParams};
+use super::kernels::{dots6, padded_len, slot, SupportBasis, FIELDS};
 use super::{RailMotion, TrackModel, WheelForces};
 use crate::geometry::RailOffset;
 
@@ -95,10 +96,9 @@ pub struct FlexibleTrack {
     layout: DofLayout,
     sleeper_x: Vec<f64>,
     wheel_x: [[f64; 2]; 2],
-    /// Mode shapes at the sleepers, row-major `[sleeper][mode]`: sin(k pi x_i / L).
-    phi_sleeper: Vec<f64>,
-    /// The same, transposed: row-major `[mode][sleeper]`.
-    phi_sleeper_t: Vec<f64>,
+    /// Mode shapes at the sleepers, sin(k pi x_i / L), folded where they alias
+    /// (`kernels::SupportBasis`).
+    basis: SupportBasis,
     /// Mode shapes at the wheels, row-major `[wheelset * 2 + side][mode]`.
     phi_wheel: Vec<f64>,
     /// Modal stiffness, `[motion][mode]` (N/m for bending, N m/rad for torsion).
@@ -138,15 +138,14 @@ impl Clone for FlexibleTrack {
             layout: self.layout,
             sleeper_x: self.sleeper_x.clone(),
             wheel_x: self.wheel_x,
-            phi_sleeper: self.phi_sleeper.clone(),
-            phi_sleeper_t: self.phi_sleeper_t.clone(),
+            basis: self.basis.clone(),
             phi_wheel: self.phi_wheel.clone(),
             modal_stiffness: self.modal_stiffness.clone(),
             mass: self.mass.clone(),
             inv_mass: self.inv_mass.clone(),
             head_lever: self.head_lever,
             omega_max: self.omega_max.clone(),
-            scratch: Mutex::new(Workspace::default()),
+            scratch: Mutex::new(Workspace::for_basis(&self.basis)),
         }
     }
 }
@@ -182,8 +181,8 @@ fn dot2(row: &[f64], a: &[f64], c: &[f64]) -> (f64, f64) {
 
 /// `[row . q_b ..., row . v_b ...]` for the six modal blocks `b` of `q` and `v` (each of length
 /// `row.len()`): the rail displacements and velocities at one point, for both rails and all
-/// three motions.
-#[inline]
+/// three motions. Compiled also for AVX2 (same lane order: bit-identical).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
 fn gather12(row: &[f64], q: &[f64], v: &[f64]) -> [f64; 12] {
     let n = row.len();
     let mut out = [0.0; 12];
@@ -195,53 +194,34 @@ fn gather12(row: &[f64], q: &[f64], v: &[f64]) -> [f64; 12] {
     out
 }
 
-/// Six modal fields interleaved per mode: `[mode][3 * side + motion]`.
-type Fields6 = [f64; 6];
-
 /// Work space of `generalized_forces`, reused so that the hot path does not allocate.
 #[derive(Clone, Debug, Default)]
 struct Workspace {
-    /// The fastening forces' rail-side parts as modal fields (see `generalized_forces`).
-    fields: Vec<Fields6>,
-    /// The modal forces of the supports and wheels.
-    modal: Vec<Fields6>,
-    /// The forces of the fastenings on the rails at each sleeper.
-    seat_forces: Vec<Fields6>,
+    /// The fastening forces' rail-side parts as modal fields, folded onto the basis's reduced
+    /// columns (padded layout of `kernels`).
+    fields: Vec<f64>,
+    /// The forces of the fastenings on the rails at each sleeper (padded layout).
+    seat_forces: Vec<f64>,
+    /// Their projection on the reduced columns.
+    reduced: Vec<[f64; FIELDS]>,
 }
 
-/// `sum_k row[k] f[k][b]` for the six interleaved fields: the fields' values at one point.
-/// Two interleaved partial sums halve the dependency chain; the six lanes vectorise (kept out
-/// of line so that the vectoriser sees the loop alone; compiled also for AVX2, chosen at run
-/// time by `multiversion`). No FMA on purpose: the plain multiply-add in the same lane order
-/// gives bit-identical results on every x86-64 CPU (FMA measured no faster here).
-#[multiversion::multiversion(targets("x86_64+avx2"))]
-fn gather6(row: &[f64], f: &[Fields6]) -> Fields6 {
-    let mut s0 = [0.0; 6];
-    let mut s1 = [0.0; 6];
-    let pairs = row.len() / 2;
-    for (r, fk) in row.chunks_exact(2).zip(f.chunks_exact(2)) {
-        for b in 0..6 {
-            s0[b] += r[0] * fk[0][b];
-            s1[b] += r[1] * fk[1][b];
+impl Workspace {
+    fn for_basis(basis: &SupportBasis) -> Workspace {
+        Workspace {
+            fields: vec![0.0; padded_len(basis.cols)],
+            seat_forces: vec![0.0; padded_len(basis.rows)],
+            reduced: vec![[0.0; FIELDS]; basis.cols],
         }
     }
-    if row.len() % 2 == 1 {
-        let k = 2 * pairs;
-        for b in 0..6 {
-            s0[b] += row[k] * f[k][b];
-        }
-    }
-    std::array::from_fn(|b| s0[b] + s1[b])
 }
 
-/// `out[k][b] += row[k] g[b]`: point loads `g` at one point (mode shape `row`) added to the
-/// generalized forces, sum over points of F sin(k pi x / L). Compiled also for AVX2.
+/// `out[k] += g row[k]` over the modes of one rail block: a point load at one point (mode
+/// shapes `row`) added to the generalized forces. Compiled also for AVX2.
 #[multiversion::multiversion(targets("x86_64+avx2"))]
-fn scatter6(row: &[f64], g: &Fields6, out: &mut [Fields6]) {
-    for (r, o) in row.iter().zip(out.iter_mut()) {
-        for b in 0..6 {
-            o[b] += r * g[b];
-        }
+fn axpy(row: &[f64], g: f64, out: &mut [f64]) {
+    for (o, r) in out.iter_mut().zip(row) {
+        *o += g * r;
     }
 }
 
@@ -267,11 +247,7 @@ impl FlexibleTrack {
             sleepers: params.sleeper_count,
         };
         let sleeper_x = params.sleeper_positions();
-        let phi_sleeper: Vec<f64> = sleeper_x.iter().flat_map(|&x| mode_row(x, l, n)).collect();
-        let ns = sleeper_x.len();
-        let phi_sleeper_t: Vec<f64> = (0..n * ns)
-            .map(|j| phi_sleeper[(j % ns) * n + j / ns])
-            .collect();
+        let basis = SupportBasis::new(&sleeper_x, l, n);
         let phi_wheel: Vec<f64> = wheel_x
             .iter()
             .flatten()
@@ -311,19 +287,14 @@ impl FlexibleTrack {
             layout,
             sleeper_x,
             wheel_x,
-            phi_sleeper,
-            phi_sleeper_t,
+            scratch: Mutex::new(Workspace::for_basis(&basis)),
+            basis,
             phi_wheel,
             modal_stiffness,
             mass,
             inv_mass,
             head_lever,
             omega_max: OnceLock::new(),
-            scratch: Mutex::new(Workspace {
-                fields: vec![[0.0; 6]; n],
-                modal: vec![[0.0; 6]; n],
-                seat_forces: vec![[0.0; 6]; ns],
-            }),
         })
     }
 
@@ -396,37 +367,43 @@ impl FlexibleTrack {
         let ns = lay.sleepers;
 
         let mut guard = self.scratch.try_lock();
-        let mut local = Workspace::default();
+        let mut local;
         let ws: &mut Workspace = match guard.as_mut() {
             Ok(g) => g,
-            Err(_) => &mut local,
+            Err(_) => {
+                local = Workspace::for_basis(&self.basis);
+                &mut local
+            }
         };
-        ws.fields.resize(n, [0.0; 6]);
-        ws.modal.resize(n, [0.0; 6]);
-        ws.seat_forces.resize(ns, [0.0; 6]);
+        let basis = &self.basis;
         // The fastening forces are linear in the rail's motion at the seat, so combine
         // displacement and velocity in modal space first (6 fields instead of 12 to sample at
         // the sleepers): per rail, the pad's vertical force kpv z + cpv z', its moment
         // a (kpv theta + cpv theta') and the lateral force kph (y - d theta) + cph (y' - d theta').
+        // Modes that sample the sleepers alike are folded onto one reduced column.
+        ws.fields.fill(0.0);
         for side in 0..2 {
             let blk = |m: usize| (3 * side + m) * n;
             let (zq, zv) = (&qr[blk(VERTICAL)..][..n], &vr[blk(VERTICAL)..][..n]);
             let (yq, yv) = (&qr[blk(LATERAL)..][..n], &vr[blk(LATERAL)..][..n]);
             let (tq, tv) = (&qr[blk(TORSION)..][..n], &vr[blk(TORSION)..][..n]);
-            for (k, fk) in ws.fields.iter_mut().enumerate() {
-                fk[3 * side + VERTICAL] = kpv * zq[k] + cpv * zv[k];
-                fk[3 * side + TORSION] = a * (kpv * tq[k] + cpv * tv[k]);
-                fk[3 * side + LATERAL] = kph * (yq[k] - d * tq[k]) + cph * (yv[k] - d * tv[k]);
+            for (k, &(c, sg)) in basis.fold.iter().enumerate() {
+                if sg == 0.0 {
+                    continue;
+                }
+                let b = 3 * side;
+                ws.fields[slot(c, b + VERTICAL)] += sg * (kpv * zq[k] + cpv * zv[k]);
+                ws.fields[slot(c, b + TORSION)] += sg * (a * (kpv * tq[k] + cpv * tv[k]));
+                ws.fields[slot(c, b + LATERAL)] +=
+                    sg * (kph * (yq[k] - d * tq[k]) + cph * (yv[k] - d * tv[k]));
             }
         }
 
         for i in 0..ns {
-            let row = &self.phi_sleeper[i * n..(i + 1) * n];
-            let r = gather6(row, &ws.fields);
+            let r = dots6(basis.support_row(i), &ws.fields);
             let si = lay.sleeper(i, 0);
             let (zs, ys, ps) = (q[si], q[si + 1], q[si + 2]);
             let (zsd, ysd, psd) = (v[si], v[si + 1], v[si + 2]);
-            let mut g = [0.0; 6];
             let mut sleeper_f = [0.0; 3];
             sleeper_f[1] -= p.sleeper_lateral_stiffness * ys + p.sleeper_lateral_damping * ysd;
             for (side, &y_seat) in seat_y.iter().enumerate() {
@@ -440,9 +417,9 @@ impl FlexibleTrack {
                 // The lateral pad spring at the foot, d below the torsion centre:
                 // f_y = kph (y - d theta - Y_s) + cph (rates).
                 let fy = r[b + LATERAL] - kph * ys - cph * ysd;
-                g[b + VERTICAL] = -(fp + fm);
-                g[b + LATERAL] = -fy;
-                g[b + TORSION] = -a * (fp - fm) + d * fy;
+                ws.seat_forces[slot(i, b + VERTICAL)] = -(fp + fm);
+                ws.seat_forces[slot(i, b + LATERAL)] = -fy;
+                ws.seat_forces[slot(i, b + TORSION)] = -a * (fp - fm) + d * fy;
                 sleeper_f[0] += fp + fm;
                 sleeper_f[1] += fy;
                 sleeper_f[2] += fp * (y_seat + a) + fm * (y_seat - a);
@@ -475,40 +452,41 @@ impl FlexibleTrack {
             out[si] = sleeper_f[0];
             out[si + 1] = sleeper_f[1];
             out[si + 2] = sleeper_f[2];
-            ws.seat_forces[i] = g;
         }
         // Modal forces of the fastenings: sum over sleepers of F_i sin(k pi x_i / L), as a
-        // product with the transposed mode-shape matrix (one pass per mode, no scatter).
-        for (k, m) in ws.modal.iter_mut().enumerate() {
-            *m = gather6(&self.phi_sleeper_t[k * ns..(k + 1) * ns], &ws.seat_forces);
-        }
-
-        if let Some(forces) = forces {
-            for (wset, pair) in forces.iter().enumerate() {
-                for (side, f) in pair.iter().enumerate() {
-                    let w = wset * 2 + side;
-                    let row = &self.phi_wheel[w * n..(w + 1) * n];
-                    let mut g = [0.0; 6];
-                    let b = 3 * side;
-                    g[b + VERTICAL] = f.vertical;
-                    g[b + LATERAL] = f.lateral;
-                    // Moment about +X of the vertical force at lever e and the lateral force
-                    // at the head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
-                    g[b + TORSION] =
-                        f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
-                    scatter6(row, &g, &mut ws.modal);
-                }
-            }
+        // product with the transposed mode-shape matrix on the reduced columns (one pass per
+        // column, no scatter), unfolded below.
+        for (c, m) in ws.reduced.iter_mut().enumerate() {
+            *m = dots6(basis.column_row(c), &ws.seat_forces);
         }
 
         // Rail beams: the modal stiffness (diagonal, no internal damping) and the modal
-        // forces of the supports and the wheels.
+        // forces of the supports.
         for b in 0..6 {
             let motion = b % 3;
             let ks = &self.modal_stiffness[motion * n..(motion + 1) * n];
             let (ob, qb) = (&mut out[b * n..(b + 1) * n], &qr[b * n..(b + 1) * n]);
             for (k, o) in ob.iter_mut().enumerate() {
-                *o = ws.modal[k][b] - ks[k] * qb[k];
+                let (c, sg) = basis.fold[k];
+                *o = sg * ws.reduced[c][b] - ks[k] * qb[k];
+            }
+        }
+
+        // The wheels' point loads: F sin(k pi x_w / L) on the modes of their rail.
+        if let Some(forces) = forces {
+            for (wset, pair) in forces.iter().enumerate() {
+                for (side, f) in pair.iter().enumerate() {
+                    let w = wset * 2 + side;
+                    let row = &self.phi_wheel[w * n..(w + 1) * n];
+                    let b = 3 * side;
+                    // Moment about +X of the vertical force at lever e and the lateral force
+                    // at the head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
+                    let moment =
+                        f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
+                    for (m, g) in [(VERTICAL, f.vertical), (LATERAL, f.lateral), (TORSION, moment)] {
+                        axpy(row, g, &mut out[(b + m) * n..(b + m + 1) * n]);
+                    }
+                }
             }
         }
     }

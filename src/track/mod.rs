@@ -23,6 +23,7 @@ pub mod flexible;
 pub mod params;
 pub mod route;
 pub mod solve;
+mod kernels;
 
 pub use flexible::{DofLayout, FlexibleTrack};
 pub use params::{TrackError, TrackParams};
