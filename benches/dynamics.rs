@@ -74,6 +74,19 @@ impl<G: ContactGeometry> ContactGeometry for TimedGeometry<G> {
     }
 }
 
+/// CPU time of this thread so far (s), from /proc/thread-self/stat (utime + stime, in clock
+/// ticks of 1/100 s on Linux); None where it is unavailable. On a shared machine the wall
+/// clock also counts the time other processes hold the core: the CPU time does not.
+fn thread_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    // Fields after the command name (which is in parentheses and may contain spaces).
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let utime: f64 = f.get(11)?.parse().ok()?;
+    let stime: f64 = f.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
+}
+
 /// Time of one contact-force evaluation (Hertz ellipse + SHE) with tread-like inputs (s).
 fn contact_call_time(p: &Params) -> f64 {
     let n = 200_000;
@@ -109,6 +122,7 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
     track_ns.store(0, Ordering::Relaxed);
     geo_ns.store(0, Ordering::Relaxed);
     geo_calls.store(0, Ordering::Relaxed);
+    let cpu0 = thread_cpu_seconds();
     let wall = Instant::now();
     let mut n = 0usize;
     let mut failure = None;
@@ -120,6 +134,7 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
         n += 1;
     }
     let wall = wall.elapsed().as_secs_f64();
+    let cpu = cpu0.and_then(|c0| thread_cpu_seconds().map(|c1| c1 - c0));
     let sim_t = sim.state().time;
     let track_s = track_ns.load(Ordering::Relaxed) as f64 * 1e-9;
     let geo_s = geo_ns.load(Ordering::Relaxed) as f64 * 1e-9;
@@ -135,6 +150,9 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
     println!("  {:.2} s simulated at {:.1} km/h, set-up {setup:.3} s", sim_t, p.solver.speed * 3.6);
     println!("  internal step {:.3e} s, communication step {comm} s, {n} steps, {calls:.0} geometry calls", h);
     println!("  wall {:.3} s, real-time factor {:.3}", wall, sim_t / wall);
+    if let Some(cpu) = cpu.filter(|c| *c > 0.0) {
+        println!("  CPU {:.2} s, real-time factor on CPU time {:.3} (the core's share this process got: {:.0} %)", cpu, sim_t / cpu, 100.0 * cpu / wall);
+    }
     println!(
         "  shares: vehicle+integration {:.1} %, track {:.1} %, geometry {:.1} %, contact {:.1} %",
         100.0 * vehicle_s / wall,

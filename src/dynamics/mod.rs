@@ -274,10 +274,9 @@ impl Simulation {
         let implicit_on = self.implicit();
         let implicit = implicit_on && !self.links.is_empty();
         let st = &mut self.state;
-        for i in 0..st.q.len() {
-            let (a, am) = (st.a[i], st.a_prev[i]);
-            st.q[i] += st.v[i] * h + (0.5 + psi) * a * h * h - psi * am * h * h;
-            st.v[i] += (1.0 + phi) * a * h - phi * am * h;
+        for (((q, v), &a), &am) in st.q.iter_mut().zip(st.v.iter_mut()).zip(&st.a).zip(&st.a_prev) {
+            *q += *v * h + (0.5 + psi) * a * h * h - psi * am * h * h;
+            *v += (1.0 + phi) * a * h - phi * am * h;
         }
         if implicit {
             let m = &self.model;

@@ -31,7 +31,7 @@
 use std::sync::{Mutex, OnceLock};
 
 use super::params::{TrackError, TrackParams};
-use super::kernels::{dots6, padded_len, slot, SupportBasis, FIELDS};
+use super::kernels::{dots6, dots_wheels, padded_len, slot, SupportBasis, FIELDS, WHEELS};
 use super::{RailMotion, TrackModel, WheelForces};
 use crate::geometry::RailOffset;
 
@@ -153,45 +153,6 @@ impl Clone for FlexibleTrack {
 /// Mode shape sin(k pi x / L) for k = 1..n at position x.
 fn mode_row(x: f64, length: f64, n: usize) -> impl Iterator<Item = f64> {
     (1..=n).map(move |k| (k as f64 * std::f64::consts::PI * x / length).sin())
-}
-
-/// `(row . a, row . c)`: two dot products sharing the loads of `row`, with four independent
-/// lanes each so that the compiler vectorises them.
-#[inline]
-fn dot2(row: &[f64], a: &[f64], c: &[f64]) -> (f64, f64) {
-    let mut sa = [0.0f64; 4];
-    let mut sc = [0.0f64; 4];
-    let rows = row.chunks_exact(4);
-    let tail = rows.remainder();
-    for ((r, a4), c4) in rows.zip(a.chunks_exact(4)).zip(c.chunks_exact(4)) {
-        for l in 0..4 {
-            sa[l] += r[l] * a4[l];
-            sc[l] += r[l] * c4[l];
-        }
-    }
-    let base = row.len() - tail.len();
-    let mut ta = (sa[0] + sa[2]) + (sa[1] + sa[3]);
-    let mut tc = (sc[0] + sc[2]) + (sc[1] + sc[3]);
-    for (k, r) in tail.iter().enumerate() {
-        ta += r * a[base + k];
-        tc += r * c[base + k];
-    }
-    (ta, tc)
-}
-
-/// `[row . q_b ..., row . v_b ...]` for the six modal blocks `b` of `q` and `v` (each of length
-/// `row.len()`): the rail displacements and velocities at one point, for both rails and all
-/// three motions. Compiled also for AVX2 (same lane order: bit-identical).
-#[multiversion::multiversion(targets("x86_64+avx2"))]
-fn gather12(row: &[f64], q: &[f64], v: &[f64]) -> [f64; 12] {
-    let n = row.len();
-    let mut out = [0.0; 12];
-    for b in 0..6 {
-        let (dq, dv) = dot2(row, &q[b * n..(b + 1) * n], &v[b * n..(b + 1) * n]);
-        out[b] = dq;
-        out[6 + b] = dv;
-    }
-    out
 }
 
 /// Work space of `generalized_forces`, reused so that the hot path does not allocate.
@@ -569,23 +530,25 @@ impl TrackModel for FlexibleTrack {
     /// point; a contact point at lateral offset e then moves vertically by z + e theta.
     fn rail_under_wheels(&self, q: &[f64], v: &[f64]) -> [[RailMotion; 2]; 2] {
         let n = self.layout.modes;
-        let nr = 6 * n;
+        // r[b][0 | 1][w]: block b (3 side + motion) of q | v at wheel w = 2 wheelset + side.
+        let r: [[[f64; WHEELS]; 2]; 6] = std::array::from_fn(|b| {
+            dots_wheels(&self.phi_wheel, &q[b * n..(b + 1) * n], &v[b * n..(b + 1) * n])
+        });
+        let h = self.head_lever;
         let mut out = [[RailMotion::default(); 2]; 2];
         for (ws, pair) in out.iter_mut().enumerate() {
             for (side, m) in pair.iter_mut().enumerate() {
                 let w = ws * 2 + side;
-                let r = gather12(&self.phi_wheel[w * n..(w + 1) * n], &q[..nr], &v[..nr]);
-                let b = 3 * side;
-                let h = self.head_lever;
+                let at = |motion: usize, d: usize| r[3 * side + motion][d][w];
                 m.offset = RailOffset {
-                    lateral: r[b + LATERAL] + h * r[b + TORSION],
-                    vertical: r[b + VERTICAL],
-                    roll: r[b + TORSION],
+                    lateral: at(LATERAL, 0) + h * at(TORSION, 0),
+                    vertical: at(VERTICAL, 0),
+                    roll: at(TORSION, 0),
                 };
                 m.velocity = RailOffset {
-                    lateral: r[6 + b + LATERAL] + h * r[6 + b + TORSION],
-                    vertical: r[6 + b + VERTICAL],
-                    roll: r[6 + b + TORSION],
+                    lateral: at(LATERAL, 1) + h * at(TORSION, 1),
+                    vertical: at(VERTICAL, 1),
+                    roll: at(TORSION, 1),
                 };
             }
         }

@@ -90,6 +90,84 @@ unsafe fn dots6_avx(row: &[f64], f: &[f64]) -> [f64; FIELDS] {
     out
 }
 
+/// Number of wheels whose mode-shape rows `dots_wheels` takes at once.
+pub const WHEELS: usize = 4;
+
+/// `(rows_w . a, rows_w . c)` for the four rows w of `rows` (row-major, each `a.len()` long):
+/// the rail's displacement field `a` and velocity field `c` (one modal block each) under the
+/// four wheels. Each vector is loaded once for the four rows. Lanes of four, added as
+/// (0 + 2) + (1 + 3), then the tail in order: bit-identical with and without AVX.
+pub fn dots_wheels(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS]; 2] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked just above).
+            return unsafe { dots_wheels_avx(rows, a, c) };
+        }
+    }
+    dots_wheels_portable(rows, a, c)
+}
+
+/// The tail of `dots_wheels` beyond the last full lane group, added to the lane sums.
+fn wheels_tail(rows: &[f64], a: &[f64], c: &[f64], sums: &mut [[f64; WHEELS]; 2]) {
+    let n = a.len();
+    for j in n - n % LANES..n {
+        for w in 0..WHEELS {
+            sums[0][w] += rows[w * n + j] * a[j];
+            sums[1][w] += rows[w * n + j] * c[j];
+        }
+    }
+}
+
+/// `dots_wheels` in portable code.
+fn dots_wheels_portable(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS]; 2] {
+    let n = a.len();
+    let mut acc = [[[0.0f64; LANES]; WHEELS]; 2];
+    for j in (0..n - n % LANES).step_by(LANES) {
+        for w in 0..WHEELS {
+            let r = &rows[w * n + j..w * n + j + LANES];
+            for l in 0..LANES {
+                acc[0][w][l] += r[l] * a[j + l];
+                acc[1][w][l] += r[l] * c[j + l];
+            }
+        }
+    }
+    let mut sums = acc.map(|f| f.map(|x| (x[0] + x[2]) + (x[1] + x[3])));
+    wheels_tail(rows, a, c, &mut sums);
+    sums
+}
+
+/// `dots_wheels` with 256-bit registers, the same operations in the same order.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn dots_wheels_avx(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS]; 2] {
+    use std::arch::x86_64::{_mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+    let n = a.len();
+    assert!(rows.len() >= WHEELS * n && c.len() >= n, "dots_wheels: rows or c too short");
+    let mut acc = [[_mm256_setzero_pd(); WHEELS]; 2];
+    for j in (0..n - n % LANES).step_by(LANES) {
+        // SAFETY: j + 4 <= n, and every row holds n doubles (asserted above).
+        let av = _mm256_loadu_pd(a.as_ptr().add(j));
+        let cv = _mm256_loadu_pd(c.as_ptr().add(j));
+        for w in 0..WHEELS {
+            let r = _mm256_loadu_pd(rows.as_ptr().add(w * n + j));
+            acc[0][w] = _mm256_add_pd(acc[0][w], _mm256_mul_pd(r, av));
+            acc[1][w] = _mm256_add_pd(acc[1][w], _mm256_mul_pd(r, cv));
+        }
+    }
+    let mut sums = [[0.0; WHEELS]; 2];
+    for (s, f) in sums.iter_mut().zip(acc) {
+        for (o, v) in s.iter_mut().zip(f) {
+            let mut l = [0.0; LANES];
+            // SAFETY: `l` holds 4 doubles.
+            _mm256_storeu_pd(l.as_mut_ptr(), v);
+            *o = (l[0] + l[2]) + (l[1] + l[3]);
+        }
+    }
+    wheels_tail(rows, a, c, &mut sums);
+    sums
+}
+
 /// The mode shapes at the supports in the form the kernels use.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SupportBasis {
@@ -184,6 +262,19 @@ mod tests {
         let f: Vec<f64> = (0..64 * FIELDS).map(|i| ((i * 13 % 29) as f64 * 0.37).cos() * 1e3).collect();
         let portable = dots6_portable(&row, &f);
         assert_eq!(dots6(&row, &f).map(f64::to_bits), portable.map(f64::to_bits));
+        for n in [120, 7] {
+            let rows: Vec<f64> = (0..WHEELS * n).map(|i| ((i * 7 % 23) as f64 * 0.11).sin()).collect();
+            let (a, c) = (&f[..n], &f[n..2 * n]);
+            let bits = |x: [[f64; WHEELS]; 2]| x.map(|r| r.map(f64::to_bits));
+            assert_eq!(bits(dots_wheels(&rows, a, c)), bits(dots_wheels_portable(&rows, a, c)));
+            // And against the plain sums, to rounding (1e-12 of the sum of magnitudes).
+            let got = dots_wheels(&rows, a, c);
+            for w in 0..WHEELS {
+                let want: f64 = (0..n).map(|j| rows[w * n + j] * a[j]).sum();
+                let scale: f64 = (0..n).map(|j| (rows[w * n + j] * a[j]).abs()).sum();
+                assert!((got[0][w] - want).abs() <= 1e-12 * scale);
+            }
+        }
     }
 
     /// The folded products equal the dense ones sum_k sin(k pi x_i / L) f_k (and the
