@@ -49,6 +49,9 @@ impl<T: TrackModel> TrackModel for TimedTrack<T> {
     fn max_circular_frequency(&self) -> f64 {
         self.inner.max_circular_frequency()
     }
+    fn max_damping_rate(&self) -> f64 {
+        self.inner.max_damping_rate()
+    }
     fn mechanical_energy(&self, q: &[f64], v: &[f64]) -> f64 {
         self.inner.mechanical_energy(q, v)
     }

@@ -44,7 +44,8 @@ pub struct SolverParams {
     /// Zhai's parameters psi and phi.
     pub zhai_psi: f64,
     pub zhai_phi: f64,
-    /// Fraction of the stability limit used as the internal step (omega dt <= 2 safety ...).
+    /// Fraction of Zhai's stability limit used as the internal step, dt = safety x
+    /// 2 / (sqrt(omega^2 + c^2) + c) (`system::zhai_step_limit`), in [0.01, 0.9].
     pub step_safety: f64,
     /// 1: the creep forces' damping of the lateral slip velocities (wheelset and rail head) is
     /// integrated linearly implicitly (see `Simulation::substep`), so the light rail head does
@@ -121,7 +122,7 @@ pub const RANGES: &[(&str, f64, f64)] = &[
     ("solver.start_position", -1.0e5, 1.0e6),
     ("solver.zhai_psi", 0.0, 0.5),
     ("solver.zhai_phi", 0.0, 0.5),
-    ("solver.step_safety", 0.01, 0.5),
+    ("solver.step_safety", 0.01, 0.9),
     ("solver.implicit_creep", 0.0, 1.0),
 ];
 

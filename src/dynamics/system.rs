@@ -608,9 +608,15 @@ impl Model {
     /// omega^2 <= omega_vehicle^2 + omega_track^2 + omega_rail^2 (Weyl's inequality for the sum
     /// of the stiffness operators: the vehicle's with the linearised Hertz springs to ground,
     /// the track's own, and the Hertz springs' rail side, k_H times the rail's point inertance),
-    /// and the fastest damping rate c (creep and suspension, the creep's rail side alike): the
-    /// explicit limit 2 / (sqrt(omega^2 + c^2/4) + c/2) of the damped oscillator, times
-    /// `solver.step_safety`.
+    /// and the fastest damping rate c <= c_vehicle + c_track + c_rail (creep and suspension,
+    /// the track's own, the creep's rail side; Weyl alike), times `solver.step_safety`:
+    /// the limit 2 / (sqrt(omega^2 + c^2) + c) of Zhai's method (psi = phi = 1/2), which meets
+    /// the undamped limit omega dt = 2 (the central difference) and the pure damper's
+    /// c dt = 1 (the velocity update is then the second-order Adams-Bashforth formula). Below
+    /// a safety of 0.9 the scheme is stable for every damping ratio (the amplification
+    /// matrix's spectral radius, a test). The central difference's own damped limit
+    /// 2 / (sqrt(omega^2 + c^2/4) + c/2) (used before) is not: with Zhai's velocity update it
+    /// is unstable from damping ratios near 0.5 at a safety of 0.6.
     pub fn stable_step(&self, s: f64, speed: f64, q: &[f64], v: &[f64], wear: &[[f64; 2]; 2]) -> Result<f64, String> {
         let a0 = self.vehicle_acc(s, speed, q, v, wear)?;
         let mut kq = nalgebra::DMatrix::<f64>::zeros(NDOF, NDOF);
@@ -653,8 +659,10 @@ impl Model {
         let w2 = scaled(&kq) + self.track.max_circular_frequency().powi(2) + w2_rail;
         // With the implicit creep update the rail side of the creep damping is unconditionally
         // stable (implicit Euler on the slip velocity) and leaves the step.
-        let c = scaled(&cv) + if self.params.solver.implicit_creep > 0.5 { 0.0 } else { c_rail };
-        let limit = 2.0 / ((w2 + 0.25 * c * c).sqrt() + 0.5 * c);
+        let c = scaled(&cv)
+            + self.track.max_damping_rate()
+            + if self.params.solver.implicit_creep > 0.5 { 0.0 } else { c_rail };
+        let limit = zhai_step_limit(w2, c);
         if !limit.is_finite() || limit <= 0.0 {
             return Err(format!("no stable step: omega^2 = {w2}, damping rate = {c}"));
         }
@@ -692,6 +700,12 @@ impl Model {
         }
         e
     }
+}
+
+/// The step limit of Zhai's method (psi = phi = 1/2) for the highest squared circular
+/// frequency `w2` (1/s^2) and the fastest damping rate `c` (1/s): 2 / (sqrt(w2 + c^2) + c).
+pub fn zhai_step_limit(w2: f64, c: f64) -> f64 {
+    2.0 / ((w2 + c * c).sqrt() + c)
 }
 
 /// -1 for the left side (index 0), +1 for the right.

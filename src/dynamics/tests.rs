@@ -201,14 +201,14 @@ fn dynamic_settles_to_quasi_static() {
     }
 }
 
-/// Convergence: halving the internal step (step_safety 0.4 -> 0.2) changes the wheel loads by
+/// Convergence: halving the internal step (step_safety 0.8 -> 0.4) changes the wheel loads by
 /// less than 1 % of the static load, sampled every 0.05 s through transition and circle at
 /// 100 km/h.
 #[test]
 fn halving_the_step_changes_loads_less_than_1_percent() {
     let p = params(100.0);
     let mut p2 = p.clone();
-    p2.solver.step_safety = 0.2;
+    p2.solver.step_safety = 0.5 * p.solver.step_safety;
     let (mut a, mut b) = (sim(p.clone()), sim(p2));
     let q0 = p.static_wheel_load();
     let mut worst = 0.0f64;
@@ -433,8 +433,9 @@ impl crate::track::TrackModel for StiffTrack {
 
 /// The internal step follows the highest natural frequency: without damping and creep the
 /// stiffest vehicle mode is the wheelset roll on its Hertz springs, omega^2 = 2 k_H Y^2 / I_wx
-/// with the linearised k_H = 1.5 C_H^(2/3) P^(1/3) cos^2(delta) (eq. 1), so dt = 0.4 x 2 / omega
-/// within 3 %; a track reporting 40 000 rad/s sets dt = 0.8 / sqrt(omega^2 + 40000^2) within 1 %.
+/// with the linearised k_H = 1.5 C_H^(2/3) P^(1/3) cos^2(delta) (eq. 1), so dt = safety x 2 /
+/// omega within 3 %; a track reporting 40 000 rad/s sets dt = 2 safety / sqrt(omega^2 + 40000^2)
+/// within 1 %.
 #[test]
 fn internal_step_from_highest_frequency() {
     let mut p = params(100.0);
@@ -447,11 +448,12 @@ fn internal_step_from_highest_frequency() {
     let kh = 1.5 * p.contact.hertz_coefficient.powf(2.0 / 3.0) * w.normal_load.cbrt() * w.contact_angle.cos().powi(2);
     let omega = (2.0 * kh * w.contact_arm_y.powi(2) / p.vehicle.wheelset_roll_inertia).sqrt();
     let dt = s.internal_step().unwrap();
-    assert!((dt * omega / 0.8 - 1.0).abs() < 0.03, "dt {dt}, omega {omega}");
+    let two_safety = 2.0 * p.solver.step_safety;
+    assert!((dt * omega / two_safety - 1.0).abs() < 0.03, "dt {dt}, omega {omega}");
     let stiff = StiffTrack(RigidTrack::new(1.25), 4.0e4);
     let mut s2 = Simulation::new(p.clone(), Box::new(stiff), geometry(&p)).unwrap();
     let dt2 = s2.internal_step().unwrap();
-    let expect = 0.8 / (omega * omega + 1.6e9).sqrt();
+    let expect = two_safety / (omega * omega + 1.6e9).sqrt();
     assert!((dt2 / expect - 1.0).abs() < 0.01, "dt {dt2} vs {expect}");
 }
 
@@ -516,3 +518,42 @@ fn flexible_track_energy_conserved() {
 }
 
 
+
+
+/// The amplification matrix of Zhai's method (psi = phi = 1/2) for the damped oscillator
+/// x'' = -omega^2 x - 2 xi omega x' at the step dt: the map of (x, v dt, a- dt^2).
+fn zhai_amplification(omega_dt: f64, xi: f64) -> nalgebra::Matrix3<f64> {
+    let (psi, phi) = (0.5, 0.5);
+    nalgebra::Matrix3::from_columns(&[0, 1, 2].map(|j| {
+        let mut s = [0.0; 3];
+        s[j] = 1.0;
+        let [x, v, am] = s;
+        let a = -omega_dt * omega_dt * x - 2.0 * xi * omega_dt * v;
+        nalgebra::Vector3::new(x + v + (0.5 + psi) * a - psi * am, v + (1.0 + phi) * a - phi * am, a)
+    }))
+}
+
+fn spectral_radius(m: nalgebra::Matrix3<f64>) -> f64 {
+    m.complex_eigenvalues().iter().map(|z| z.norm()).fold(0.0, f64::max)
+}
+
+/// The step limit `zhai_step_limit` = 2 / (sqrt(omega^2 + c^2) + c): at safety 0.9 Zhai's
+/// method is stable (spectral radius of the amplification matrix <= 1 + 1e-9) for damping
+/// ratios 0 to 20; the central difference's damped limit 2 / (sqrt(omega^2 + c^2/4) + c/2),
+/// used before, is not at safety 0.6 and damping ratio 1 (radius > 1.05), so the check can fail.
+#[test]
+fn zhai_step_limit_is_stable_for_every_damping_ratio() {
+    use super::system::zhai_step_limit;
+    let omega = 3.0e4;
+    for xi in [0.0, 0.01, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 2.0, 5.0, 20.0] {
+        let c = 2.0 * xi * omega;
+        let dt = 0.9 * zhai_step_limit(omega * omega, c);
+        let r = spectral_radius(zhai_amplification(omega * dt, xi));
+        assert!(r <= 1.0 + 1e-9, "damping ratio {xi}: spectral radius {r}");
+    }
+    let (xi, c) = (1.0, 2.0 * omega);
+    let old = 0.6 * 2.0 / ((omega * omega + 0.25 * c * c).sqrt() + 0.5 * c);
+    let r = spectral_radius(zhai_amplification(omega * old, xi));
+    println!("old damped limit at safety 0.6, damping ratio 1: spectral radius {r}");
+    assert!(r > 1.05, "radius {r}");
+}

@@ -265,6 +265,51 @@ fn implicit_creep_matches_explicit_small_step() {
 
 
 
+/// The default internal step (safety 0.8 of Zhai's limit, with the track's damping rate from
+/// Lanczos) against the small-step solution (safety 0.2, a quarter of the step), on the
+/// flexible track (120 modes) with the real geometry (cant 1:40) at 120 km/h, from the joint
+/// equilibrium in the circle, disturbed as in `implicit_creep_matches_explicit_small_step`:
+/// over 0.15 s, sampled every 1 ms, the wheel loads agree within 1 % of the static load and
+/// the longitudinal and lateral creep forces within 1 % of the reference's largest creep force.
+#[test]
+fn default_step_matches_small_step_on_the_flexible_track() {
+    use crate::track::{FlexibleTrack, TrackParams};
+    let g = table(40.0);
+    let mut p = params(120.0);
+    p.solver.start_position = p.route.analysis_position();
+    let run = |safety: f64| {
+        let mut p = p.clone();
+        p.solver.step_safety = safety;
+        let track = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).unwrap();
+        let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
+        let mut st = s.state().clone();
+        st.v[vehicle::yw(0)] += 0.05;
+        st.q[vehicle::ZC] += 0.003;
+        s.set_state(st).unwrap();
+        let h = s.internal_step().unwrap();
+        let mut out = Vec::new();
+        for _ in 0..150 {
+            s.step(1e-3).unwrap();
+            out.push(s.outputs().wheels);
+        }
+        (h, out)
+    };
+    let (h_ref, reference) = run(0.2);
+    let (h_def, default) = run(p.solver.step_safety);
+    let q0 = p.static_wheel_load();
+    let f_max = reference.iter().flatten().map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs())).fold(0.0, f64::max);
+    let (mut dq, mut df) = (0.0f64, 0.0f64);
+    for (a, b) in reference.iter().zip(&default) {
+        for (x, y) in a.iter().zip(b) {
+            dq = dq.max((x.vertical_load - y.vertical_load).abs());
+            df = df.max((x.lat_creep_force - y.lat_creep_force).abs()).max((x.long_creep_force - y.long_creep_force).abs());
+        }
+    }
+    println!("internal step: small {h_ref:e} s, default {h_def:e} s; largest load difference {:.5} of the static load, creep force difference {:.5} of {f_max:.0} N", dq / q0, df / f_max);
+    assert!(dq < 0.01 * q0, "load difference {dq} N");
+    assert!(df < 0.01 * f_max, "creep force difference {df} N of {f_max} N");
+}
+
 /// The sign of the attack angle (the output's convention: positive with the wheelset's front
 /// towards the high rail): in a bogie curving on R = 800 m at 80, 100 and 120 km/h (100 mm,
 /// 1:40), the leading wheelset is under-radial (front towards the high rail, angle > 0) and the

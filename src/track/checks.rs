@@ -549,3 +549,38 @@ fn zhai_scheme_energy_error_is_bounded_without_drift() {
     assert!((last - first).abs() < 5e-4);
     assert!(max < 1e-2);
 }
+
+
+/// The track's damping rate for the step (`TrackModel::max_damping_rate`, Lanczos) against the
+/// largest eigenvalue of the dense M^-1/2 C M^-1/2 (20 modes, 415 DOFs): not below it, and above
+/// it by at most 1e-4 relative (the Ritz value's residual after 80 steps is added on purpose;
+/// measured 1.1e-5), a step shorter by that fraction; and well inside the Gershgorin bound it replaces (at least a
+/// third lower: 120 modes give 4.8e3 against 2.4e4 1/s).
+#[test]
+fn damping_rate_is_the_largest_eigenvalue_of_the_scaled_damping() {
+    let p = TrackParams { mode_count: 20, ..TrackParams::default() };
+    let track = FlexibleTrack::centred(p, 1.25).unwrap();
+    let n = track.dof();
+    let m = track.mass_diagonal().to_vec();
+    let zero = vec![0.0; n];
+    let mut e = vec![0.0; n];
+    let mut col = vec![0.0; n];
+    let mut c = nalgebra::DMatrix::<f64>::zeros(n, n);
+    let mut gershgorin = vec![0.0f64; n];
+    for j in 0..n {
+        e[j] = 1.0;
+        track.generalized_forces(&zero, &e, None, &mut col);
+        e[j] = 0.0;
+        for i in 0..n {
+            c[(i, j)] = -col[i] / (m[i] * m[j]).sqrt();
+            gershgorin[i] += c[(i, j)].abs();
+        }
+    }
+    let sym = 0.5 * (&c + c.transpose());
+    let exact = sym.symmetric_eigenvalues().iter().cloned().fold(0.0f64, f64::max);
+    let bound = track.max_damping_rate();
+    let g = gershgorin.iter().cloned().fold(0.0f64, f64::max);
+    println!("damping rate: Lanczos {bound}, dense eigenvalue {exact}, Gershgorin {g} 1/s");
+    assert!(bound >= exact * (1.0 - 1e-12) && bound <= exact * (1.0 + 1e-4), "{bound} vs {exact}");
+    assert!(bound < g / 1.5, "{bound} vs Gershgorin {g}");
+}

@@ -71,6 +71,12 @@ pub trait TrackModel: Send + Sync {
     /// The highest natural circular frequency of the undamped track (rad/s), from which the
     /// dynamics derives its stable step (Zhai's method: omega dt <= about 1.8).
     fn max_circular_frequency(&self) -> f64;
+    /// An upper bound of the track's fastest damping rate (1/s): the largest eigenvalue of
+    /// M^-1/2 C M^-1/2, for the step's damping limit (Zhai's method with psi = phi = 1/2 needs
+    /// c dt < 1 for a pure damper). Zero for a track without damping (the default).
+    fn max_damping_rate(&self) -> f64 {
+        0.0
+    }
     /// Kinetic plus strain energy of the track (J) at (q, v), for the energy balance of the
     /// coupled system; zero for a rigid track (the default).
     fn mechanical_energy(&self, _q: &[f64], _v: &[f64]) -> f64 {

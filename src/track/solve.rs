@@ -276,3 +276,77 @@ pub fn vertical_receptance(
     }
     Ok(out)
 }
+
+/// An estimate from above of the largest eigenvalue of a symmetric positive semi-definite
+/// operator `apply` (y = A x) of dimension `dim`, by the Lanczos method with full
+/// reorthogonalisation (Golub and Van Loan, "Matrix Computations", 4th ed., sec. 10.1):
+/// after m steps the largest Ritz value theta of the tridiagonal T_m and its residual
+/// |beta_m s_m| (s the Ritz vector's last component) bound an eigenvalue of A in
+/// [theta - r, theta + r]; theta + r is returned. The start vector is a fixed pseudo-random
+/// one (deterministic, and not confined to the track's left-right symmetric or antisymmetric
+/// motions as a constant vector would be). `None` on a breakdown (an invariant subspace
+/// found before `steps`) or a non-finite value: the caller keeps a rigorous bound instead.
+pub(crate) fn lanczos_largest_eigenvalue(
+    dim: usize,
+    steps: usize,
+    mut apply: impl FnMut(&[f64], &mut [f64]),
+) -> Option<f64> {
+    let m = steps.min(dim);
+    if m == 0 {
+        return None;
+    }
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let mut basis: Vec<Vec<f64>> = Vec::with_capacity(m);
+    let mut q: Vec<f64> = (0..dim).map(|i| ((i as f64 + 1.0) * 12.9898).sin() + 0.01).collect();
+    let norm = dot(&q, &q).sqrt();
+    q.iter_mut().for_each(|x| *x /= norm);
+    let (mut alpha, mut beta) = (Vec::with_capacity(m), Vec::with_capacity(m));
+    let mut w = vec![0.0; dim];
+    for _ in 0..m {
+        apply(&q, &mut w);
+        let a = dot(&q, &w);
+        alpha.push(a);
+        basis.push(q.clone());
+        // Full reorthogonalisation, twice ("twice is enough").
+        for _ in 0..2 {
+            for b in &basis {
+                let c = dot(b, &w);
+                w.iter_mut().zip(b).for_each(|(x, y)| *x -= c * y);
+            }
+        }
+        let bnorm = dot(&w, &w).sqrt();
+        if !bnorm.is_finite() || !a.is_finite() {
+            return None;
+        }
+        beta.push(bnorm);
+        if basis.len() == m {
+            break;
+        }
+        if bnorm <= 1e-13 * alpha.iter().fold(0.0f64, |s, x| s.max(x.abs())) {
+            return None;
+        }
+        q.iter_mut().zip(&w).for_each(|(x, y)| *x = y / bnorm);
+    }
+    let k = alpha.len();
+    let t = nalgebra::DMatrix::from_fn(k, k, |i, j| {
+        if i == j {
+            alpha[i]
+        } else if i + 1 == j {
+            beta[i]
+        } else if j + 1 == i {
+            beta[j]
+        } else {
+            0.0
+        }
+    });
+    let eig = nalgebra::SymmetricEigen::new(t);
+    let (top, theta) = eig
+        .eigenvalues
+        .iter()
+        .cloned()
+        .enumerate()
+        .fold((0, f64::NEG_INFINITY), |best, (i, v)| if v > best.1 { (i, v) } else { best });
+    let residual = (beta[k - 1] * eig.eigenvectors[(k - 1, top)]).abs();
+    let bound = theta + residual;
+    bound.is_finite().then_some(bound)
+}
