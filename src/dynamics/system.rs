@@ -219,6 +219,18 @@ fn rail_inertance(track: &dyn TrackModel) -> RailProbe {
     (out, responses, cross)
 }
 
+/// The index of the first entry of `x` that is NaN or infinite. The common case (all finite)
+/// runs as a branch-free OR of the exponent test, which vectorises; only a hit searches.
+fn first_non_finite(x: &[f64]) -> Option<usize> {
+    const EXP: u64 = 0x7ff0_0000_0000_0000;
+    let any = x.iter().fold(0u64, |acc, v| acc | u64::from(v.to_bits() & EXP == EXP));
+    if any == 0 {
+        None
+    } else {
+        x.iter().position(|v| !v.is_finite())
+    }
+}
+
 /// The index ranges of the nonzero entries of `x`.
 fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
     let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
@@ -352,7 +364,7 @@ impl Model {
         if let Some(l) = links.as_deref_mut() {
             l.clear();
         }
-        if let Some(i) = q.iter().chain(v.iter()).position(|x| !x.is_finite()) {
+        if let Some(i) = first_non_finite(q).or_else(|| first_non_finite(v).map(|i| q.len() + i)) {
             return Err(format!("state is not finite (entry {i}) at t = {time} s, s = {s} m"));
         }
         let p = &self.params;
@@ -531,7 +543,7 @@ impl Model {
         }
         self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
         out.rail_forces = forces;
-        if let Some(d) = acc.iter().position(|x| !x.is_finite()) {
+        if let Some(d) = first_non_finite(acc) {
             return Err(format!("acceleration of DOF {d} is not finite at t = {time} s, s = {s} m"));
         }
         Ok(out)

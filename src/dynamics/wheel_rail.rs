@@ -53,16 +53,22 @@ pub fn hertz_ellipse(curv_a: f64, curv_b: f64, load: f64, e_star: f64) -> HertzE
     } else {
         // ratio(k) decreases monotonically from infinity (k -> 0) to 1 (k = 1). Newton's method
         // in x = ln k from Greenwood's estimate k ~ (A/B)^(2/3), with a bracket kept for a
-        // bisection fallback.
+        // bisection fallback. f(x) = ln(N / D) - ln(A/B) with N = E/k^2 - K, D = K - E
+        // (m = 1 - k^2); from dK/dm = (E - (1 - m) K) / (2 m (1 - m)) and dE/dm = (E - K) / (2 m)
+        // (Abramowitz and Stegun 17.3.10-11) and dm/dx = -2 k^2: dN/dx = K - 2 E / k^2 and
+        // dD/dx = -E, so f'(x) = (K - 2 E / k^2) / N + E / D.
+        let ln_ratio = ratio.ln();
         let f = |x: f64| {
             let k = x.exp();
-            let (kk, ee) = elliptic_ke(1.0 - k * k);
-            ((ee / (k * k) - kk) / (kk - ee)).ln() - ratio.ln()
+            let k2 = k * k;
+            let (kk, ee) = elliptic_ke(1.0 - k2);
+            let (num, den) = (ee / k2 - kk, kk - ee);
+            ((num / den).ln() - ln_ratio, (kk - 2.0 * ee / k2) / num + ee / den)
         };
         let (mut lo, mut hi) = (1e-6f64.ln(), -1e-12);
         let mut x = (2.0 / 3.0) * (1.0 / ratio).ln();
         for _ in 0..60 {
-            let fx = f(x);
+            let (fx, d) = f(x);
             if fx > 0.0 {
                 lo = x;
             } else {
@@ -71,8 +77,6 @@ pub fn hertz_ellipse(curv_a: f64, curv_b: f64, load: f64, e_star: f64) -> HertzE
             if fx.abs() < 1e-13 || hi - lo < 1e-13 {
                 break;
             }
-            let h = 1e-7;
-            let d = (f(x + h) - fx) / h;
             let xn = x - fx / d;
             x = if d < 0.0 && xn > lo && xn < hi { xn } else { 0.5 * (lo + hi) };
         }
