@@ -557,3 +557,32 @@ fn zhai_step_limit_is_stable_for_every_damping_ratio() {
     println!("old damped limit at safety 0.6, damping ratio 1: spectral radius {r}");
     assert!(r > 1.05, "radius {r}");
 }
+
+/// Determinism: the coupled run on the flexible track (60 modes, implicit creep, disturbed
+/// start) gives bit-identical states run to run and on other threads (two at once), as the
+/// FMU's snapshots and users' regression runs need (0.05 s, 50 communication steps).
+#[test]
+fn flexible_track_runs_are_bit_identical_across_runs_and_threads() {
+    use crate::track::{FlexibleTrack, TrackParams};
+    let run = || {
+        let p = params(100.0);
+        let tp = TrackParams { mode_count: 60, ..TrackParams::default() };
+        let track = FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
+        let g = geometry(&p);
+        let mut s = Simulation::new(p, Box::new(track), g).unwrap();
+        let mut st = s.state().clone();
+        st.v[vehicle::yw(0)] += 0.05;
+        s.set_state(st).unwrap();
+        for _ in 0..50 {
+            s.step(1e-3).unwrap();
+        }
+        let st = s.state();
+        st.q.iter().chain(&st.v).chain(&st.a).map(|x| x.to_bits()).collect::<Vec<u64>>()
+    };
+    let here = run();
+    let threads: Vec<_> = (0..2).map(|_| std::thread::spawn(run)).collect();
+    for t in threads {
+        assert!(t.join().unwrap() == here, "a run on another thread differs");
+    }
+    assert!(run() == here, "a second run differs");
+}
