@@ -215,96 +215,86 @@ fn real_dynamic_settles_to_quasi_static() {
 }
 
 
+/// A run on the flexible track (120 modes) with the real geometry, from the joint equilibrium
+/// and disturbed (leading wheelset moving right at 50 mm/s, carbody 3 mm down): the internal
+/// step and the wheel outputs every 1 ms over 0.15 s.
+fn disturbed_flexible_run(p: &Params, g: &Arc<ContactTable>) -> (f64, Vec<[WheelOutput; 4]>) {
+    use crate::track::{FlexibleTrack, TrackParams};
+    let track = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).unwrap();
+    let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
+    let mut st = s.state().clone();
+    st.v[vehicle::yw(0)] += 0.05;
+    st.q[vehicle::ZC] += 0.003;
+    s.set_state(st).unwrap();
+    let h = s.internal_step().unwrap();
+    let mut out = Vec::new();
+    for _ in 0..150 {
+        s.step(1e-3).unwrap();
+        out.push(s.outputs().wheels);
+    }
+    (h, out)
+}
+
+/// The largest differences between two runs' samples: (wheel load, longitudinal or lateral
+/// creep force) in N, and the reference's largest creep force (N).
+fn largest_force_differences(reference: &[[WheelOutput; 4]], other: &[[WheelOutput; 4]]) -> (f64, f64, f64) {
+    let f_max = reference.iter().flatten().map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs())).fold(0.0, f64::max);
+    let (mut dq, mut df) = (0.0f64, 0.0f64);
+    for (a, b) in reference.iter().zip(other) {
+        for (x, y) in a.iter().zip(b) {
+            dq = dq.max((x.vertical_load - y.vertical_load).abs());
+            df = df.max((x.lat_creep_force - y.lat_creep_force).abs()).max((x.long_creep_force - y.long_creep_force).abs());
+        }
+    }
+    (dq, df, f_max)
+}
+
 /// The implicit creep update against the explicit small-step solution, on the flexible track
 /// (120 modes) with the real geometry (cant 1:40) at 120 km/h, starting in the circle in the
-/// joint equilibrium and disturbed (leading wheelset moving right at 50 mm/s, carbody 3 mm
-/// down): over 0.15 s, sampled every 1 ms, the wheel loads agree within 1 % of the static load
-/// and the longitudinal and lateral creep forces within 1 % of the reference's largest creep
-/// force. The implicit run's internal step is printed beside the explicit one's: it must be at
-/// least 1.5 times as long (measured 1.91: 2.10e-5 s against 1.10e-5 s; it is then limited by
-/// the track's own highest frequency, not by the rail head's creep damping).
+/// joint equilibrium and disturbed (`disturbed_flexible_run`): over 0.15 s, sampled every
+/// 1 ms, the wheel loads agree within 1 % of the static load and the longitudinal and lateral
+/// creep forces within 1 % of the reference's largest creep force. The implicit run's internal
+/// step is printed beside the explicit one's: it must be at least 1.5 times as long (measured
+/// with safety 0.4 and the former damped limit: 1.91, 2.10e-5 s against 1.10e-5 s; it is then
+/// limited by the track's own highest frequency, not by the rail head's creep damping).
 #[test]
 fn implicit_creep_matches_explicit_small_step() {
-    use crate::track::{FlexibleTrack, TrackParams};
     let g = table(40.0);
     let mut p = params(120.0);
     p.solver.start_position = p.route.analysis_position();
     let run = |implicit: f64| {
         let mut p = p.clone();
         p.solver.implicit_creep = implicit;
-        let track = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).unwrap();
-        let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
-        let mut st = s.state().clone();
-        st.v[vehicle::yw(0)] += 0.05;
-        st.q[vehicle::ZC] += 0.003;
-        s.set_state(st).unwrap();
-        let h = s.internal_step().unwrap();
-        let mut out = Vec::new();
-        for _ in 0..150 {
-            s.step(1e-3).unwrap();
-            out.push(s.outputs().wheels);
-        }
-        (h, out)
+        disturbed_flexible_run(&p, &g)
     };
     let (h_ref, reference) = run(0.0);
     let (h_imp, implicit) = run(1.0);
     let q0 = p.static_wheel_load();
-    let f_max = reference.iter().flatten().map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs())).fold(0.0, f64::max);
-    let (mut dq, mut df) = (0.0f64, 0.0f64);
-    for (a, b) in reference.iter().zip(&implicit) {
-        for (x, y) in a.iter().zip(b) {
-            dq = dq.max((x.vertical_load - y.vertical_load).abs());
-            df = df.max((x.lat_creep_force - y.lat_creep_force).abs()).max((x.long_creep_force - y.long_creep_force).abs());
-        }
-    }
+    let (dq, df, f_max) = largest_force_differences(&reference, &implicit);
     println!("internal step: explicit {h_ref:e} s, implicit {h_imp:e} s; largest load difference {:.4} of the static load, creep force difference {:.4} of {f_max:.0} N", dq / q0, df / f_max);
     assert!(h_imp > 1.5 * h_ref, "implicit step {h_imp} vs explicit {h_ref}");
     assert!(dq < 0.01 * q0, "load difference {dq} N");
     assert!(df < 0.01 * f_max, "creep force difference {df} N of {f_max} N");
 }
 
-
-
 /// The default internal step (safety 0.8 of Zhai's limit, with the track's damping rate from
 /// Lanczos) against the small-step solution (safety 0.2, a quarter of the step), on the
 /// flexible track (120 modes) with the real geometry (cant 1:40) at 120 km/h, from the joint
-/// equilibrium in the circle, disturbed as in `implicit_creep_matches_explicit_small_step`:
-/// over 0.15 s, sampled every 1 ms, the wheel loads agree within 1 % of the static load and
-/// the longitudinal and lateral creep forces within 1 % of the reference's largest creep force.
+/// equilibrium in the circle, disturbed (`disturbed_flexible_run`): over 0.15 s, sampled every
+/// 1 ms, the wheel loads agree within 1 % of the static load and the longitudinal and lateral
+/// creep forces within 1 % of the reference's largest creep force (measured 0.03 % and
+/// 0.07 %; steps 3.6e-5 s and 9.1e-6 s).
 #[test]
 fn default_step_matches_small_step_on_the_flexible_track() {
-    use crate::track::{FlexibleTrack, TrackParams};
     let g = table(40.0);
     let mut p = params(120.0);
     p.solver.start_position = p.route.analysis_position();
-    let run = |safety: f64| {
-        let mut p = p.clone();
-        p.solver.step_safety = safety;
-        let track = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).unwrap();
-        let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
-        let mut st = s.state().clone();
-        st.v[vehicle::yw(0)] += 0.05;
-        st.q[vehicle::ZC] += 0.003;
-        s.set_state(st).unwrap();
-        let h = s.internal_step().unwrap();
-        let mut out = Vec::new();
-        for _ in 0..150 {
-            s.step(1e-3).unwrap();
-            out.push(s.outputs().wheels);
-        }
-        (h, out)
-    };
-    let (h_ref, reference) = run(0.2);
-    let (h_def, default) = run(p.solver.step_safety);
+    let mut small = p.clone();
+    small.solver.step_safety = 0.2;
+    let (h_ref, reference) = disturbed_flexible_run(&small, &g);
+    let (h_def, default) = disturbed_flexible_run(&p, &g);
     let q0 = p.static_wheel_load();
-    let f_max = reference.iter().flatten().map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs())).fold(0.0, f64::max);
-    let (mut dq, mut df) = (0.0f64, 0.0f64);
-    for (a, b) in reference.iter().zip(&default) {
-        for (x, y) in a.iter().zip(b) {
-            dq = dq.max((x.vertical_load - y.vertical_load).abs());
-            df = df.max((x.lat_creep_force - y.lat_creep_force).abs()).max((x.long_creep_force - y.long_creep_force).abs());
-        }
-    }
+    let (dq, df, f_max) = largest_force_differences(&reference, &default);
     println!("internal step: small {h_ref:e} s, default {h_def:e} s; largest load difference {:.5} of the static load, creep force difference {:.5} of {f_max:.0} N", dq / q0, df / f_max);
     assert!(dq < 0.01 * q0, "load difference {dq} N");
     assert!(df < 0.01 * f_max, "creep force difference {df} N of {f_max} N");
