@@ -6,7 +6,9 @@
 //! track with the explicit creep (`solver.implicit_creep = 0`) for the first 1 s. Prints the
 //! real-time factor (simulated seconds per wall-clock second, one core) and the share of time
 //! spent in the track, the geometry, the contact forces (Hertz ellipse + Shen-Hedrick-Elkins)
-//! and the rest (vehicle assembly, integration). Run: `cargo bench --bench dynamics`.
+//! and the rest (vehicle assembly, integration). Beside the wall-clock factor it prints the
+//! factor on the thread's CPU time (Linux), which does not count the time other processes
+//! held the core on a shared machine. Run: `cargo bench --bench dynamics`.
 
 use railwear::dynamics::standins::RigidTrack;
 use railwear::dynamics::wheel_rail::{hertz_ellipse, shen_hedrick_elkins, Creepage};

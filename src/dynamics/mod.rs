@@ -28,7 +28,9 @@
 //! - Integration: Zhai's explicit method, with the lateral creep forces' damping of the slip
 //!   velocities (wheelset and rail head) split off and taken linearly implicitly
 //!   (`solver.implicit_creep`, `Simulation::substep`), so the light rail head's creep damping
-//!   does not limit the step.
+//!   does not limit the step. The internal step is `solver.step_safety` (0.8) times Zhai's
+//!   limit 2 / (sqrt(omega^2 + c^2) + c) for the bounds of the highest frequency and the
+//!   fastest damping rate (`Model::stable_step`).
 //! - Known limit with `ContactTable`: where the table's primary contact jumps between two
 //!   nodes (S1002 on 60E1 at cant 1:40 near y = +-0.25 mm on the tread; near the flange root at
 //!   1:20) the forces are discontinuous in y. The quasi-static solver handles it by averaging

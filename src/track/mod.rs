@@ -8,7 +8,11 @@
 //!   `FlexibleTrack::new(params, wheel_positions)`; start a run from
 //!   `track.static_deflection(&static_wheel_forces)`.
 //! - [`solve`]: the static deflection (conjugate gradients) and the vertical receptance
-//!   (complex LU on the symmetric vertical subsystem).
+//!   (complex LU on the symmetric vertical subsystem); the Lanczos estimate of the fastest
+//!   damping rate for the dynamics' step.
+//! - `kernels` (private): the hot loops, the mode shapes at the sleepers folded where they
+//!   alias on the uniform sleeper grid (DST-I) and the products as contiguous AVX kernels,
+//!   bit-identical to their portable versions.
 //!
 //! Eq. (3) of the paper fixes "the ballast bodies next to the two ends": here these are two
 //! virtual bodies beyond the first and the last of the 59 sleepers (at the hinged beam ends);
