@@ -149,10 +149,11 @@ unsafe fn dots_wheels_avx(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS];
         // SAFETY: j + 4 <= n, and every row holds n doubles (asserted above).
         let av = _mm256_loadu_pd(a.as_ptr().add(j));
         let cv = _mm256_loadu_pd(c.as_ptr().add(j));
-        for w in 0..WHEELS {
+        let [acc_a, acc_c] = &mut acc;
+        for (w, (sa, sc)) in acc_a.iter_mut().zip(acc_c.iter_mut()).enumerate() {
             let r = _mm256_loadu_pd(rows.as_ptr().add(w * n + j));
-            acc[0][w] = _mm256_add_pd(acc[0][w], _mm256_mul_pd(r, av));
-            acc[1][w] = _mm256_add_pd(acc[1][w], _mm256_mul_pd(r, cv));
+            *sa = _mm256_add_pd(*sa, _mm256_mul_pd(r, av));
+            *sc = _mm256_add_pd(*sc, _mm256_mul_pd(r, cv));
         }
     }
     let mut sums = [[0.0; WHEELS]; 2];
@@ -315,10 +316,9 @@ mod tests {
                 }
             }
             let reduced: Vec<[f64; FIELDS]> = (0..basis.cols).map(|c| dots6(basis.column_row(c), &seats)).collect();
-            for k in 0..modes {
-                let (c, sg) = basis.fold[k];
-                for b in 0..FIELDS {
-                    let got = sg * reduced[c][b];
+            for (k, &(c, sg)) in basis.fold.iter().enumerate() {
+                for (b, r) in reduced[c].iter().enumerate() {
+                    let got = sg * r;
                     let terms = x.iter().enumerate().map(|(i, &xi)| (((k + 1) as f64 * std::f64::consts::PI * xi / l).sin(), load(i, b)));
                     let (want, scale) = terms.fold((0.0, 0.0), |(s, m), (sn, f)| (s + sn * f, m + f.abs()));
                     assert!((got - want).abs() <= 1e-12 * scale, "mode {k} field {b}: {got} vs {want}");
