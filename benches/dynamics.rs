@@ -6,7 +6,9 @@
 //! track with the explicit creep (`solver.implicit_creep = 0`) for the first 1 s. Prints the
 //! real-time factor (simulated seconds per wall-clock second, one core) and the share of time
 //! spent in the track, the geometry, the contact forces (Hertz ellipse + Shen-Hedrick-Elkins)
-//! and the rest (vehicle assembly, integration). Run: `cargo bench --bench dynamics`.
+//! and the rest (vehicle assembly, integration). Beside the wall-clock factor it prints the
+//! factor on the thread's CPU time (Linux), which does not count the time other processes
+//! held the core on a shared machine. Run: `cargo bench --bench dynamics`.
 
 use railwear::dynamics::standins::RigidTrack;
 use railwear::dynamics::wheel_rail::{hertz_ellipse, shen_hedrick_elkins, Creepage};
@@ -49,6 +51,9 @@ impl<T: TrackModel> TrackModel for TimedTrack<T> {
     fn max_circular_frequency(&self) -> f64 {
         self.inner.max_circular_frequency()
     }
+    fn max_damping_rate(&self) -> f64 {
+        self.inner.max_damping_rate()
+    }
     fn mechanical_energy(&self, q: &[f64], v: &[f64]) -> f64 {
         self.inner.mechanical_energy(q, v)
     }
@@ -72,6 +77,19 @@ impl<G: ContactGeometry> ContactGeometry for TimedGeometry<G> {
         self.calls.fetch_add(1, Ordering::Relaxed);
         r
     }
+}
+
+/// CPU time of this thread so far (s), from /proc/thread-self/stat (utime + stime, in clock
+/// ticks of 1/100 s on Linux); None where it is unavailable. On a shared machine the wall
+/// clock also counts the time other processes hold the core: the CPU time does not.
+fn thread_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    // Fields after the command name (which is in parentheses and may contain spaces).
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let utime: f64 = f.get(11)?.parse().ok()?;
+    let stime: f64 = f.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
 }
 
 /// Time of one contact-force evaluation (Hertz ellipse + SHE) with tread-like inputs (s).
@@ -109,6 +127,7 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
     track_ns.store(0, Ordering::Relaxed);
     geo_ns.store(0, Ordering::Relaxed);
     geo_calls.store(0, Ordering::Relaxed);
+    let cpu0 = thread_cpu_seconds();
     let wall = Instant::now();
     let mut n = 0usize;
     let mut failure = None;
@@ -120,6 +139,7 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
         n += 1;
     }
     let wall = wall.elapsed().as_secs_f64();
+    let cpu = cpu0.and_then(|c0| thread_cpu_seconds().map(|c1| c1 - c0));
     let sim_t = sim.state().time;
     let track_s = track_ns.load(Ordering::Relaxed) as f64 * 1e-9;
     let geo_s = geo_ns.load(Ordering::Relaxed) as f64 * 1e-9;
@@ -135,6 +155,9 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
     println!("  {:.2} s simulated at {:.1} km/h, set-up {setup:.3} s", sim_t, p.solver.speed * 3.6);
     println!("  internal step {:.3e} s, communication step {comm} s, {n} steps, {calls:.0} geometry calls", h);
     println!("  wall {:.3} s, real-time factor {:.3}", wall, sim_t / wall);
+    if let Some(cpu) = cpu.filter(|c| *c > 0.0) {
+        println!("  CPU {:.2} s, real-time factor on CPU time {:.3} (the core's share this process got: {:.0} %)", cpu, sim_t / cpu, 100.0 * cpu / wall);
+    }
     println!(
         "  shares: vehicle+integration {:.1} %, track {:.1} %, geometry {:.1} %, contact {:.1} %",
         100.0 * vehicle_s / wall,

@@ -28,7 +28,9 @@
 //! - Integration: Zhai's explicit method, with the lateral creep forces' damping of the slip
 //!   velocities (wheelset and rail head) split off and taken linearly implicitly
 //!   (`solver.implicit_creep`, `Simulation::substep`), so the light rail head's creep damping
-//!   does not limit the step.
+//!   does not limit the step. The internal step is `solver.step_safety` (0.8) times Zhai's
+//!   limit 2 / (sqrt(omega^2 + c^2) + c) for the bounds of the highest frequency and the
+//!   fastest damping rate (`Model::stable_step`).
 //! - Known limit with `ContactTable`: where the table's primary contact jumps between two
 //!   nodes (S1002 on 60E1 at cant 1:40 near y = +-0.25 mm on the tread; near the flange root at
 //!   1:20) the forces are discontinuous in y. The quasi-static solver handles it by averaging
@@ -88,6 +90,8 @@ pub struct Simulation {
     outputs: Outputs,
     /// The contacts' linearised creep damping at the current state (implicit update).
     links: Vec<system::CreepLink>,
+    /// Work space of the implicit update (the velocity impulse), reused between sub-steps.
+    impulse: Vec<f64>,
 }
 
 impl Simulation {
@@ -146,7 +150,7 @@ impl Simulation {
         if model.track.dof() > 0 && !converged {
             return Err("start-up: vehicle and track static equilibria did not converge in 20 rounds".into());
         }
-        let mut sim = Simulation { model, state, outputs: Outputs::default(), links: Vec::new() };
+        let mut sim = Simulation { model, state, outputs: Outputs::default(), links: Vec::new(), impulse: Vec::new() };
         sim.refresh()?;
         Ok(sim)
     }
@@ -164,9 +168,7 @@ impl Simulation {
         let links = if implicit { Some(&mut self.links) } else { None };
         self.outputs = self.model.evaluate_links(st.time, st.s, st.speed, &st.q, &st.v, &st.wear_depth, &mut a, links)?;
         if implicit {
-            for l in &self.links {
-                self.model.add_link_response(l, l.c * l.slip, &mut a);
-            }
+            self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut a);
         }
         st.a = a;
         Ok(())
@@ -274,18 +276,17 @@ impl Simulation {
         let implicit_on = self.implicit();
         let implicit = implicit_on && !self.links.is_empty();
         let st = &mut self.state;
-        let q_old = if implicit { st.q.clone() } else { Vec::new() };
-        for i in 0..st.q.len() {
-            let (a, am) = (st.a[i], st.a_prev[i]);
-            st.q[i] += st.v[i] * h + (0.5 + psi) * a * h * h - psi * am * h * h;
-            st.v[i] += (1.0 + phi) * a * h - phi * am * h;
+        for (((q, v), &a), &am) in st.q.iter_mut().zip(st.v.iter_mut()).zip(&st.a).zip(&st.a_prev) {
+            *q += *v * h + (0.5 + psi) * a * h * h - psi * am * h * h;
+            *v += (1.0 + phi) * a * h - phi * am * h;
         }
         if implicit {
             let m = &self.model;
             let n = self.links.len();
             let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
             let mut rhs = nalgebra::DVector::<f64>::zeros(n);
-            let rails = m.track.rail_under_wheels(&q_old[NDOF..], &st.v[NDOF..]);
+            // Only the heads' velocities enter the slips (the offsets' q is immaterial).
+            let rails = m.track.rail_under_wheels(&st.q[NDOF..], &st.v[NDOF..]);
             for (r, la) in self.links.iter().enumerate() {
                 rhs[r] = m.link_slip(la, &st.v, &rails);
                 for (c, lb) in self.links.iter().enumerate() {
@@ -293,11 +294,11 @@ impl Simulation {
                 }
             }
             let slip = sys.lu().solve(&rhs).ok_or("implicit creep update: singular slip system")?;
-            let mut dv = vec![0.0; st.v.len()];
-            for (l, s_new) in self.links.iter().zip(slip.iter()) {
-                m.add_link_response(l, -h * l.c * s_new, &mut dv);
-            }
-            for ((v, q), d) in st.v.iter_mut().zip(st.q.iter_mut()).zip(&dv) {
+            let dv = &mut self.impulse;
+            dv.clear();
+            dv.resize(st.v.len(), 0.0);
+            m.add_links_response(self.links.iter().zip(slip.iter()).map(|(l, s_new)| (l, -h * l.c * s_new)), dv);
+            for ((v, q), d) in st.v.iter_mut().zip(st.q.iter_mut()).zip(dv.iter()) {
                 *v += d;
                 *q += 0.5 * h * d;
             }
@@ -309,9 +310,7 @@ impl Simulation {
         let links = if implicit_on { Some(&mut self.links) } else { None };
         self.model.evaluate_links(st.time, st.s, st.speed, &st.q, &st.v, &st.wear_depth, &mut st.a, links)?;
         if implicit_on {
-            for l in &self.links {
-                self.model.add_link_response(l, l.c * l.slip, &mut st.a);
-            }
+            self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut st.a);
         }
         Ok(())
     }

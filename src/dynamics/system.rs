@@ -150,6 +150,9 @@ pub struct Model {
     /// (0 lateral, 1 vertical), index 2 w + d: the columns M^-1 g of the rail-head force
     /// directions (the track is linear), for the implicit creep update.
     pub rail_response: Vec<Vec<f64>>,
+    /// The nonzero entries of each `rail_response` column as index ranges (a wheel force
+    /// excites only its rail's modal coordinates): the implicit update touches these alone.
+    pub rail_response_runs: Vec<Vec<std::ops::Range<usize>>>,
     /// Head velocity (direction d at wheel w, row 2 w + d) under the velocity field
     /// `rail_response[col]`: the rail heads' point and transfer inertances (1/kg).
     pub rail_cross: [[f64; 8]; 8],
@@ -216,6 +219,33 @@ fn rail_inertance(track: &dyn TrackModel) -> RailProbe {
     (out, responses, cross)
 }
 
+/// The index of the first entry of `x` that is NaN or infinite. The common case (all finite)
+/// runs as a branch-free OR of the exponent test, which vectorises; only a hit searches.
+fn first_non_finite(x: &[f64]) -> Option<usize> {
+    const EXP: u64 = 0x7ff0_0000_0000_0000;
+    let any = x.iter().fold(0u64, |acc, v| acc | u64::from(v.to_bits() & EXP == EXP));
+    if any == 0 {
+        None
+    } else {
+        x.iter().position(|v| !v.is_finite())
+    }
+}
+
+/// The index ranges of the nonzero entries of `x`.
+fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    for (i, v) in x.iter().enumerate() {
+        if *v == 0.0 {
+            continue;
+        }
+        match runs.last_mut() {
+            Some(r) if r.end == i => r.end = i + 1,
+            _ => runs.push(i..i + 1),
+        }
+    }
+    runs
+}
+
 /// The contact of one wheelset: geometry and per-wheel, per-point approaches.
 struct WheelsetContact {
     geo: WheelsetGeometry,
@@ -232,7 +262,19 @@ impl Model {
         let connections = params.vehicle.connections(params.gravity);
         let mass = params.vehicle.mass_diagonal();
         let (rail_inertance, rail_response, rail_cross) = rail_inertance(track.as_ref());
-        Ok(Model { route: params.route.clone(), connections, mass, track, geometry, params, rail_inertance, rail_response, rail_cross })
+        let rail_response_runs = rail_response.iter().map(|r| nonzero_runs(r)).collect();
+        Ok(Model {
+            route: params.route.clone(),
+            connections,
+            mass,
+            track,
+            geometry,
+            params,
+            rail_inertance,
+            rail_response,
+            rail_response_runs,
+            rail_cross,
+        })
     }
 
     /// Position of a contact point relative to the wheelset centre in the track frame (m):
@@ -337,7 +379,7 @@ impl Model {
         if let Some(l) = links.as_deref_mut() {
             l.clear();
         }
-        if let Some(i) = q.iter().chain(v.iter()).position(|x| !x.is_finite()) {
+        if let Some(i) = first_non_finite(q).or_else(|| first_non_finite(v).map(|i| q.len() + i)) {
             return Err(format!("state is not finite (entry {i}) at t = {time} s, s = {s} m"));
         }
         let p = &self.params;
@@ -517,7 +559,7 @@ impl Model {
         }
         self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
         out.rail_forces = forces;
-        if let Some(d) = acc.iter().position(|x| !x.is_finite()) {
+        if let Some(d) = first_non_finite(acc) {
             return Err(format!("acceleration of DOF {d} is not finite at t = {time} s, s = {s} m"));
         }
         Ok(out)
@@ -526,16 +568,31 @@ impl Model {
     /// out += scale M^-1 g for a creep link (g = b, its generalised force direction): the
     /// wheelset entries over their masses, the rail heads' through `rail_response`.
     pub fn add_link_response(&self, link: &CreepLink, scale: f64, out: &mut [f64]) {
-        for &(d, b) in &link.veh {
-            out[d] += scale * b / self.mass[d];
+        self.add_links_response([(link, scale)], out);
+    }
+
+    /// out += sum over the (link, scale) terms of scale M^-1 g (`add_link_response` for each): the
+    /// rail heads' parts are first summed per response column, then added over the column's
+    /// nonzero entries only (`rail_response_runs`).
+    pub fn add_links_response<'a>(&self, terms: impl IntoIterator<Item = (&'a CreepLink, f64)>, out: &mut [f64]) {
+        let mut column = [0.0; 8];
+        for (link, sc) in terms {
+            for &(d, b) in &link.veh {
+                out[d] += sc * b / self.mass[d];
+            }
+            column[2 * link.wheel] -= sc * link.tau[0];
+            column[2 * link.wheel + 1] -= sc * link.tau[1];
         }
-        if self.rail_response.is_empty() {
-            return;
-        }
-        let (rl, rv) = (&self.rail_response[2 * link.wheel], &self.rail_response[2 * link.wheel + 1]);
-        let (tl, tv) = (-scale * link.tau[0], -scale * link.tau[1]);
-        for ((o, a), b) in out[NDOF..].iter_mut().zip(rl).zip(rv) {
-            *o += tl * a + tv * b;
+        let track = &mut out[NDOF..];
+        for ((resp, runs), &t) in self.rail_response.iter().zip(&self.rail_response_runs).zip(&column) {
+            if t == 0.0 {
+                continue;
+            }
+            for run in runs {
+                for (o, r) in track[run.clone()].iter_mut().zip(&resp[run.clone()]) {
+                    *o += t * r;
+                }
+            }
         }
     }
 
@@ -579,9 +636,15 @@ impl Model {
     /// omega^2 <= omega_vehicle^2 + omega_track^2 + omega_rail^2 (Weyl's inequality for the sum
     /// of the stiffness operators: the vehicle's with the linearised Hertz springs to ground,
     /// the track's own, and the Hertz springs' rail side, k_H times the rail's point inertance),
-    /// and the fastest damping rate c (creep and suspension, the creep's rail side alike): the
-    /// explicit limit 2 / (sqrt(omega^2 + c^2/4) + c/2) of the damped oscillator, times
-    /// `solver.step_safety`.
+    /// and the fastest damping rate c <= c_vehicle + c_track + c_rail (creep and suspension,
+    /// the track's own, the creep's rail side; Weyl alike), times `solver.step_safety`:
+    /// the limit 2 / (sqrt(omega^2 + c^2) + c) of Zhai's method (psi = phi = 1/2), which meets
+    /// the undamped limit omega dt = 2 (the central difference) and the pure damper's
+    /// c dt = 1 (the velocity update is then the second-order Adams-Bashforth formula). Below
+    /// a safety of 0.9 the scheme is stable for every damping ratio (the amplification
+    /// matrix's spectral radius, a test). The central difference's own damped limit
+    /// 2 / (sqrt(omega^2 + c^2/4) + c/2) (used before) is not: with Zhai's velocity update it
+    /// is unstable from damping ratios near 0.5 at a safety of 0.6.
     pub fn stable_step(&self, s: f64, speed: f64, q: &[f64], v: &[f64], wear: &[[f64; 2]; 2]) -> Result<f64, String> {
         let a0 = self.vehicle_acc(s, speed, q, v, wear)?;
         let mut kq = nalgebra::DMatrix::<f64>::zeros(NDOF, NDOF);
@@ -624,8 +687,10 @@ impl Model {
         let w2 = scaled(&kq) + self.track.max_circular_frequency().powi(2) + w2_rail;
         // With the implicit creep update the rail side of the creep damping is unconditionally
         // stable (implicit Euler on the slip velocity) and leaves the step.
-        let c = scaled(&cv) + if self.params.solver.implicit_creep > 0.5 { 0.0 } else { c_rail };
-        let limit = 2.0 / ((w2 + 0.25 * c * c).sqrt() + 0.5 * c);
+        let c = scaled(&cv)
+            + self.track.max_damping_rate()
+            + if self.params.solver.implicit_creep > 0.5 { 0.0 } else { c_rail };
+        let limit = zhai_step_limit(w2, c);
         if !limit.is_finite() || limit <= 0.0 {
             return Err(format!("no stable step: omega^2 = {w2}, damping rate = {c}"));
         }
@@ -663,6 +728,12 @@ impl Model {
         }
         e
     }
+}
+
+/// The step limit of Zhai's method (psi = phi = 1/2) for the highest squared circular
+/// frequency `w2` (1/s^2) and the fastest damping rate `c` (1/s): 2 / (sqrt(w2 + c^2) + c).
+pub fn zhai_step_limit(w2: f64, c: f64) -> f64 {
+    2.0 / ((w2 + c * c).sqrt() + c)
 }
 
 /// -1 for the left side (index 0), +1 for the right.

@@ -31,6 +31,7 @@
 use std::sync::{Mutex, OnceLock};
 
 use super::params::{TrackError, TrackParams};
+use super::kernels::{dots6, dots_wheels, padded_len, slot, SupportBasis, FIELDS, WHEELS};
 use super::{RailMotion, TrackModel, WheelForces};
 use crate::geometry::RailOffset;
 
@@ -95,10 +96,9 @@ pub struct FlexibleTrack {
     layout: DofLayout,
     sleeper_x: Vec<f64>,
     wheel_x: [[f64; 2]; 2],
-    /// Mode shapes at the sleepers, row-major `[sleeper][mode]`: sin(k pi x_i / L).
-    phi_sleeper: Vec<f64>,
-    /// The same, transposed: row-major `[mode][sleeper]`.
-    phi_sleeper_t: Vec<f64>,
+    /// Mode shapes at the sleepers, sin(k pi x_i / L), folded where they alias
+    /// (`kernels::SupportBasis`).
+    basis: SupportBasis,
     /// Mode shapes at the wheels, row-major `[wheelset * 2 + side][mode]`.
     phi_wheel: Vec<f64>,
     /// Modal stiffness, `[motion][mode]` (N/m for bending, N m/rad for torsion).
@@ -110,6 +110,7 @@ pub struct FlexibleTrack {
     /// wheel force's torsion moment.
     head_lever: f64,
     omega_max: OnceLock<f64>,
+    damping_max: OnceLock<f64>,
     /// Work space of `generalized_forces` (the combined modal force fields), reused so that
     /// the hot path does not allocate; a call that finds it busy uses its own.
     scratch: Mutex<Workspace>,
@@ -138,15 +139,15 @@ impl Clone for FlexibleTrack {
             layout: self.layout,
             sleeper_x: self.sleeper_x.clone(),
             wheel_x: self.wheel_x,
-            phi_sleeper: self.phi_sleeper.clone(),
-            phi_sleeper_t: self.phi_sleeper_t.clone(),
+            basis: self.basis.clone(),
             phi_wheel: self.phi_wheel.clone(),
             modal_stiffness: self.modal_stiffness.clone(),
             mass: self.mass.clone(),
             inv_mass: self.inv_mass.clone(),
             head_lever: self.head_lever,
             omega_max: self.omega_max.clone(),
-            scratch: Mutex::new(Workspace::default()),
+            damping_max: self.damping_max.clone(),
+            scratch: Mutex::new(Workspace::for_basis(&self.basis)),
         }
     }
 }
@@ -156,92 +157,34 @@ fn mode_row(x: f64, length: f64, n: usize) -> impl Iterator<Item = f64> {
     (1..=n).map(move |k| (k as f64 * std::f64::consts::PI * x / length).sin())
 }
 
-/// `(row . a, row . c)`: two dot products sharing the loads of `row`, with four independent
-/// lanes each so that the compiler vectorises them.
-#[inline]
-fn dot2(row: &[f64], a: &[f64], c: &[f64]) -> (f64, f64) {
-    let mut sa = [0.0f64; 4];
-    let mut sc = [0.0f64; 4];
-    let rows = row.chunks_exact(4);
-    let tail = rows.remainder();
-    for ((r, a4), c4) in rows.zip(a.chunks_exact(4)).zip(c.chunks_exact(4)) {
-        for l in 0..4 {
-            sa[l] += r[l] * a4[l];
-            sc[l] += r[l] * c4[l];
-        }
-    }
-    let base = row.len() - tail.len();
-    let mut ta = (sa[0] + sa[2]) + (sa[1] + sa[3]);
-    let mut tc = (sc[0] + sc[2]) + (sc[1] + sc[3]);
-    for (k, r) in tail.iter().enumerate() {
-        ta += r * a[base + k];
-        tc += r * c[base + k];
-    }
-    (ta, tc)
-}
-
-/// `[row . q_b ..., row . v_b ...]` for the six modal blocks `b` of `q` and `v` (each of length
-/// `row.len()`): the rail displacements and velocities at one point, for both rails and all
-/// three motions.
-#[inline]
-fn gather12(row: &[f64], q: &[f64], v: &[f64]) -> [f64; 12] {
-    let n = row.len();
-    let mut out = [0.0; 12];
-    for b in 0..6 {
-        let (dq, dv) = dot2(row, &q[b * n..(b + 1) * n], &v[b * n..(b + 1) * n]);
-        out[b] = dq;
-        out[6 + b] = dv;
-    }
-    out
-}
-
-/// Six modal fields interleaved per mode: `[mode][3 * side + motion]`.
-type Fields6 = [f64; 6];
-
 /// Work space of `generalized_forces`, reused so that the hot path does not allocate.
 #[derive(Clone, Debug, Default)]
 struct Workspace {
-    /// The fastening forces' rail-side parts as modal fields (see `generalized_forces`).
-    fields: Vec<Fields6>,
-    /// The modal forces of the supports and wheels.
-    modal: Vec<Fields6>,
-    /// The forces of the fastenings on the rails at each sleeper.
-    seat_forces: Vec<Fields6>,
+    /// The fastening forces' rail-side parts as modal fields, folded onto the basis's reduced
+    /// columns (padded layout of `kernels`).
+    fields: Vec<f64>,
+    /// The forces of the fastenings on the rails at each sleeper (padded layout).
+    seat_forces: Vec<f64>,
+    /// Their projection on the reduced columns.
+    reduced: Vec<[f64; FIELDS]>,
 }
 
-/// `sum_k row[k] f[k][b]` for the six interleaved fields: the fields' values at one point.
-/// Two interleaved partial sums halve the dependency chain; the six lanes vectorise (kept out
-/// of line so that the vectoriser sees the loop alone; compiled also for AVX2, chosen at run
-/// time by `multiversion`). No FMA on purpose: the plain multiply-add in the same lane order
-/// gives bit-identical results on every x86-64 CPU (FMA measured no faster here).
-#[multiversion::multiversion(targets("x86_64+avx2"))]
-fn gather6(row: &[f64], f: &[Fields6]) -> Fields6 {
-    let mut s0 = [0.0; 6];
-    let mut s1 = [0.0; 6];
-    let pairs = row.len() / 2;
-    for (r, fk) in row.chunks_exact(2).zip(f.chunks_exact(2)) {
-        for b in 0..6 {
-            s0[b] += r[0] * fk[0][b];
-            s1[b] += r[1] * fk[1][b];
+impl Workspace {
+    fn for_basis(basis: &SupportBasis) -> Workspace {
+        Workspace {
+            fields: vec![0.0; padded_len(basis.cols)],
+            seat_forces: vec![0.0; padded_len(basis.rows)],
+            reduced: vec![[0.0; FIELDS]; basis.cols],
         }
     }
-    if row.len() % 2 == 1 {
-        let k = 2 * pairs;
-        for b in 0..6 {
-            s0[b] += row[k] * f[k][b];
-        }
-    }
-    std::array::from_fn(|b| s0[b] + s1[b])
 }
 
-/// `out[k][b] += row[k] g[b]`: point loads `g` at one point (mode shape `row`) added to the
-/// generalized forces, sum over points of F sin(k pi x / L). Compiled also for AVX2.
+/// `out[k] += g row[k]` over the modes of one rail block: a point load at one point (mode
+/// shapes `row`) added to the generalized forces. Compiled also for AVX2.
 #[multiversion::multiversion(targets("x86_64+avx2"))]
-fn scatter6(row: &[f64], g: &Fields6, out: &mut [Fields6]) {
-    for (r, o) in row.iter().zip(out.iter_mut()) {
-        for b in 0..6 {
-            o[b] += r * g[b];
-        }
+fn axpy(row: &[f64], g: f64, out: &mut [f64]) {
+    for (o, r) in out.iter_mut().zip(row) {
+        *o += g * r;
     }
 }
 
@@ -267,11 +210,7 @@ impl FlexibleTrack {
             sleepers: params.sleeper_count,
         };
         let sleeper_x = params.sleeper_positions();
-        let phi_sleeper: Vec<f64> = sleeper_x.iter().flat_map(|&x| mode_row(x, l, n)).collect();
-        let ns = sleeper_x.len();
-        let phi_sleeper_t: Vec<f64> = (0..n * ns)
-            .map(|j| phi_sleeper[(j % ns) * n + j / ns])
-            .collect();
+        let basis = SupportBasis::new(&sleeper_x, l, n);
         let phi_wheel: Vec<f64> = wheel_x
             .iter()
             .flatten()
@@ -311,19 +250,15 @@ impl FlexibleTrack {
             layout,
             sleeper_x,
             wheel_x,
-            phi_sleeper,
-            phi_sleeper_t,
+            scratch: Mutex::new(Workspace::for_basis(&basis)),
+            basis,
             phi_wheel,
             modal_stiffness,
             mass,
             inv_mass,
             head_lever,
             omega_max: OnceLock::new(),
-            scratch: Mutex::new(Workspace {
-                fields: vec![[0.0; 6]; n],
-                modal: vec![[0.0; 6]; n],
-                seat_forces: vec![[0.0; 6]; ns],
-            }),
+            damping_max: OnceLock::new(),
         })
     }
 
@@ -396,37 +331,43 @@ impl FlexibleTrack {
         let ns = lay.sleepers;
 
         let mut guard = self.scratch.try_lock();
-        let mut local = Workspace::default();
+        let mut local;
         let ws: &mut Workspace = match guard.as_mut() {
             Ok(g) => g,
-            Err(_) => &mut local,
+            Err(_) => {
+                local = Workspace::for_basis(&self.basis);
+                &mut local
+            }
         };
-        ws.fields.resize(n, [0.0; 6]);
-        ws.modal.resize(n, [0.0; 6]);
-        ws.seat_forces.resize(ns, [0.0; 6]);
+        let basis = &self.basis;
         // The fastening forces are linear in the rail's motion at the seat, so combine
         // displacement and velocity in modal space first (6 fields instead of 12 to sample at
         // the sleepers): per rail, the pad's vertical force kpv z + cpv z', its moment
         // a (kpv theta + cpv theta') and the lateral force kph (y - d theta) + cph (y' - d theta').
+        // Modes that sample the sleepers alike are folded onto one reduced column.
+        ws.fields.fill(0.0);
         for side in 0..2 {
             let blk = |m: usize| (3 * side + m) * n;
             let (zq, zv) = (&qr[blk(VERTICAL)..][..n], &vr[blk(VERTICAL)..][..n]);
             let (yq, yv) = (&qr[blk(LATERAL)..][..n], &vr[blk(LATERAL)..][..n]);
             let (tq, tv) = (&qr[blk(TORSION)..][..n], &vr[blk(TORSION)..][..n]);
-            for (k, fk) in ws.fields.iter_mut().enumerate() {
-                fk[3 * side + VERTICAL] = kpv * zq[k] + cpv * zv[k];
-                fk[3 * side + TORSION] = a * (kpv * tq[k] + cpv * tv[k]);
-                fk[3 * side + LATERAL] = kph * (yq[k] - d * tq[k]) + cph * (yv[k] - d * tv[k]);
+            for (k, &(c, sg)) in basis.fold.iter().enumerate() {
+                if sg == 0.0 {
+                    continue;
+                }
+                let b = 3 * side;
+                ws.fields[slot(c, b + VERTICAL)] += sg * (kpv * zq[k] + cpv * zv[k]);
+                ws.fields[slot(c, b + TORSION)] += sg * (a * (kpv * tq[k] + cpv * tv[k]));
+                ws.fields[slot(c, b + LATERAL)] +=
+                    sg * (kph * (yq[k] - d * tq[k]) + cph * (yv[k] - d * tv[k]));
             }
         }
 
         for i in 0..ns {
-            let row = &self.phi_sleeper[i * n..(i + 1) * n];
-            let r = gather6(row, &ws.fields);
+            let r = dots6(basis.support_row(i), &ws.fields);
             let si = lay.sleeper(i, 0);
             let (zs, ys, ps) = (q[si], q[si + 1], q[si + 2]);
             let (zsd, ysd, psd) = (v[si], v[si + 1], v[si + 2]);
-            let mut g = [0.0; 6];
             let mut sleeper_f = [0.0; 3];
             sleeper_f[1] -= p.sleeper_lateral_stiffness * ys + p.sleeper_lateral_damping * ysd;
             for (side, &y_seat) in seat_y.iter().enumerate() {
@@ -440,9 +381,9 @@ impl FlexibleTrack {
                 // The lateral pad spring at the foot, d below the torsion centre:
                 // f_y = kph (y - d theta - Y_s) + cph (rates).
                 let fy = r[b + LATERAL] - kph * ys - cph * ysd;
-                g[b + VERTICAL] = -(fp + fm);
-                g[b + LATERAL] = -fy;
-                g[b + TORSION] = -a * (fp - fm) + d * fy;
+                ws.seat_forces[slot(i, b + VERTICAL)] = -(fp + fm);
+                ws.seat_forces[slot(i, b + LATERAL)] = -fy;
+                ws.seat_forces[slot(i, b + TORSION)] = -a * (fp - fm) + d * fy;
                 sleeper_f[0] += fp + fm;
                 sleeper_f[1] += fy;
                 sleeper_f[2] += fp * (y_seat + a) + fm * (y_seat - a);
@@ -475,40 +416,41 @@ impl FlexibleTrack {
             out[si] = sleeper_f[0];
             out[si + 1] = sleeper_f[1];
             out[si + 2] = sleeper_f[2];
-            ws.seat_forces[i] = g;
         }
         // Modal forces of the fastenings: sum over sleepers of F_i sin(k pi x_i / L), as a
-        // product with the transposed mode-shape matrix (one pass per mode, no scatter).
-        for (k, m) in ws.modal.iter_mut().enumerate() {
-            *m = gather6(&self.phi_sleeper_t[k * ns..(k + 1) * ns], &ws.seat_forces);
-        }
-
-        if let Some(forces) = forces {
-            for (wset, pair) in forces.iter().enumerate() {
-                for (side, f) in pair.iter().enumerate() {
-                    let w = wset * 2 + side;
-                    let row = &self.phi_wheel[w * n..(w + 1) * n];
-                    let mut g = [0.0; 6];
-                    let b = 3 * side;
-                    g[b + VERTICAL] = f.vertical;
-                    g[b + LATERAL] = f.lateral;
-                    // Moment about +X of the vertical force at lever e and the lateral force
-                    // at the head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
-                    g[b + TORSION] =
-                        f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
-                    scatter6(row, &g, &mut ws.modal);
-                }
-            }
+        // product with the transposed mode-shape matrix on the reduced columns (one pass per
+        // column, no scatter), unfolded below.
+        for (c, m) in ws.reduced.iter_mut().enumerate() {
+            *m = dots6(basis.column_row(c), &ws.seat_forces);
         }
 
         // Rail beams: the modal stiffness (diagonal, no internal damping) and the modal
-        // forces of the supports and the wheels.
+        // forces of the supports.
         for b in 0..6 {
             let motion = b % 3;
             let ks = &self.modal_stiffness[motion * n..(motion + 1) * n];
             let (ob, qb) = (&mut out[b * n..(b + 1) * n], &qr[b * n..(b + 1) * n]);
             for (k, o) in ob.iter_mut().enumerate() {
-                *o = ws.modal[k][b] - ks[k] * qb[k];
+                let (c, sg) = basis.fold[k];
+                *o = sg * ws.reduced[c][b] - ks[k] * qb[k];
+            }
+        }
+
+        // The wheels' point loads: F sin(k pi x_w / L) on the modes of their rail.
+        if let Some(forces) = forces {
+            for (wset, pair) in forces.iter().enumerate() {
+                for (side, f) in pair.iter().enumerate() {
+                    let w = wset * 2 + side;
+                    let row = &self.phi_wheel[w * n..(w + 1) * n];
+                    let b = 3 * side;
+                    // Moment about +X of the vertical force at lever e and the lateral force
+                    // at the head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
+                    let moment =
+                        f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
+                    for (m, g) in [(VERTICAL, f.vertical), (LATERAL, f.lateral), (TORSION, moment)] {
+                        axpy(row, g, &mut out[(b + m) * n..(b + m + 1) * n]);
+                    }
+                }
             }
         }
     }
@@ -540,25 +482,57 @@ impl FlexibleTrack {
         }
     }
 
-    /// The largest diagonal-scaled Gershgorin row sum of M^-1/2 K M^-1/2: an upper bound of
-    /// the highest squared natural circular frequency of the undamped track (Gershgorin's
-    /// circle theorem). K is probed column by column through `generalized_forces`.
-    fn gershgorin_omega_squared(&self) -> f64 {
+    /// The largest diagonal-scaled Gershgorin row sum of M^-1/2 K M^-1/2 (`damping` false) or
+    /// of M^-1/2 C M^-1/2 (`damping` true): an upper bound of the highest squared natural
+    /// circular frequency of the undamped track, or of the fastest damping rate (Gershgorin's
+    /// circle theorem on the symmetric scaled matrix). K or C is probed column by column
+    /// through `generalized_forces` (a unit displacement or a unit velocity).
+    fn gershgorin_bound(&self, damping: bool) -> f64 {
         let dof = self.layout.dof();
         let mut rows = vec![0.0; dof];
-        let mut q = vec![0.0; dof];
+        let mut unit = vec![0.0; dof];
         let zero = vec![0.0; dof];
         let mut col = vec![0.0; dof];
         let sqrt_m: Vec<f64> = self.mass.iter().map(|m| m.sqrt()).collect();
         for j in 0..dof {
-            q[j] = 1.0;
-            self.generalized_forces(&q, &zero, None, &mut col);
-            q[j] = 0.0;
+            unit[j] = 1.0;
+            if damping {
+                self.generalized_forces(&zero, &unit, None, &mut col);
+            } else {
+                self.generalized_forces(&unit, &zero, None, &mut col);
+            }
+            unit[j] = 0.0;
             for (i, c) in col.iter().enumerate() {
                 rows[i] += c.abs() / (sqrt_m[i] * sqrt_m[j]);
             }
         }
         rows.iter().cloned().fold(0.0, f64::max)
+    }
+
+    /// The track's fastest damping rate (1/s), `TrackModel::max_damping_rate`: the largest
+    /// eigenvalue of M^-1/2 C M^-1/2 from 80 Lanczos steps (Ritz value plus its residual,
+    /// `solve::lanczos_largest_eigenvalue`), and never above the rigorous Gershgorin bound.
+    /// For the defaults about 4.8e3 1/s, where the Gershgorin row sums give 2.4e4 (the
+    /// coupling of each sleeper with all 120 modes of both rails adds up in absolute value).
+    pub fn damping_rate_bound(&self) -> f64 {
+        *self.damping_max.get_or_init(|| {
+            let gershgorin = self.gershgorin_bound(true);
+            let dof = self.layout.dof();
+            let inv_sqrt_m: Vec<f64> = self.mass.iter().map(|m| 1.0 / m.sqrt()).collect();
+            let zero = vec![0.0; dof];
+            let mut v = vec![0.0; dof];
+            let lanczos = super::solve::lanczos_largest_eigenvalue(dof, 80, |x, y| {
+                // y = M^-1/2 C M^-1/2 x, with C v = -generalized_forces(0, v).
+                for ((vi, xi), s) in v.iter_mut().zip(x).zip(&inv_sqrt_m) {
+                    *vi = xi * s;
+                }
+                self.generalized_forces(&zero, &v, None, y);
+                for (yi, s) in y.iter_mut().zip(&inv_sqrt_m) {
+                    *yi *= -s;
+                }
+            });
+            lanczos.map_or(gershgorin, |l| l.min(gershgorin))
+        })
     }
 }
 
@@ -591,23 +565,25 @@ impl TrackModel for FlexibleTrack {
     /// point; a contact point at lateral offset e then moves vertically by z + e theta.
     fn rail_under_wheels(&self, q: &[f64], v: &[f64]) -> [[RailMotion; 2]; 2] {
         let n = self.layout.modes;
-        let nr = 6 * n;
+        // r[b][0 | 1][w]: block b (3 side + motion) of q | v at wheel w = 2 wheelset + side.
+        let r: [[[f64; WHEELS]; 2]; 6] = std::array::from_fn(|b| {
+            dots_wheels(&self.phi_wheel, &q[b * n..(b + 1) * n], &v[b * n..(b + 1) * n])
+        });
+        let h = self.head_lever;
         let mut out = [[RailMotion::default(); 2]; 2];
         for (ws, pair) in out.iter_mut().enumerate() {
             for (side, m) in pair.iter_mut().enumerate() {
                 let w = ws * 2 + side;
-                let r = gather12(&self.phi_wheel[w * n..(w + 1) * n], &q[..nr], &v[..nr]);
-                let b = 3 * side;
-                let h = self.head_lever;
+                let at = |motion: usize, d: usize| r[3 * side + motion][d][w];
                 m.offset = RailOffset {
-                    lateral: r[b + LATERAL] + h * r[b + TORSION],
-                    vertical: r[b + VERTICAL],
-                    roll: r[b + TORSION],
+                    lateral: at(LATERAL, 0) + h * at(TORSION, 0),
+                    vertical: at(VERTICAL, 0),
+                    roll: at(TORSION, 0),
                 };
                 m.velocity = RailOffset {
-                    lateral: r[6 + b + LATERAL] + h * r[6 + b + TORSION],
-                    vertical: r[6 + b + VERTICAL],
-                    roll: r[6 + b + TORSION],
+                    lateral: at(LATERAL, 1) + h * at(TORSION, 1),
+                    vertical: at(VERTICAL, 1),
+                    roll: at(TORSION, 1),
                 };
             }
         }
@@ -620,7 +596,14 @@ impl TrackModel for FlexibleTrack {
     fn max_circular_frequency(&self) -> f64 {
         *self
             .omega_max
-            .get_or_init(|| self.gershgorin_omega_squared().sqrt())
+            .get_or_init(|| self.gershgorin_bound(false).sqrt())
+    }
+
+    /// A Gershgorin bound of the largest eigenvalue of M^-1/2 C M^-1/2 (computed on first use,
+    /// then cached): for the defaults the sleepers' and the rails' fastening damping, about
+    /// 1.5e3 1/s.
+    fn max_damping_rate(&self) -> f64 {
+        self.damping_rate_bound()
     }
 
     fn static_displacements(&self, forces: &WheelForces) -> Result<Vec<f64>, String> {

@@ -8,7 +8,11 @@
 //!   `FlexibleTrack::new(params, wheel_positions)`; start a run from
 //!   `track.static_deflection(&static_wheel_forces)`.
 //! - [`solve`]: the static deflection (conjugate gradients) and the vertical receptance
-//!   (complex LU on the symmetric vertical subsystem).
+//!   (complex LU on the symmetric vertical subsystem); the Lanczos estimate of the fastest
+//!   damping rate for the dynamics' step.
+//! - `kernels` (private): the hot loops, the mode shapes at the sleepers folded where they
+//!   alias on the uniform sleeper grid (DST-I) and the products as contiguous AVX kernels,
+//!   bit-identical to their portable versions.
 //!
 //! Eq. (3) of the paper fixes "the ballast bodies next to the two ends": here these are two
 //! virtual bodies beyond the first and the last of the 59 sleepers (at the hinged beam ends);
@@ -23,6 +27,7 @@ pub mod flexible;
 pub mod params;
 pub mod route;
 pub mod solve;
+mod kernels;
 
 pub use flexible::{DofLayout, FlexibleTrack};
 pub use params::{TrackError, TrackParams};
@@ -70,6 +75,12 @@ pub trait TrackModel: Send + Sync {
     /// The highest natural circular frequency of the undamped track (rad/s), from which the
     /// dynamics derives its stable step (Zhai's method: omega dt <= about 1.8).
     fn max_circular_frequency(&self) -> f64;
+    /// An upper bound of the track's fastest damping rate (1/s): the largest eigenvalue of
+    /// M^-1/2 C M^-1/2, for the step's damping limit (Zhai's method with psi = phi = 1/2 needs
+    /// c dt < 1 for a pure damper). Zero for a track without damping (the default).
+    fn max_damping_rate(&self) -> f64 {
+        0.0
+    }
     /// Kinetic plus strain energy of the track (J) at (q, v), for the energy balance of the
     /// coupled system; zero for a rigid track (the default).
     fn mechanical_energy(&self, _q: &[f64], _v: &[f64]) -> f64 {
