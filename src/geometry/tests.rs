@@ -707,3 +707,36 @@ fn yawed_pose_near_the_root_contact_at_cant_1_in_20_is_found() {
         assert!(g.wheels[LEFT].count > 0 && g.wheels[RIGHT].count > 0, "{g:?}");
     }
 }
+
+/// The normal approach the dynamics forms from the table must match the direct search's rigid
+/// touching pose (approach 0) across the jump to the flange, where height and roll kink (slopes
+/// 0.4 against 12 for S1002 on 60E1): the chord between the nodes erred by 0.32 mm at the
+/// default 0.1 mm step (measured before the branch extension), far more than the Hertz
+/// deflection (~0.1 mm), so the loads jumped. With each node's branch extended, the largest
+/// error over -12..12 mm, both wheels, must stay below 15 um at the 0.1 mm step (measured
+/// 11.4 um, just after the jump where the flange kinematics are root-like) and below 80 um at
+/// 0.2 mm (measured 62 um; before: 620 um).
+#[test]
+fn table_approach_matches_direct_search_across_the_flange_jump() {
+    let m = standard_model(40.0);
+    let worst = |n: usize| {
+        let t = ContactTable::build(&m, (-12e-3, 12e-3), n, &[0.0]).unwrap();
+        let mut worst = (0.0f64, 0.0);
+        for k in 0..2390 {
+            let y = -11.95e-3 + k as f64 * 1e-5;
+            let pose = WheelsetPose { lateral: y, ..Default::default() };
+            let (g, d) = (t.evaluate(&pose), m.search(&pose).unwrap());
+            for side in [LEFT, RIGHT] {
+                let e = largest_approach(&g, d.height, d.roll, side).abs();
+                if e > worst.0 {
+                    worst = (e, y);
+                }
+            }
+        }
+        worst
+    };
+    let (fine, coarse) = (worst(241), worst(121));
+    println!("largest approach error (m, at y): step 0.1 mm {fine:?}, 0.2 mm {coarse:?}");
+    assert!(fine.0 < 15e-6, "{fine:?}");
+    assert!(coarse.0 < 80e-6, "{coarse:?}");
+}
