@@ -56,7 +56,8 @@ def model_description(unzipped):
 
 
 # railwear::model::QUICK_CASE by (type, value reference): contact.table_points, track.flexible,
-# contact.sample_spacing, contact.analysis_sample_spacing, wear.window.
+# contact.sample_spacing, contact.analysis_sample_spacing, wear.window (checked against it by
+# the Rust test tests/quick_case_copies.rs).
 QUICK_CASE = {("Integer", 6): 61, ("Boolean", 1): 0, ("Real", 22): 0.5, ("Real", 23): 0.1, ("Real", 24): 4.0}
 
 

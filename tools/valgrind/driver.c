@@ -20,6 +20,12 @@ typedef struct {
     void *env;
 } Callbacks;
 
+/* The quick case: railwear::model::QUICK_CASE as (type R/I/B, value reference, value); the
+ * Rust test tests/quick_case_copies.rs checks this table against it. */
+static const struct { char kind; VR vr; double value; } QUICK_CASE[] = {
+    {'I', 6, 61}, {'B', 1, 0}, {'R', 22, 0.5}, {'R', 23, 0.1}, {'R', 24, 4.0},
+};
+
 static unsigned long logged = 0;
 
 static void logger(void *env, const char *name, int status, const char *cat, const char *fmt, ...) {
@@ -87,14 +93,15 @@ int main(int argc, char **argv) {
         const char *prof = "S1002";
         EXPECT(SetString(c, &wheel, 1, &prof) == 0);
         /* The quick case of the Rust tests (memcheck runs ~30x slower and every initialization
-         * and state restore builds the coupled model): 61 table positions, rigid track, samples
-         * every 0.5 m (0.1 m in the analysis section), the wear loop over 4 m. */
-        const VR table_points = 6, flexible = 1, spacing[3] = {22, 23, 24};
-        const int points = 61, rigid = 0;
-        const double spacings[3] = {0.5, 0.1, 4.0};
-        EXPECT(SetInteger(c, &table_points, 1, &points) == 0);
-        EXPECT(SetBoolean(c, &flexible, 1, &rigid) == 0);
-        EXPECT(SetReal(c, spacing, 3, spacings) == 0);
+         * and state restore builds the coupled model). */
+        for (size_t q = 0; q < sizeof QUICK_CASE / sizeof QUICK_CASE[0]; q++) {
+            const VR vr = QUICK_CASE[q].vr;
+            const double x = QUICK_CASE[q].value;
+            const int n = (int)x;
+            if (QUICK_CASE[q].kind == 'R') EXPECT(SetReal(c, &vr, 1, &x) == 0);
+            else if (QUICK_CASE[q].kind == 'I') EXPECT(SetInteger(c, &vr, 1, &n) == 0);
+            else EXPECT(SetBoolean(c, &vr, 1, &n) == 0);
+        }
         EXPECT(Enter(c) == 0);
         EXPECT(Exit(c) == 0);
         double v = 20.0 + k % 50, t = 0.0, s = 0.0;
