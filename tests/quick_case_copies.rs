@@ -32,6 +32,16 @@ fn read(rel: &str) -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
+/// The variable type a copy names: Python's type name or the C driver's letter.
+fn var_type(label: &str) -> VarType {
+    match label {
+        "Real" | "R" => VarType::Real,
+        "Integer" | "I" => VarType::Integer,
+        "Boolean" | "B" => VarType::Boolean,
+        other => panic!("type {other:?}"),
+    }
+}
+
 /// The text between `start` (which must occur once) and the next `end`.
 fn between<'a>(text: &'a str, start: &str, end: &str) -> &'a str {
     let i = text.find(start).unwrap_or_else(|| panic!("{start:?} not found")) + start.len();
@@ -50,12 +60,7 @@ fn conftest_quick_case_is_the_rust_one() {
         .map(|item| {
             let (key, value) = item.split_once("):").unwrap_or_else(|| panic!("item {item:?}"));
             let (ty, vr) = key.split_once(',').unwrap_or_else(|| panic!("key {key:?}"));
-            let ty = match ty.trim().trim_matches('"') {
-                "Real" => VarType::Real,
-                "Integer" => VarType::Integer,
-                "Boolean" => VarType::Boolean,
-                other => panic!("type {other:?}"),
-            };
+            let ty = var_type(ty.trim().trim_matches('"'));
             let value = value.trim().trim_end_matches(',').trim();
             (ty, vr.trim().parse().unwrap(), value.parse().unwrap_or_else(|e| panic!("value {value:?}: {e}")))
         })
@@ -74,12 +79,7 @@ fn valgrind_driver_quick_case_is_the_rust_one() {
         .map(|item| {
             let fields: Vec<&str> = item.trim().trim_start_matches(',').trim().trim_start_matches('{').split(',').map(str::trim).collect();
             assert_eq!(fields.len(), 3, "item {item:?}");
-            let ty = match fields[0] {
-                "'R'" => VarType::Real,
-                "'I'" => VarType::Integer,
-                "'B'" => VarType::Boolean,
-                other => panic!("type {other:?}"),
-            };
+            let ty = var_type(fields[0].trim_matches('\''));
             (ty, fields[1].parse().unwrap(), fields[2].parse().unwrap())
         })
         .collect();
