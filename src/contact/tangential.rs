@@ -608,35 +608,32 @@ impl KernelSet {
         }
     }
 
-    /// Compute (once) the spectrum for `conv`'s window size; at most 8 sizes are kept.
-    pub(crate) fn prepare(&mut self, conv: &mut Convolver) {
+    /// The kernel on window `win`, with the spectrum of the window's size computed once on
+    /// `conv`, the window's convolver (at most 8 sizes are kept).
+    pub(crate) fn on(&mut self, conv: &mut Convolver, win: Window) -> Result<TangKernel<'_>, String> {
         let (w, h) = conv.dims();
-        if self.spectra.iter().any(|(d, _)| *d == (w, h)) {
-            return;
+        if (w, h) != (win.w, win.h) {
+            return Err(format!("tangential problem: a {w} x {h} convolver for a {} x {} window", win.w, win.h));
         }
-        let k = &self.k;
-        let s: Vec<_> = [&k.a11, &k.a12, &k.a22]
-            .iter()
-            .map(|f| conv.spectrum(&sub_kernel(k, f, w, h)))
-            .collect();
-        if self.spectra.len() >= 8 {
-            self.spectra.remove(0);
-        }
-        self.spectra
-            .push(((w, h), Spectrum2::new([&s[0], &s[1], &s[2]])));
-    }
-
-    /// The kernel on window `win` (its size prepared before).
-    pub(crate) fn on(&self, win: Window) -> Result<TangKernel<'_>, String> {
-        let spec = self
-            .spectra
-            .iter()
-            .find(|(d, _)| *d == (win.w, win.h))
-            .map(|(_, s)| s)
-            .ok_or_else(|| "tangential problem: kernel spectrum not prepared".to_string())?;
+        let i = match self.spectra.iter().position(|(d, _)| *d == (w, h)) {
+            Some(i) => i,
+            None => {
+                let k = &self.k;
+                let s: Vec<_> = [&k.a11, &k.a12, &k.a22]
+                    .iter()
+                    .map(|f| conv.spectrum(&sub_kernel(k, f, w, h)))
+                    .collect();
+                if self.spectra.len() >= 8 {
+                    self.spectra.remove(0);
+                }
+                self.spectra
+                    .push(((w, h), Spectrum2::new([&s[0], &s[1], &s[2]])));
+                self.spectra.len() - 1
+            }
+        };
         Ok(TangKernel {
             k: &self.k,
-            spec,
+            spec: &self.spectra[i].1,
             win,
         })
     }
@@ -1152,9 +1149,7 @@ impl ContactSolver {
             RollingMode::Steady => {
                 self.ensure_steady_kernels();
                 let conv = window_convolver(&mut self.window_convs, win);
-                let k = self.steady.as_mut().expect("built above");
-                k.prepare(conv);
-                let k = &k.on(win)?;
+                let k = &self.steady.as_mut().expect("built above").on(conv, win)?;
                 let (w1, w2) = rigid(g.dx);
                 let step = newton::Step {
                     b1: &w1,
@@ -1175,11 +1170,8 @@ impl ContactSolver {
                     .find(|(s, _)| *s == step_length)
                     .expect("cached above")
                     .1;
-                shifted.prepare(conv);
-                let shifted = &shifted.on(win)?;
-                let plain = self.plain.as_mut().expect("built above");
-                plain.prepare(conv);
-                let plain = &plain.on(win)?;
+                let shifted = &shifted.on(conv, win)?;
+                let plain = &self.plain.as_mut().expect("built above").on(conv, win)?;
                 let (w1, w2) = rigid(step_length);
                 // From rest: zero traction, everything sticking.
                 p1.iter_mut().for_each(|v| *v = 0.0);
@@ -1256,8 +1248,7 @@ mod tests {
         let win = Window::of(&g, &contact);
         assert_eq!((win.i0, win.j0, win.w, win.h), (2, 1, 4, 3));
         let mut conv = Convolver::new(win.w, win.h);
-        set.prepare(&mut conv);
-        let tk = set.on(win).expect("prepared");
+        let tk = set.on(&mut conv, win).expect("the window's convolver");
         let p1: Vec<f64> = (0..g.len())
             .map(|e| {
                 if contact[e] {

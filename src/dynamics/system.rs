@@ -286,9 +286,7 @@ impl Model {
     /// below is exactly consistent with the normal force's direction (first-order envelope
     /// relation of the gap), so the Hertz springs derive from a potential.
     fn arm(&self, side: usize, p: &ContactPoint, roll0: f64) -> (f64, f64) {
-        let y = side_sign(side) * (0.5 * self.route.contact_distance + p.wheel_y);
-        let (s, c) = roll0.sin_cos();
-        (y * c - p.rolling_radius * s, y * s + p.rolling_radius * c)
+        p.arm(side, 0.5 * self.route.contact_distance, roll0)
     }
 
     /// Offsets of the wheelsets' local frames relative to the bogie's, at bogie position s.
@@ -736,11 +734,5 @@ pub fn zhai_step_limit(w2: f64, c: f64) -> f64 {
     2.0 / ((w2 + c * c).sqrt() + c)
 }
 
-/// -1 for the left side (index 0), +1 for the right.
-pub fn side_sign(side: usize) -> f64 {
-    if side == 0 {
-        -1.0
-    } else {
-        1.0
-    }
-}
+/// -1 for the left side (index 0), +1 for the right (the geometry's side sign).
+pub use crate::geometry::placement::side_sign;

@@ -89,6 +89,19 @@ pub struct ContactPoint {
     pub separation: f64,
 }
 
+impl ContactPoint {
+    /// Position (Y, Z) of the contact point relative to the wheelset centre in the track frame
+    /// (m): R(roll) (m (d + wheel_y), r) with m = -1 left, +1 right, d the distance of the tread
+    /// datums from the wheelset centre (`wheel_y` is outward from the datum), r the rolling
+    /// radius and `roll` the wheelset's roll. The lever arm of the dynamics' normal approach
+    /// and of the table's two-point contact.
+    pub fn arm(&self, side: usize, datum_distance: f64, roll: f64) -> (f64, f64) {
+        let y = placement::side_sign(side) * (datum_distance + self.wheel_y);
+        let (s, c) = roll.sin_cos();
+        (y * c - self.rolling_radius * s, y * s + self.rolling_radius * c)
+    }
+}
+
 /// At most two contact points per wheel (tread and flange).
 pub const MAX_CONTACTS: usize = 2;
 

@@ -17,6 +17,7 @@
 //! direct search when they matter.
 
 use super::search::{GeometryError, WheelsetGeometryModel};
+use super::placement::side_sign;
 use super::{ContactGeometry, WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, RIGHT};
 use serde::{Deserialize, Serialize};
 
@@ -118,6 +119,13 @@ impl ContactTable {
         }
     }
 
+    /// The lateral displacement relative to the rails' mean lateral position, the table's
+    /// argument (m).
+    fn relative_lateral(pose: &WheelsetPose) -> f64 {
+        let [l, r] = pose.rails;
+        pose.lateral - 0.5 * (l.lateral + r.lateral)
+    }
+
     fn interpolate(&self, y: f64, psi: f64) -> WheelsetGeometry {
         let u = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
         let iy = (u.floor() as usize).min(self.ny - 2);
@@ -189,13 +197,11 @@ impl ContactTable {
     /// (h_from - h_to) + Y (phi_from - phi_to), lateral Z (phi_to - phi_from), projected on the
     /// normal (m sin delta, cos delta)). At the switching point (equal poses) nothing changes.
     fn carried_over(&self, w: &WheelContacts, side: usize, from: (f64, f64), to: (f64, f64)) -> WheelContacts {
-        let m = if side == LEFT { -1.0 } else { 1.0 };
+        let m = side_sign(side);
         let (dh, droll) = (from.0 - to.0, from.1 - to.1);
-        let (s, c) = to.1.sin_cos();
         let mut out = *w;
         for p in out.points[..w.valid().len()].iter_mut() {
-            let y = m * (self.datum_half + p.wheel_y);
-            let (ay, az) = (y * c - p.rolling_radius * s, y * s + p.rolling_radius * c);
+            let (ay, az) = p.arm(side, self.datum_half, to.1);
             let (sd, cd) = p.contact_angle.sin_cos();
             p.separation += (dh + ay * droll) * cd - m * sd * az * droll;
         }
@@ -300,15 +306,6 @@ fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContac
         }
     }
     closest(&mut list[..n])
-}
-
-impl ContactTable {
-    /// The lateral displacement relative to the rails' mean lateral position, the table's
-    /// argument (m).
-    fn relative_lateral(pose: &WheelsetPose) -> f64 {
-        let [l, r] = pose.rails;
-        pose.lateral - 0.5 * (l.lateral + r.lateral)
-    }
 }
 
 impl ContactGeometry for ContactTable {

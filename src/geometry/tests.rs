@@ -640,15 +640,13 @@ fn pruned_search_equals_full_search() {
 /// `phi` (eq. 1's argument, as `dynamics::system` computes it), for each of a wheel's contacts
 /// with the contact angle: 0 for the primary contact at the rigid touching pose.
 fn approaches(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> Vec<(f64, f64)> {
-    let sign = if side == LEFT { -1.0 } else { 1.0 };
+    let sign = super::placement::side_sign(side);
     let droll = phi - g.roll;
     g.wheels[side]
         .valid()
         .iter()
         .map(|p| {
-            let y = sign * (0.75 + p.wheel_y);
-            let (s, c) = g.roll.sin_cos();
-            let (ay, az) = (y * c - p.rolling_radius * s, y * s + p.rolling_radius * c);
+            let (ay, az) = p.arm(side, 0.75, g.roll);
             let dz = (z - g.height) + ay * droll;
             let (sd, cd) = p.contact_angle.sin_cos();
             (dz * cd + sign * sd * (-az * droll) - p.separation, p.contact_angle)
