@@ -77,6 +77,7 @@ use crate::vehicle::{self, NDOF};
 use crate::wear::{RailWearMap, WearError, WearMaterial};
 use sample::Warm;
 use serde::{Deserialize, Serialize};
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -676,8 +677,9 @@ impl CurvingRun {
     }
 
     /// Solve one wheel's sample on the paper's grid, or on a grid of more elements of the same
-    /// size (nx -> 2 nx - 1 ... along the rolling direction, likewise across, whichever edge the
-    /// patch reached) when the patch does not fit. Rows of a widened grid beside the rail head
+    /// size (nx -> nx + `sample::widen_step(nx)` ... along the rolling direction, likewise
+    /// across, whichever edge the patch reached) when the patch does not fit; the next sample
+    /// starts from the smallest such grid that holds this patch. Rows of a widened grid beside the rail head
     /// carry no contact (`GapGrid::off_rail`); when a ray misses a profile it lies over, the
     /// grid is centred on the second contact instead. With S1002 on 60E1
     /// the tread and the gauge-corner contact (about 11 mm apart at the centred position) form
@@ -734,7 +736,13 @@ impl CurvingRun {
                     self.solvers.len() - 1
                 }
             };
-            let warm = self.state.warm[k].as_ref().filter(|w| (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny));
+            // The previous sample's solution, moved onto this grid when its size changed.
+            let warm = match self.state.warm[k].as_ref() {
+                Some(w) if (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny) => Some(Cow::Borrowed(w)),
+                Some(w) => sample::warm_on(w, nx, ny).map(Cow::Owned),
+                None => None,
+            };
+            let warm = warm.as_deref();
             let r = sample::solve_sample(&mut self.solvers[slot].1, &c, &self.material, &gap, &wear, input, transient, warm);
             self.timings.contact += t2.elapsed().as_secs_f64();
             if hold && r.is_ok() {
@@ -759,19 +767,23 @@ impl CurvingRun {
                     if gap.off_rail.contains(&true) {
                         self.state.outputs.clipped_samples += 1;
                     }
-                    // Next time: this grid, or the paper's again when the patch lies inside the
-                    // paper's grid (its central window here) with one element to spare.
-                    let fits = index == 0 && sample::fits_window(&solved.warm.normal, base.nx, base.ny);
-                    self.state.grid_hint[k] = if !enlarged || fits { (base.nx, base.ny, 0) } else { (nx, ny, index) };
+                    // Next time: the smallest grid of the ladder (the paper's, widened in steps)
+                    // whose central window holds this patch with one element to spare.
+                    self.state.grid_hint[k] = if index == 0 {
+                        let (hx, hy) = sample::smallest_fitting(&solved.warm.normal, (base.nx, base.ny));
+                        (hx, hy, 0)
+                    } else {
+                        (nx, ny, index)
+                    };
                     return Ok((solved, gap, cosa));
                 }
                 Err(e) if e.contains("does not fit the grid") => {
                     // "element (i = .., j = ..) on the grid's edge": widen the direction hit.
                     let on_x_edge = e.contains("(i = 0,") || e.contains(&format!("(i = {},", nx - 1));
                     if on_x_edge {
-                        nx += base.nx - 1;
+                        nx += sample::widen_step(base.nx);
                     } else {
-                        ny += base.ny - 1;
+                        ny += sample::widen_step(base.ny);
                     }
                     self.timings.retried_solves += 1;
                     if nx * ny > 40_000 {

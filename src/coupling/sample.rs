@@ -232,16 +232,74 @@ pub fn fields_of(wheel: usize, s: f64, gap: &GapGrid, t: &TangentialSolution) ->
     }
 }
 
-/// Whether every loaded element of `normal` lies inside the central `nx` x `ny` window of its
-/// grid with one element to spare on each side (the grids share their centre).
-pub fn fits_window(normal: &NormalSolution, nx: usize, ny: usize) -> bool {
+/// The widening step of a grid axis of `base` elements: about half the base, even so that
+/// every size on the ladder base, base + step, ... has the base's parity (odd sizes share
+/// their element centres, so a centred sub-grid is a window of the larger one).
+pub fn widen_step(base: usize) -> usize {
+    2 * ((base.saturating_sub(1)) / 4).max(1)
+}
+
+/// The smallest grid on the ladder of `base` (per axis, at most the solution's own size) whose
+/// central window holds every loaded element of `normal` with one element to spare on each
+/// side (the grids share their centre): the grid the next sample starts from.
+pub fn smallest_fitting(normal: &NormalSolution, base: (usize, usize)) -> (usize, usize) {
     let g = normal.grid;
-    if nx < 3 || ny < 3 || nx > g.nx || ny > g.ny {
-        return nx == g.nx && ny == g.ny;
+    let (mut lo, mut hi) = ([usize::MAX; 2], [0usize; 2]);
+    for e in (0..g.len()).filter(|&e| normal.pressure[e] > 0.0) {
+        for (a, v) in [e % g.nx, e / g.nx].into_iter().enumerate() {
+            lo[a] = lo[a].min(v);
+            hi[a] = hi[a].max(v);
+        }
     }
-    let (ox, oy) = ((g.nx - nx) / 2, (g.ny - ny) / 2);
-    (0..g.len()).filter(|&e| normal.pressure[e] > 0.0).all(|e| {
-        let (i, j) = (e % g.nx, e / g.nx);
-        i > ox && i < ox + nx - 1 && j > oy && j < oy + ny - 1
+    let axis = |a: usize, full: usize, base: usize| {
+        if base >= full || (full - base) % 2 != 0 {
+            // Already the base, or a base the grid does not share its centre with.
+            return full;
+        }
+        if lo[a] > hi[a] {
+            return base; // no load: nothing to fit
+        }
+        let mut n = base;
+        while n < full {
+            let o = (full - n) / 2;
+            if lo[a] > o && hi[a] < o + n - 1 {
+                break;
+            }
+            n += widen_step(base);
+        }
+        n.min(full)
+    };
+    (axis(0, g.nx, base.0), axis(1, g.ny, base.1))
+}
+
+/// A warm start moved to a grid of `nx` x `ny` elements of the same size and centre: fields
+/// copied element by element, zero (slip, unloaded) where the old grid did not reach. `None`
+/// when the element sizes differ or the centres do not align (sizes of different parity).
+pub fn warm_on(w: &Warm, nx: usize, ny: usize) -> Option<Warm> {
+    let (g, t) = (w.normal.grid, &w.tangential);
+    if t.grid != g || (nx + g.nx) % 2 != 0 || (ny + g.ny) % 2 != 0 {
+        return None;
+    }
+    let ng = crate::contact::Grid { nx, ny, ..g };
+    let (ox, oy) = ((nx as isize - g.nx as isize) / 2, (ny as isize - g.ny as isize) / 2);
+    // Index in the old grid of the new grid's element e, if inside.
+    let old = |e: usize| {
+        let (i, j) = ((e % nx) as isize - ox, (e / nx) as isize - oy);
+        (i >= 0 && j >= 0 && (i as usize) < g.nx && (j as usize) < g.ny).then(|| j as usize * g.nx + i as usize)
+    };
+    let map_f = |v: &[f64]| (0..nx * ny).map(|e| old(e).map_or(0.0, |k| v[k])).collect::<Vec<f64>>();
+    let stick = (0..nx * ny).map(|e| old(e).is_some_and(|k| t.stick[k])).collect();
+    Some(Warm {
+        normal: NormalSolution { grid: ng, pressure: map_f(&w.normal.pressure), ..w.normal.clone() },
+        tangential: TangentialSolution {
+            grid: ng,
+            px: map_f(&t.px),
+            py: map_f(&t.py),
+            pressure: map_f(&t.pressure),
+            sx: map_f(&t.sx),
+            sy: map_f(&t.sy),
+            stick,
+            ..t.clone()
+        },
     })
 }

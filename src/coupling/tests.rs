@@ -510,3 +510,75 @@ fn curves_too_sharp_for_the_contact_table_are_refused() {
     p.table.yaw = vec![0.0];
     p.validate().unwrap();
 }
+
+/// A Hertz-like gap h = a x^2 + b y^2 on an nx x ny grid of the loop's element size, centred
+/// like the geometry's gap grids (element centres at (i + 0.5 - n / 2) d).
+fn quadratic_gap(c: &params::ContactLoopParams, nx: usize, ny: usize) -> crate::geometry::GapGrid {
+    let (a, b) = (1.0870, 1.6667);
+    let at = |k: usize, n: usize, d: f64| (k as f64 + 0.5 - n as f64 / 2.0) * d;
+    crate::geometry::GapGrid {
+        dx: c.dx,
+        dy: c.dy,
+        nx,
+        ny,
+        h: (0..nx * ny).map(|e| a * at(e % nx, nx, c.dx).powi(2) + b * at(e / nx, ny, c.dy).powi(2)).collect(),
+        y_rail_centre: (0..ny).map(|j| at(j, ny, c.dy)).collect(),
+        off_rail: vec![false; ny],
+    }
+}
+
+/// The grid ladder (`sample::widen_step`, `sample::smallest_fitting`) and warm starts moved
+/// between grid sizes (`sample::warm_on`). A patch that fits the paper's 21 x 21 grid, solved
+/// there and on the grid widened by one step across (21 x 31, same element size and centre:
+/// the same discrete problem plus unloaded elements), gives the same contact whether the wide
+/// solve starts cold or from the moved warm start: forces within 1e-5 of f P, maximum pressure
+/// and areas within 1e-5 relative (the iterations' tolerances are 1e-8 and 1e-6). The ladder
+/// brings that solution back to 21 x 21; moving a warm start out and back is exact; an
+/// element near the wide grid's edge asks for the step or two it needs.
+#[test]
+fn widened_grids_and_moved_warm_starts_give_the_same_contact() {
+    let c = params::ContactLoopParams::default();
+    assert_eq!((c.nx, c.ny), (21, 21));
+    assert_eq!(sample::widen_step(21), 10);
+    let material = WearMaterial { wear_coefficient: 1e-6, density: 7850.0 };
+    let input = SampleInput { side: 1, load: 60e3, creepage: [1.5e-3, -8e-4, 0.2], contact_angle: 0.03, speed: 33.3 };
+    let solve = |ny: usize, warm: Option<&sample::Warm>| {
+        let mut cc = c.clone();
+        cc.ny = ny;
+        let mut solver = ContactSolver::new(
+            Grid { nx: cc.nx, ny, dx: cc.dx, dy: cc.dy },
+            Material { shear_modulus: cc.shear_modulus, poisson: cc.poisson },
+        )
+        .unwrap();
+        let gap = quadratic_gap(&cc, cc.nx, ny);
+        sample::solve_sample(&mut solver, &cc, &material, &gap, &vec![0.0; cc.nx * ny], &input, 0, warm).unwrap()
+    };
+    let base = solve(21, None);
+    let moved = sample::warm_on(&base.warm, 21, 31).unwrap();
+    assert_eq!(sample::warm_on(&moved, 21, 21).as_ref(), Some(&base.warm), "out and back");
+    assert!(sample::warm_on(&base.warm, 21, 30).is_none(), "centres of 21 and 30 rows do not align");
+    let fp = c.friction_kinetic * input.load;
+    for (what, wide) in [("cold", solve(31, None)), ("warm", solve(31, Some(&moved)))] {
+        let (a, b) = (&base.sample, &wide.sample);
+        for (name, x, y) in [("fx", a.creep_force_long, b.creep_force_long), ("fy", a.creep_force_lat, b.creep_force_lat)] {
+            assert!((x - y).abs() < 1e-5 * fp, "{what}: {name} {x} on 21 x 21 vs {y} on 21 x 31");
+        }
+        for (name, x, y) in [
+            ("max pressure", a.max_pressure, b.max_pressure),
+            ("contact area", a.contact_area, b.contact_area),
+            ("stick area", a.stick_area, b.stick_area),
+        ] {
+            assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-12), "{what}: {name} {x} on 21 x 21 vs {y} on 21 x 31");
+        }
+        assert_eq!(sample::smallest_fitting(&wide.warm.normal, (21, 21)), (21, 21), "{what}");
+    }
+    // One loaded element in row j of a 21 x 41 grid: the central 21 rows less their edges are
+    // 11..=29, the central 31 less theirs 6..=34.
+    let grid = Grid { nx: 21, ny: 41, dx: c.dx, dy: c.dy };
+    for (j, expect) in [(20, 21), (11, 21), (29, 21), (10, 31), (30, 31), (6, 31), (34, 31), (5, 41), (35, 41)] {
+        let mut pressure = vec![0.0; 21 * 41];
+        pressure[j * 21 + 10] = 1e9;
+        let n = crate::contact::NormalSolution { grid, pressure, approach: 0.0, load: 1.0, iterations: 0 };
+        assert_eq!(sample::smallest_fitting(&n, (21, 21)), (21, expect), "loaded row {j}");
+    }
+}

@@ -38,6 +38,7 @@
 //! paper's element width): see [`super::remap`]. Smoothing each deposit (a linear operation)
 //! rather than the accumulated profile keeps N passes at scale 2s equal to 2N passes at scale s.
 
+use std::cell::Cell;
 use super::remap::{add_strips, LateralGrid, StripDepths};
 use super::{
     check_finite, check_non_negative, check_positive, check_rail, invalid, WearError, RAILS,
@@ -211,6 +212,51 @@ pub struct RailWearMap {
     wheel_passes: Layers,
     /// Number of updates applied (immediate deposits and committed passes).
     updates: u64,
+    /// Per-row figures of the whole-map scans, kept between calls (derived data).
+    rows: RowCache,
+}
+
+/// Per-row figures the whole-map scans need at every communication step (the staged volume
+/// sums and the staged row maxima: a scan of every cell cost about 1 ms a step, 7 % of a
+/// coupled pass), cached per (rail, section) and dropped when that row changes. Each entry is
+/// computed by exactly the code the scan ran before, so the figures are bit-identical. Derived
+/// data: not serialized (a deserialized map starts empty) and ignored by `PartialEq`.
+#[derive(Clone, Debug, Default)]
+struct RowCache {
+    /// (bits of the scale, sum of depth + scale x pending over the row).
+    sums: [Vec<Cell<Option<(u64, f64)>>>; RAILS],
+    /// (largest pending depth of the row, its cell).
+    pending_max: [Vec<Cell<Option<(f64, usize)>>>; RAILS],
+}
+
+impl RowCache {
+    fn new(sections: usize) -> Self {
+        let v = |_| vec![Cell::new(None); sections];
+        let w = |_| vec![Cell::new(None); sections];
+        RowCache { sums: std::array::from_fn(v), pending_max: std::array::from_fn(w) }
+    }
+
+    /// Row (rail, section) changed.
+    fn drop_row(&self, rail: usize, section: usize) {
+        self.sums[rail][section].set(None);
+        self.pending_max[rail][section].set(None);
+    }
+
+    fn drop_all(&self) {
+        for c in self.sums.iter().flatten() {
+            c.set(None);
+        }
+        for c in self.pending_max.iter().flatten() {
+            c.set(None);
+        }
+    }
+}
+
+impl PartialEq for RowCache {
+    /// Derived data: two maps are equal when their data are.
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// The serialized form of [`RailWearMap`], checked on the way in.
@@ -290,6 +336,7 @@ impl RailWearMap {
             pending_cover: layer(sections),
             wheel_passes: layer(sections),
             updates: 0,
+            rows: RowCache::new(sections),
         })
     }
 
@@ -395,6 +442,7 @@ impl RailWearMap {
         }
         let n = self.lateral;
         self.depth[rail][section * n..(section + 1) * n].copy_from_slice(depth);
+        self.rows.drop_row(rail, section);
         Ok(())
     }
 
@@ -552,6 +600,7 @@ impl RailWearMap {
         let (max, k) = Self::max_of(&inc);
         self.guard(rail, section, k, max)?;
         add_row(&mut self.depth[rail], section, &inc);
+        self.rows.drop_row(rail, section);
         self.wheel_passes[rail][section] += scale * fraction;
         self.updates += 1;
         Ok(self.report(section, &inc))
@@ -570,6 +619,7 @@ impl RailWearMap {
         let (section, fraction) = self.sample_section(rail, s, length)?;
         let inc = self.increment(strips, fraction)?;
         add_row(&mut self.pending[rail], section, &inc);
+        self.rows.drop_row(rail, section);
         self.pending_cover[rail][section] += fraction;
         Ok(self.report(section, &inc))
     }
@@ -597,6 +647,7 @@ impl RailWearMap {
         for layer in self.pending.iter_mut().chain(self.pending_cover.iter_mut()) {
             layer.iter_mut().for_each(|x| *x = 0.0);
         }
+        self.rows.drop_all();
     }
 
     /// The (rail, section) pairs with a staged sample.
@@ -612,8 +663,13 @@ impl RailWearMap {
     fn pending_max(&self, scale: f64) -> (f64, usize, usize, usize) {
         let mut best = (0.0, 0, 0, 0);
         for (rail, section) in self.staged_sections() {
-            let n = self.lateral;
-            let (v, k) = Self::max_of(&self.pending[rail][section * n..(section + 1) * n]);
+            let cell = &self.rows.pending_max[rail][section];
+            let (v, k) = cell.get().unwrap_or_else(|| {
+                let n = self.lateral;
+                let m = Self::max_of(&self.pending[rail][section * n..(section + 1) * n]);
+                cell.set(Some(m));
+                m
+            });
             if v * scale > best.0 {
                 best = (v * scale, rail, section, k);
             }
@@ -653,6 +709,7 @@ impl RailWearMap {
             volume[rail] += sum * self.params.lateral_step * l;
             self.wheel_passes[rail][section] += scale * self.pending_cover[rail][section];
             self.pending_cover[rail][section] = 0.0;
+            self.rows.drop_row(rail, section);
         }
         self.updates += 1;
         Ok(PassReport {
@@ -740,13 +797,21 @@ impl RailWearMap {
         let n = self.lateral;
         let mut v = 0.0;
         for i in 0..self.sections {
-            let range = i * n..(i + 1) * n;
-            let d = &self.depth[rail][range.clone()];
-            // The same sums as after the commit (`row_with_staged`), without a row copy.
-            let sum: f64 = if scale == 0.0 || self.pending_cover[rail][i] == 0.0 {
-                d.iter().sum()
-            } else {
-                d.iter().zip(&self.pending[rail][range]).map(|(d, p)| d + scale * p).sum()
+            let cell = &self.rows.sums[rail][i];
+            let sum = match cell.get() {
+                Some((bits, sum)) if bits == scale.to_bits() => sum,
+                _ => {
+                    let range = i * n..(i + 1) * n;
+                    let d = &self.depth[rail][range.clone()];
+                    // The same sums as after the commit (`row_with_staged`), without a row copy.
+                    let sum: f64 = if scale == 0.0 || self.pending_cover[rail][i] == 0.0 {
+                        d.iter().sum()
+                    } else {
+                        d.iter().zip(&self.pending[rail][range]).map(|(d, p)| d + scale * p).sum()
+                    };
+                    cell.set(Some((scale.to_bits(), sum)));
+                    sum
+                }
             };
             v += sum * self.params.lateral_step * self.section_length(i)?;
         }
@@ -1175,4 +1240,47 @@ mod tests {
         }
         assert!(m.section_figures_with_staged(0, 104.2, -1.0).is_err());
     }
+
+    /// The row cache changes no figure: after each staging, commit, discard and profile
+    /// replacement, the staged volume at two scales and the step guard's sub-step count of a
+    /// map asked before (its cache filled) equal, bit for bit, those of a fresh copy (the
+    /// serialized form read back, which starts with an empty cache).
+    #[test]
+    fn row_cache_gives_the_figures_of_a_fresh_scan() {
+        let mut m = map();
+        let fresh = |m: &RailWearMap| RailWearMap::try_from(RailWearMapData::from(m.clone())).unwrap();
+        let check = |m: &RailWearMap, what: &str| {
+            for _ in 0..2 {
+                let f = fresh(m);
+                for scale in [0.0, 3.0, 7.5] {
+                    for r in 0..2 {
+                        let (a, b) = (m.total_volume_with_staged(r, scale).unwrap(), f.total_volume_with_staged(r, scale).unwrap());
+                        assert_eq!(a.to_bits(), b.to_bits(), "{what}: rail {r}, scale {scale}: {a} vs {b}");
+                    }
+                    if scale > 0.0 {
+                        assert_eq!(m.pass_sub_steps_needed(scale).unwrap(), f.pass_sub_steps_needed(scale).unwrap(), "{what}");
+                        assert_eq!(m.pending_max(scale), f.pending_max(scale), "{what}");
+                    }
+                }
+            }
+        };
+        check(&m, "empty");
+        stage_pass(&mut m, 3);
+        check(&m, "staged");
+        m.stage(1, 101.07, &pass(0.2e-3, 0.9e-6), 0.1).unwrap();
+        check(&m, "staged again in a cached row");
+        m.commit_pass(2.0).unwrap();
+        check(&m, "committed");
+        stage_pass(&mut m, 5);
+        check(&m, "second pass staged");
+        m.discard_pass();
+        check(&m, "discarded");
+        m.deposit(0, 101.3, &pass(0.0, 0.5e-6), 4.0).unwrap();
+        check(&m, "deposited");
+        let row = vec![1e-6; m.section_profile(1, 2).unwrap().len()];
+        m.set_section_profile(1, 2, &row).unwrap();
+        check(&m, "profile replaced");
+        assert!(m.total_volume_with_staged(1, 0.0).unwrap() > 0.0);
+    }
+
 }

@@ -156,7 +156,10 @@ fn add_one_strip(
     let edge = |k: usize| grid.y0 + k as f64 * grid.dy;
     let mut below = cumulative_weight(edge(first) - c, w, smoothing);
     for (k, cell) in cells.iter_mut().enumerate().take(last).skip(first) {
-        let above = cumulative_weight(edge(k + 1) - c, w, smoothing);
+        // Phi is monotone, its rounding need not be: a cell must never gain a negative
+        // increment (-1e-23 m was seen, and a map holding it is refused when read back).
+        // The running maximum keeps the sum telescoping to Phi's last value.
+        let above = cumulative_weight(edge(k + 1) - c, w, smoothing).max(below);
         *cell += factor * (above - below);
         below = above;
     }
@@ -332,5 +335,32 @@ mod tests {
         assert!(add_strips(&g, &outside, 0.8e-3, 1.0, &mut cells).is_ok());
         assert!(add_strips(&g, &ok, -1.0, 1.0, &mut cells).is_err());
         assert!(add_strips(&g, &ok, 0.0, f64::NAN, &mut cells).is_err());
+    }
+
+    /// No cell ever gains a negative increment (a map holding one is refused when read back):
+    /// a contact's 21 strips of 0.8 mm with a parabolic depth profile, smoothed over the strip
+    /// width (the map's defaults), at 400 offsets in steps of 0.1 mm and 400 pseudo-random
+    /// ones: each cell >= 0, and the area still sum d w within 1e-12 relative.
+    #[test]
+    fn increments_are_never_negative() {
+        let g = grid();
+        let mut x = 0.5f64;
+        let mut next = || {
+            x = (x * 3.987 + 0.123).fract();
+            x
+        };
+        let offsets: Vec<f64> = (0..400).map(|k| -0.02 + 1e-4 * k as f64).chain((0..400).map(|_| -0.02 + 0.04 * next())).collect();
+        for offset in offsets {
+            let y: Vec<f64> = (0..21).map(|j| offset + (j as f64 - 10.0) * 0.8e-3).collect();
+            let depth: Vec<f64> = (0..21).map(|j| 1e-7 * (1.0 - ((j as f64 - 10.0) / 8.0).powi(2)).max(0.0)).collect();
+            let total: f64 = depth.iter().sum::<f64>() * 0.8e-3;
+            let strips = StripDepths { y, depth, width: 0.8e-3 };
+            let mut cells = vec![0.0; g.n];
+            add_strips(&g, &strips, 0.8e-3, 1.0, &mut cells).unwrap();
+            if let Some(k) = cells.iter().position(|v| *v < 0.0) {
+                panic!("offset {offset}: cell {k} = {}", cells[k]);
+            }
+            assert!((area(&g, &cells) - total).abs() < 1e-12 * total, "offset {offset}: area");
+        }
     }
 }
