@@ -5,7 +5,8 @@
 //! the geometry (direct searches and gap grids), the rolling contact (Kalker normal +
 //! tangential) and the wear map, and the real-time factor (simulated s per wall s, one core).
 //! Run: `cargo bench --bench coupling`. `RAILWEAR_BENCH_SHORT=1` runs the reduced case instead;
-//! `RAILWEAR_BENCH_MODES=N` changes the mode count.
+//! `RAILWEAR_BENCH_MODES=N` changes the mode count; `RAILWEAR_BENCH_THREAD=0` (or 1) runs only
+//! the inline (or only the worker-thread) pass, both by default.
 
 use railwear::coupling::{CurvingParams, CurvingRun};
 use std::time::Instant;
@@ -20,6 +21,21 @@ fn main() {
     if let Some(m) = std::env::var("RAILWEAR_BENCH_MODES").ok().and_then(|v| v.parse().ok()) {
         p.track.mode_count = m;
     }
+    // Inline (one core) first, then with the contact samples on the worker thread (the
+    // results are bit-identical: `coupling::tests::contact_worker_thread_gives_the_inline_results`).
+    let modes: Vec<bool> = match std::env::var("RAILWEAR_BENCH_THREAD").as_deref() {
+        Ok("0") => vec![false],
+        Ok("1") => vec![true],
+        _ => vec![false, true],
+    };
+    for thread in modes {
+        p.sampling.contact_thread = thread;
+        pass(&p, short);
+    }
+}
+
+/// One pass of `p`, its figures printed.
+fn pass(p: &CurvingParams, short: bool) {
     let t = Instant::now();
     let mut run = CurvingRun::new(p.clone(), None).expect("run");
     let build = t.elapsed().as_secs_f64();
@@ -34,12 +50,17 @@ fn main() {
         p.sampling.analysis_spacing
     );
     println!("build (profiles, contact table, track, quasi-static start): {build:.2} s");
+    println!(
+        "contact samples {}",
+        if p.sampling.contact_thread { "on the worker thread (2 cores): geometry and contact below are the worker's time, overlapping the dynamics" } else { "inline (1 core)" }
+    );
     let t = Instant::now();
     run.run_to_end(0.01, 1.0e4).expect("pass");
     let wall = t.elapsed().as_secs_f64();
     let sim = run.simulation().state().time;
     let tm = run.timings;
-    let other = wall - tm.dynamics - tm.geometry - tm.contact - tm.wear - tm.table - tm.outputs;
+    let worker = if p.sampling.contact_thread { tm.geometry + tm.contact } else { 0.0 };
+    let other = wall - tm.dynamics - tm.geometry - tm.contact - tm.wear - tm.table - tm.outputs + worker;
     let o = run.outputs();
     println!("one pass: {wall:.1} s wall for {sim:.2} s simulated: real-time factor {:.3}", sim / wall);
     println!(

@@ -57,6 +57,7 @@
 //! grid of more elements of the same size (`CurvingOutputs::enlarged_samples` counts them).
 
 pub mod params;
+mod pipeline;
 pub mod sample;
 
 #[cfg(test)]
@@ -68,16 +69,14 @@ pub use sample::{ContactFields, SampleInput, WheelSample};
 use crate::contact::{ContactSolver, Grid, Material};
 use crate::dynamics::standins::RigidTrack;
 use crate::dynamics::{SimState, Simulation};
-use crate::geometry::search::GapGridError;
 use crate::geometry::{ContactTable, SearchSettings, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
 use crate::profile::{self, Profile, ProfileKind, SampledWear, WearDepth};
 use crate::track::route::Section;
 use crate::track::{FlexibleTrack, TrackModel};
-use crate::vehicle::{self, NDOF};
+
 use crate::wear::{RailWearMap, WearError, WearMaterial};
 use sample::Warm;
 use serde::{Deserialize, Serialize};
-use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -261,6 +260,11 @@ pub struct CurvingRun {
     material: WearMaterial,
     state: CurvingState,
     pub timings: Timings,
+}
+
+/// The route position where a pass ends (bogie centre: the trailing wheelset past the map).
+fn pass_end_of(params: &CurvingParams, map: &RailWearMap) -> f64 {
+    map.params().s_end - params.dynamics.vehicle.wheelset_offset(1)
 }
 
 fn wear_err(e: WearError) -> String {
@@ -471,8 +475,7 @@ impl CurvingRun {
     }
     /// The route position where a pass ends (bogie centre: the trailing wheelset past the map).
     pub fn pass_end(&self) -> f64 {
-        let off = self.params.dynamics.vehicle.wheelset_offset(1);
-        self.state.map.params().s_end - off
+        pass_end_of(&self.params, &self.state.map)
     }
 
     /// Advance samples that lie behind the wheelsets (at the start of a pass).
@@ -483,21 +486,6 @@ impl CurvingRun {
             let n = self.samples.partition_point(|p| p.s < sw - 1e-9);
             self.state.next_sample[i] = n;
         }
-    }
-
-    /// Bogie position of the next event (a sample of either wheelset, or the pass end) and
-    /// which wheelset's sample it is (None: the pass end).
-    fn next_event(&self) -> (f64, Option<usize>) {
-        let mut best = (self.pass_end(), None);
-        for i in 0..2 {
-            if let Some(p) = self.samples.get(self.state.next_sample[i]) {
-                let sb = p.s - self.params.dynamics.vehicle.wheelset_offset(i);
-                if sb < best.0 {
-                    best = (sb, Some(i));
-                }
-            }
-        }
-        best
     }
 
     /// Advance the run by dt (s): the dynamics in equal steps no longer than its internal step,
@@ -523,31 +511,8 @@ impl CurvingRun {
         let h = dt / n as f64;
         let mut left = n;
         while left > 0 {
-            // Sub-steps that provably end before the next event go to the dynamics in one call
-            // (one output evaluation instead of one per sub-step; k h / k = h to round-off).
-            let k = self.substeps_clear_of_events(h, left);
-            if k >= 2 {
-                self.advance(k as f64 * h)?;
-                left -= k;
-                continue;
-            }
-            self.advance(h)?;
-            left -= 1;
-            if self.state.finished {
-                continue;
-            }
-            loop {
-                let (target, who) = self.next_event();
-                if self.sim.state().s < target {
-                    break;
-                }
-                match who {
-                    Some(i) => self.sample_wheelset(i)?,
-                    None => {
-                        self.end_pass()?;
-                        break;
-                    }
-                }
+            if self.run_segment(h, &mut left)? {
+                self.end_pass()?;
             }
         }
         self.state.sim = self.sim.state().clone();
@@ -557,253 +522,81 @@ impl CurvingRun {
         r
     }
 
-    /// How many of the next `left` sub-steps of `h` s end before the bogie reaches the next
-    /// event (a sample or the pass end), with one sub-step to spare for round-off: all of
-    /// them when the passes are done or the vehicle stands still.
-    fn substeps_clear_of_events(&self, h: f64, left: usize) -> usize {
-        let per_step = self.sim.state().speed * h;
-        if self.state.finished || !(per_step > 0.0) {
-            return left;
-        }
-        let ahead = (self.next_event().0 - self.sim.state().s) / per_step;
-        if !(ahead > 2.0) {
-            return 0;
-        }
-        (ahead.floor() as usize - 1).min(left)
-    }
-
-    fn advance(&mut self, h: f64) -> Result<(), String> {
-        let t = Instant::now();
-        let r = self.sim.step(h);
-        self.timings.dynamics += t.elapsed().as_secs_f64();
-        r
-    }
-
-    /// The wheelset's pose for the direct search: lateral, yaw and the rails under it.
-    fn pose(&self, i: usize) -> WheelsetPose {
-        let st = self.sim.state();
-        let track = &self.sim.model().track;
-        let rails = track.rail_under_wheels(&st.q[NDOF..], &st.v[NDOF..]);
-        WheelsetPose {
-            lateral: st.q[vehicle::yw(i)],
-            yaw: st.q[vehicle::ww(i)],
-            rails: [rails[i][0].offset, rails[i][1].offset],
-        }
-    }
-
-    /// The wear residual beyond the table's reference wear at (rail, s, y), >= 0.
-    fn residual_depth(&self, rail: usize, s: f64, y: f64, smooth: bool) -> Result<f64, String> {
-        let m = &self.state.map;
-        let local = if smooth { m.depth_at_smooth_s(rail, s, y) } else { m.depth_at(rail, s, y) }.map_err(wear_err)?;
-        Ok((local - self.state.table_wear[rail].depth(y)).max(0.0))
-    }
-
-    /// Solve the contacts of wheelset i at its next sample and stage their wear.
-    fn sample_wheelset(&mut self, i: usize) -> Result<(), String> {
-        let point = self.samples[self.state.next_sample[i]];
-        self.state.next_sample[i] += 1;
-        self.state.outputs.samples += 1;
-        let out = self.sim.outputs().clone();
-        let pose = self.pose(i);
-        let t0 = Instant::now();
-        let sol = self.shared.geometry.solve_pose(&pose).map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
-        self.timings.geometry += t0.elapsed().as_secs_f64();
-        let c = self.params.contact.clone();
-        let transient = if point.analysis && self.params.sampling.transient_at_analysis {
-            match self.params.sampling.transient_steps {
-                0 => c.nx + c.ny,
-                n => n,
-            }
-        } else {
-            0
+    /// Sub-steps of `h` until `left` is 0 or the pass end is reached (true): the dynamics here,
+    /// the contact samples on the sampler (a worker thread when `sampling.contact_thread`,
+    /// see [`pipeline`]), their results applied afterwards in sample order.
+    fn run_segment(&mut self, h: f64, left: &mut usize) -> Result<bool, String> {
+        let threaded = self.params.sampling.contact_thread && !self.state.finished;
+        let sampler = pipeline::Sampler {
+            shared: &self.shared,
+            params: &self.params,
+            material: &self.material,
+            map: &self.state.map,
+            table_wear: &self.state.table_wear,
+            solvers: &mut self.solvers,
+            warm: &mut self.state.warm,
+            grid_hint: &mut self.state.grid_hint,
+            timings: Timings::default(),
         };
-        let analysis_pos = self.params.analysis_position();
-        let nearer = (point.s - analysis_pos).abs() < self.state.analysis_distance[i];
-        for side in 0..2 {
-            let k = 2 * i + side;
-            let wo = &out.wheels[k];
-            let load = wo.normal_load;
-            let mut ws = WheelSample { s: point.s, ..Default::default() };
-            if load > 0.0 && sol.geometry.wheels[side].count > 0 {
-                let input = SampleInput {
-                    side,
-                    load,
-                    creepage: [wo.creepage_long, wo.creepage_lat, wo.creepage_spin],
-                    contact_angle: wo.contact_angle,
-                    speed: out.speed.max(self.params.dynamics.contact.creep_speed_floor),
-                };
-                let hold = nearer && self.params.sampling.field_wheel == k + 1;
-                let (solved, gap, cosa) = self.solve_enlarging(&sol, k, point.s, &input, transient, hold)?;
-                let t3 = Instant::now();
-                ws = solved.sample;
-                ws.s = point.s;
-                if self.params.wear.coefficient > 0.0 {
-                    self.state.map.stage(side, point.s, &solved.strips, point.length).map_err(wear_err)?;
+        let mut drive = pipeline::Drive {
+            params: &self.params,
+            samples: &self.samples,
+            sim: &mut self.sim,
+            map: &self.state.map,
+            table_wear: &self.state.table_wear,
+            next_sample: &mut self.state.next_sample,
+            analysis_distance: &mut self.state.analysis_distance,
+            outputs: &mut self.state.outputs,
+            timings: &mut self.timings,
+            finished: self.state.finished,
+        };
+        let (ended, results, failure, t) = pipeline::run(&mut drive, sampler, h, left, threaded);
+        self.timings.geometry += t.geometry;
+        self.timings.contact += t.contact;
+        self.timings.retried_solves += t.retried_solves;
+        let ta = Instant::now();
+        let applied = results.into_iter().try_for_each(|r| self.apply_sample(r));
+        self.timings.wear += ta.elapsed().as_secs_f64();
+        let ended = ended?;
+        failure?;
+        applied?;
+        Ok(ended)
+    }
+
+    /// A wheelset's solved sample into the map's staged pass and the outputs.
+    fn apply_sample(&mut self, r: pipeline::SampleResult) -> Result<(), String> {
+        let point = r.point;
+        for (side, wheel) in r.wheels.into_iter().enumerate() {
+            let k = 2 * r.i + side;
+            let ws = match wheel {
+                None => WheelSample { s: point.s, ..Default::default() },
+                Some(w) => {
+                    if self.params.wear.coefficient > 0.0 {
+                        self.state.map.stage(side, point.s, &w.strips, point.length).map_err(wear_err)?;
+                    }
+                    self.state.pass_work[side] += w.sample.work_per_metre * w.cosa * point.length;
+                    if point.analysis {
+                        let sec = self.state.map.section_index(point.s).map_err(wear_err)?;
+                        let l = self.state.map.section_bounds(sec).map_err(wear_err)?;
+                        self.state.outputs.wear_volume_at_analysis[k] += w.sample.wear_area * point.length / (l.1 - l.0);
+                    }
+                    self.state.outputs.enlarged_samples += u64::from(w.enlarged);
+                    self.state.outputs.clipped_samples += u64::from(w.clipped);
+                    if w.fields.is_some() {
+                        self.state.fields = w.fields;
+                    }
+                    if w.held.is_some() {
+                        self.state.held = w.held;
+                    }
+                    w.sample
                 }
-                self.state.pass_work[side] += ws.work_per_metre * cosa * point.length;
-                if point.analysis {
-                    let sec = self.state.map.section_index(point.s).map_err(wear_err)?;
-                    let l = self.state.map.section_bounds(sec).map_err(wear_err)?;
-                    self.state.outputs.wear_volume_at_analysis[k] += ws.wear_area * point.length / (l.1 - l.0);
-                }
-                if nearer && self.params.sampling.field_wheel == k + 1 {
-                    self.state.fields = Some(sample::fields_of(k + 1, point.s, &gap, &solved.warm.tangential));
-                }
-                self.state.warm[k] = Some(solved.warm);
-                self.timings.wear += t3.elapsed().as_secs_f64();
-            }
+            };
             self.state.outputs.wheels[k] = ws;
-            if nearer {
+            if r.nearer {
                 self.state.outputs.wheels_at_analysis[k] = ws;
             }
         }
-        if nearer {
-            self.state.analysis_distance[i] = (point.s - analysis_pos).abs();
-            let w = &out.wheelsets[i];
-            self.state.outputs.wheelsets_at_analysis[i] = WheelsetFigures { lateral: w.lateral, attack_angle: w.attack_angle };
-            let d = &mut self.state.outputs.dynamics_at_analysis;
-            d.time = out.time;
-            d.s = out.s;
-            d.speed = out.speed;
-            d.curvature = out.curvature;
-            d.cant = out.cant;
-            d.carbody = out.carbody;
-            d.bogie = out.bogie;
-            d.wheels[2 * i] = out.wheels[2 * i];
-            d.wheels[2 * i + 1] = out.wheels[2 * i + 1];
-            d.wheelsets[i] = out.wheelsets[i];
-        }
-        self.feed_wear_depth(i, &out, point.s)
-    }
-
-    /// Solve one wheel's sample on the paper's grid, or on a grid of more elements of the same
-    /// size (nx -> nx + `sample::widen_step(nx)` ... along the rolling direction, likewise
-    /// across, whichever edge the patch reached) when the patch does not fit; the next sample
-    /// starts from the smallest such grid that holds this patch. Rows of a widened grid beside the rail head
-    /// carry no contact (`GapGrid::off_rail`); when a ray misses a profile it lies over, the
-    /// grid is centred on the second contact instead. With S1002 on 60E1
-    /// the tread and the gauge-corner contact (about 11 mm apart at the centred position) form
-    /// one non-Hertzian patch, solved as one problem with the wheel's whole normal load.
-    fn solve_enlarging(
-        &mut self,
-        sol: &crate::geometry::search::Solution,
-        k: usize,
-        s: f64,
-        input: &SampleInput,
-        transient: usize,
-        hold: bool,
-    ) -> Result<(sample::Solved, crate::geometry::GapGrid, f64), String> {
-        let side = input.side;
-        let base = self.params.contact.clone();
-        let count = sol.geometry.wheels[side].count;
-        // Start from the grid this wheel needed last time (no failed attempts on every sample).
-        let (mut nx, mut ny, mut index) = match self.state.grid_hint.get(k) {
-            Some(&(hx, hy, hi)) if hi < count => (hx, hy, hi),
-            _ => (base.nx, base.ny, 0),
-        };
-        let mut last = String::new();
-        for _ in 0..8 {
-            let mut c = base.clone();
-            c.nx = nx;
-            c.ny = ny;
-            let t1 = Instant::now();
-            let gap = match self.shared.geometry.gap_grid_of(sol, side, index, &crate::geometry::search::GridSpec { nx, ny, dx: c.dx, dy: c.dy }, None) {
-                Ok(g) => g,
-                Err(e @ (GapGridError::RailRay { .. } | GapGridError::WheelRay { .. })) if index + 1 < count => {
-                    // A ray missed a profile over it: centre the grid on the second contact instead.
-                    self.timings.retried_solves += 1;
-                    last = e.to_string();
-                    index += 1;
-                    continue;
-                }
-                Err(e) => return Err(format!("contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny})", k + 1)),
-            };
-            self.timings.geometry += t1.elapsed().as_secs_f64();
-            let t2 = Instant::now();
-            let spec = sample::grid_spec(&c, &gap);
-            let mut wear = self.state.map.wear_on_contact_grid(side, s, &spec).map_err(wear_err)?;
-            let cosa = spec.contact_angle.cos();
-            for j in 0..ny {
-                let tw = self.state.table_wear[side].depth(spec.y_offset + spec.strip_centre(j) * cosa);
-                for v in &mut wear[j * nx..(j + 1) * nx] {
-                    *v = (*v - tw).max(0.0);
-                }
-            }
-            let slot = match self.solvers.iter().position(|(d, _)| *d == (nx, ny)) {
-                Some(i) => i,
-                None => {
-                    self.solvers.push(((nx, ny), Self::build_solver(&c)?));
-                    self.solvers.len() - 1
-                }
-            };
-            // The previous sample's solution, moved onto this grid when its size changed.
-            let warm = match self.state.warm[k].as_ref() {
-                Some(w) if (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny) => Some(Cow::Borrowed(w)),
-                Some(w) => sample::warm_on(w, nx, ny).map(Cow::Owned),
-                None => None,
-            };
-            let warm = warm.as_deref();
-            let r = sample::solve_sample(&mut self.solvers[slot].1, &c, &self.material, &gap, &wear, input, transient, warm);
-            self.timings.contact += t2.elapsed().as_secs_f64();
-            if hold && r.is_ok() {
-                self.state.held = Some(HeldSample {
-                    wheel: k + 1,
-                    pose: sol.pose,
-                    input: *input,
-                    transient_steps: transient,
-                    nx,
-                    ny,
-                    centre_contact: index,
-                    wear: wear.clone(),
-                    warm: warm.cloned(),
-                });
-            }
-            match r {
-                Ok(solved) => {
-                    let enlarged = (nx, ny, index) != (base.nx, base.ny, 0);
-                    if enlarged {
-                        self.state.outputs.enlarged_samples += 1;
-                    }
-                    if gap.off_rail.contains(&true) {
-                        self.state.outputs.clipped_samples += 1;
-                    }
-                    // Next time: the smallest grid of the ladder (the paper's, widened in steps)
-                    // whose central window holds this patch with one element to spare.
-                    self.state.grid_hint[k] = if index == 0 {
-                        let (hx, hy) = sample::smallest_fitting(&solved.warm.normal, (base.nx, base.ny));
-                        (hx, hy, 0)
-                    } else {
-                        (nx, ny, index)
-                    };
-                    return Ok((solved, gap, cosa));
-                }
-                Err(e) if e.contains("does not fit the grid") => {
-                    // "element (i = .., j = ..) on the grid's edge": widen the direction hit.
-                    let on_x_edge = e.contains("(i = 0,") || e.contains(&format!("(i = {},", nx - 1));
-                    if on_x_edge {
-                        nx += sample::widen_step(base.nx);
-                    } else {
-                        ny += sample::widen_step(base.ny);
-                    }
-                    self.timings.retried_solves += 1;
-                    if nx * ny > 40_000 {
-                        return Err(format!("contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny} too large)", k + 1));
-                    }
-                    last = e;
-                }
-                Err(e) => return Err(format!("contact sample at s = {s} m, wheel {} (load {} N): {e}", k + 1, input.load)),
-            }
-        }
-        Err(format!("contact sample at s = {s} m, wheel {} (load {} N): {last}", k + 1, input.load))
-    }
-
-    /// U_wk of eq. (1) for wheelset i: the accumulated wear residual at each wheel's contact.
-    fn feed_wear_depth(&mut self, i: usize, out: &crate::dynamics::Outputs, s: f64) -> Result<(), String> {
-        let mut depth = self.sim.state().wear_depth;
-        for side in 0..2 {
-            depth[i][side] = self.residual_depth(side, s, out.wheels[2 * i + side].rail_contact_y, true)?;
-        }
-        self.sim.set_wear_depth(depth)
+        Ok(())
     }
 
     /// End of a pass: commit (with the step guard), rebuild the table if the circle's wear grew

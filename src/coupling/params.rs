@@ -108,6 +108,14 @@ pub struct SamplingParams {
     /// Wheel (1..4) whose pressure, traction and stick/slip fields are kept at the analysis
     /// section.
     pub field_wheel: usize,
+    /// Solve the contact samples on a worker thread while the dynamics go on (the results are
+    /// bit-identical either way; see `coupling::pipeline`). Default on.
+    #[serde(default = "default_true")]
+    pub contact_thread: bool,
+}
+
+fn default_true() -> bool {
+    true
 }
 
 impl Default for SamplingParams {
@@ -119,6 +127,7 @@ impl Default for SamplingParams {
             transient_at_analysis: false,
             transient_steps: 0,
             field_wheel: 1,
+            contact_thread: true,
         }
     }
 }

@@ -582,3 +582,30 @@ fn widened_grids_and_moved_warm_starts_give_the_same_contact() {
         assert_eq!(sample::smallest_fitting(&n, (21, 21)), (21, expect), "loaded row {j}");
     }
 }
+
+/// The contact worker (`sampling.contact_thread`, `pipeline`) changes nothing: two passes of
+/// the reduced case with the wear loop on (scale 20), at communication steps of 0.01 s and of
+/// 0.037 s, run with the contact samples on the worker thread and inline, give identical
+/// serialized states after every step (warm starts, staged and committed wear, outputs).
+#[test]
+fn contact_worker_thread_gives_the_inline_results() {
+    for dt in [DT, 0.037] {
+        let mut p = reduced(120.0, 0.100, 40.0);
+        p.wear.passes = 2;
+        p.wear.scale = 20.0;
+        let mut q = p.clone();
+        p.sampling.contact_thread = true;
+        q.sampling.contact_thread = false;
+        let (mut a, mut b) = (CurvingRun::new(p, None).unwrap(), CurvingRun::new(q, None).unwrap());
+        let mut steps = 0;
+        while !a.state().finished {
+            a.step(dt).unwrap();
+            b.step(dt).unwrap();
+            steps += 1;
+            assert_same(&state_json(&a), &state_json(&b), &format!("dt {dt}, step {steps}"));
+            assert!(steps < 100_000);
+        }
+        let st = a.state();
+        assert!(st.finished && st.passes == 2 && st.outputs.samples >= 40, "dt {dt}: finished {}, passes {}, samples {}", st.finished, st.passes, st.outputs.samples);
+    }
+}

@@ -86,6 +86,14 @@ pub struct ContactSettings {
     /// Lateral wheelset positions of the contact-geometry table over -12..12 mm (default 241,
     /// 0.1 mm apart); fewer build faster (the table is built at ExitInitializationMode).
     pub table_points: i32,
+    /// Solve the contact samples on a worker thread beside the dynamics (bit-identical
+    /// results; off: one thread, e.g. when many instances run side by side).
+    #[serde(default = "worker_thread_default")]
+    pub worker_thread: bool,
+}
+
+fn worker_thread_default() -> bool {
+    true
 }
 
 /// All parameters of RailWear, SI units. Defaults: the paper's Table 1 case at 100 km/h.
@@ -147,6 +155,7 @@ impl Default for Params {
                 analysis_sample_spacing: 0.8e-3,
                 transient_at_analysis: false,
                 table_points: 241,
+                worker_thread: true,
             },
             fields_file: String::new(),
             fields_wheel: 1,
@@ -244,6 +253,7 @@ impl Params {
         c.sampling.spacing = self.contact.sample_spacing;
         c.sampling.analysis_spacing = self.contact.analysis_sample_spacing;
         c.sampling.transient_at_analysis = self.contact.transient_at_analysis;
+        c.sampling.contact_thread = self.contact.worker_thread;
         c.table.y_count = count("contact.table_points", self.contact.table_points)?;
         c.sampling.field_wheel = count("fields_wheel", self.fields_wheel)?;
         c.wheel_profile = Self::profile_arg(&self.wheel_profile, wheel_file);

@@ -37,6 +37,7 @@ fn every_parameter_reaches_the_coupled_run() {
         analysis_sample_spacing: 0.05,
         transient_at_analysis: true,
         table_points: 61,
+        worker_thread: false,
     };
     p.fields_wheel = 3;
     let c = p.curving_params(None, None, None).unwrap();
@@ -52,6 +53,7 @@ fn every_parameter_reaches_the_coupled_run() {
     assert_eq!((c.contact.nx, c.contact.ny, c.contact.dx, c.contact.dy), (31, 25, 0.6e-3, 0.6e-3));
     assert_eq!((c.sampling.spacing, c.sampling.analysis_spacing), (0.2, 0.05));
     assert!(c.sampling.transient_at_analysis);
+    assert!(!c.sampling.contact_thread);
     assert_eq!(c.sampling.field_wheel, 3);
     assert_eq!(c.dynamics.solver.speed, p.speed);
     // No window: the wear map covers the whole (changed) route.

@@ -38,7 +38,7 @@
 //! paper's element width): see [`super::remap`]. Smoothing each deposit (a linear operation)
 //! rather than the accumulated profile keeps N passes at scale 2s equal to 2N passes at scale s.
 
-use std::cell::Cell;
+use std::sync::{Mutex, MutexGuard};
 use super::remap::{add_strips, LateralGrid, StripDepths};
 use super::{
     check_finite, check_non_negative, check_positive, check_rail, invalid, WearError, RAILS,
@@ -220,35 +220,50 @@ pub struct RailWearMap {
 /// sums and the staged row maxima: a scan of every cell cost about 1 ms a step, 7 % of a
 /// coupled pass), cached per (rail, section) and dropped when that row changes. Each entry is
 /// computed by exactly the code the scan ran before, so the figures are bit-identical. Derived
-/// data: not serialized (a deserialized map starts empty) and ignored by `PartialEq`.
+/// data: not serialized (a deserialized map starts empty) and ignored by `PartialEq`. Behind a
+/// mutex so that a map can be read from two threads (the coupling's contact worker).
+#[derive(Debug, Default)]
+struct RowCache(Mutex<RowCacheData>);
+
 #[derive(Clone, Debug, Default)]
-struct RowCache {
+struct RowCacheData {
     /// (bits of the scale, sum of depth + scale x pending over the row).
-    sums: [Vec<Cell<Option<(u64, f64)>>>; RAILS],
+    sums: [Vec<Option<(u64, f64)>>; RAILS],
     /// (largest pending depth of the row, its cell).
-    pending_max: [Vec<Cell<Option<(f64, usize)>>>; RAILS],
+    pending_max: [Vec<Option<(f64, usize)>>; RAILS],
 }
 
 impl RowCache {
     fn new(sections: usize) -> Self {
-        let v = |_| vec![Cell::new(None); sections];
-        let w = |_| vec![Cell::new(None); sections];
-        RowCache { sums: std::array::from_fn(v), pending_max: std::array::from_fn(w) }
+        RowCache(Mutex::new(RowCacheData {
+            sums: std::array::from_fn(|_| vec![None; sections]),
+            pending_max: std::array::from_fn(|_| vec![None; sections]),
+        }))
+    }
+
+    /// The cached rows (a panic elsewhere while they were held leaves them consistent: every
+    /// entry is written whole).
+    fn rows(&self) -> MutexGuard<'_, RowCacheData> {
+        self.0.lock().unwrap_or_else(|e| e.into_inner())
     }
 
     /// Row (rail, section) changed.
-    fn drop_row(&self, rail: usize, section: usize) {
-        self.sums[rail][section].set(None);
-        self.pending_max[rail][section].set(None);
+    fn drop_row(&mut self, rail: usize, section: usize) {
+        let d = self.0.get_mut().unwrap_or_else(|e| e.into_inner());
+        d.sums[rail][section] = None;
+        d.pending_max[rail][section] = None;
     }
 
-    fn drop_all(&self) {
-        for c in self.sums.iter().flatten() {
-            c.set(None);
-        }
-        for c in self.pending_max.iter().flatten() {
-            c.set(None);
-        }
+    fn drop_all(&mut self) {
+        let d = self.0.get_mut().unwrap_or_else(|e| e.into_inner());
+        d.sums.iter_mut().flatten().for_each(|c| *c = None);
+        d.pending_max.iter_mut().flatten().for_each(|c| *c = None);
+    }
+}
+
+impl Clone for RowCache {
+    fn clone(&self) -> Self {
+        RowCache(Mutex::new(self.rows().clone()))
     }
 }
 
@@ -662,13 +677,12 @@ impl RailWearMap {
     /// The largest staged depth times `scale` and where it is: (value, rail, section, cell).
     fn pending_max(&self, scale: f64) -> (f64, usize, usize, usize) {
         let mut best = (0.0, 0, 0, 0);
+        let mut rows = self.rows.rows();
         for (rail, section) in self.staged_sections() {
-            let cell = &self.rows.pending_max[rail][section];
-            let (v, k) = cell.get().unwrap_or_else(|| {
+            let cell = &mut rows.pending_max[rail][section];
+            let (v, k) = *cell.get_or_insert_with(|| {
                 let n = self.lateral;
-                let m = Self::max_of(&self.pending[rail][section * n..(section + 1) * n]);
-                cell.set(Some(m));
-                m
+                Self::max_of(&self.pending[rail][section * n..(section + 1) * n])
             });
             if v * scale > best.0 {
                 best = (v * scale, rail, section, k);
@@ -796,9 +810,10 @@ impl RailWearMap {
         check_non_negative(format_args!("wear scale of the staged pass"), scale)?;
         let n = self.lateral;
         let mut v = 0.0;
+        let mut rows = self.rows.rows();
         for i in 0..self.sections {
-            let cell = &self.rows.sums[rail][i];
-            let sum = match cell.get() {
+            let cell = &mut rows.sums[rail][i];
+            let sum = match *cell {
                 Some((bits, sum)) if bits == scale.to_bits() => sum,
                 _ => {
                     let range = i * n..(i + 1) * n;
@@ -809,7 +824,7 @@ impl RailWearMap {
                     } else {
                         d.iter().zip(&self.pending[rail][range]).map(|(d, p)| d + scale * p).sum()
                     };
-                    cell.set(Some((scale.to_bits(), sum)));
+                    *cell = Some((scale.to_bits(), sum));
                     sum
                 }
             };

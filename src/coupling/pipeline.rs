@@ -1,0 +1,443 @@
+//! One communication step of the coupled run as two halves that share no mutable data: the
+//! [`Drive`] (the dynamics, the sample schedule and U_wk of eq. (1) from the committed wear)
+//! and the [`Sampler`] (each sample's direct contact search, gap grid and Kalker solves, with
+//! their warm starts and grid choices). The dynamics never wait for a contact solve: the
+//! Kalker results go to the wear map's staged pass and to the outputs, which the dynamics do
+//! not read before the pass is committed, and the normal loads and creep forces the dynamics
+//! use come from its own Hertz and Shen-Hedrick-Elkins model. So the sampler may run on a
+//! worker thread while the dynamics go on (`sampling.contact_thread`), its results applied
+//! in sample order afterwards: the same functions on the same data in the same order as
+//! inline, hence bit-identical results either way (tested).
+
+use super::params::CurvingParams;
+use super::sample::{self, SampleInput, Warm, WheelSample};
+use super::{wear_err, CurvingOutputs, HeldSample, SamplePoint, SharedGeometry, Timings, WheelsetFigures};
+use crate::contact::ContactSolver;
+use crate::dynamics::Simulation;
+use crate::geometry::search::GapGridError;
+use crate::geometry::WheelsetPose;
+use crate::profile::{SampledWear, WearDepth};
+use crate::vehicle;
+use crate::wear::{RailWearMap, StripDepths, WearMaterial};
+use std::borrow::Cow;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+/// What the dynamics leave for one wheelset's contact sample.
+pub(super) struct SampleJob {
+    pub i: usize,
+    pub point: SamplePoint,
+    pub out: crate::dynamics::Outputs,
+    pub pose: WheelsetPose,
+    /// Nearest sample to the analysis position so far (its figures become the analysis ones).
+    pub nearer: bool,
+}
+
+/// One wheel's solved sample, to be applied to the map and the outputs.
+pub(super) struct WheelResult {
+    pub sample: WheelSample,
+    pub strips: StripDepths,
+    /// Cosine of the contact angle (projects the patch's work onto the rail's y).
+    pub cosa: f64,
+    pub fields: Option<super::ContactFields>,
+    pub held: Option<HeldSample>,
+    pub enlarged: bool,
+    pub clipped: bool,
+}
+
+/// A wheelset's solved sample: per side, `None` when that wheel carried no load.
+pub(super) struct SampleResult {
+    pub i: usize,
+    pub point: SamplePoint,
+    pub nearer: bool,
+    pub wheels: [Option<WheelResult>; 2],
+}
+
+/// The dynamics' half of a step.
+pub(super) struct Drive<'a> {
+    pub params: &'a CurvingParams,
+    pub samples: &'a [SamplePoint],
+    pub sim: &'a mut Simulation,
+    pub map: &'a RailWearMap,
+    pub table_wear: &'a [SampledWear; 2],
+    pub next_sample: &'a mut [usize; 2],
+    pub analysis_distance: &'a mut [f64; 2],
+    pub outputs: &'a mut CurvingOutputs,
+    pub timings: &'a mut Timings,
+    pub finished: bool,
+}
+
+impl Drive<'_> {
+    /// Sub-steps of `h` until `left` is 0 (false) or the pass end is reached (true), each
+    /// followed by the samples its end has crossed, handed to `submit` in order. Stops early
+    /// (false) when `stop` is raised (the sampler failed: its error is the step's).
+    pub fn run(
+        &mut self,
+        h: f64,
+        left: &mut usize,
+        submit: &mut dyn FnMut(SampleJob) -> Result<(), String>,
+        stop: &AtomicBool,
+    ) -> Result<bool, String> {
+        while *left > 0 {
+            if stop.load(Ordering::Relaxed) {
+                return Ok(false);
+            }
+            // Sub-steps that provably end before the next event go to the dynamics in one call
+            // (one output evaluation instead of one per sub-step; k h / k = h to round-off).
+            let k = self.substeps_clear_of_events(h, *left);
+            if k >= 2 {
+                self.advance(k as f64 * h)?;
+                *left -= k;
+                continue;
+            }
+            self.advance(h)?;
+            *left -= 1;
+            if self.finished {
+                continue;
+            }
+            loop {
+                let (target, who) = self.next_event();
+                if self.sim.state().s < target {
+                    break;
+                }
+                match who {
+                    Some(i) => submit(self.record(i)?)?,
+                    None => return Ok(true),
+                }
+            }
+        }
+        Ok(false)
+    }
+
+    fn advance(&mut self, h: f64) -> Result<(), String> {
+        let t = Instant::now();
+        let r = self.sim.step(h);
+        self.timings.dynamics += t.elapsed().as_secs_f64();
+        r
+    }
+
+    /// Bogie position of the next event (a sample of either wheelset, or the pass end) and
+    /// which wheelset's sample it is (None: the pass end).
+    fn next_event(&self) -> (f64, Option<usize>) {
+        let mut best = (super::pass_end_of(self.params, self.map), None);
+        for i in 0..2 {
+            if let Some(p) = self.samples.get(self.next_sample[i]) {
+                let sb = p.s - self.params.dynamics.vehicle.wheelset_offset(i);
+                if sb < best.0 {
+                    best = (sb, Some(i));
+                }
+            }
+        }
+        best
+    }
+
+    /// How many of the next `left` sub-steps of `h` s end before the bogie reaches the next
+    /// event (a sample or the pass end), with one sub-step to spare for round-off: all of
+    /// them when the passes are done or the vehicle stands still.
+    fn substeps_clear_of_events(&self, h: f64, left: usize) -> usize {
+        let per_step = self.sim.state().speed * h;
+        if self.finished || !(per_step > 0.0) {
+            return left;
+        }
+        let ahead = (self.next_event().0 - self.sim.state().s) / per_step;
+        if !(ahead > 2.0) {
+            return 0;
+        }
+        (ahead.floor() as usize - 1).min(left)
+    }
+
+    /// The wheelset's pose for the direct search: lateral, yaw and the rails under it.
+    fn pose(&self, i: usize) -> WheelsetPose {
+        let st = self.sim.state();
+        let track = &self.sim.model().track;
+        let rails = track.rail_under_wheels(&st.q[vehicle::NDOF..], &st.v[vehicle::NDOF..]);
+        WheelsetPose { lateral: st.q[vehicle::yw(i)], yaw: st.q[vehicle::ww(i)], rails: [rails[i][0].offset, rails[i][1].offset] }
+    }
+
+    /// Wheelset i's next sample as the dynamics left it; its analysis figures; U_wk.
+    fn record(&mut self, i: usize) -> Result<SampleJob, String> {
+        let point = self.samples[self.next_sample[i]];
+        self.next_sample[i] += 1;
+        self.outputs.samples += 1;
+        let out = self.sim.outputs().clone();
+        let pose = self.pose(i);
+        let nearer = (point.s - self.params.analysis_position()).abs() < self.analysis_distance[i];
+        if nearer {
+            self.analysis_distance[i] = (point.s - self.params.analysis_position()).abs();
+            let w = &out.wheelsets[i];
+            self.outputs.wheelsets_at_analysis[i] = WheelsetFigures { lateral: w.lateral, attack_angle: w.attack_angle };
+            let d = &mut self.outputs.dynamics_at_analysis;
+            d.time = out.time;
+            d.s = out.s;
+            d.speed = out.speed;
+            d.curvature = out.curvature;
+            d.cant = out.cant;
+            d.carbody = out.carbody;
+            d.bogie = out.bogie;
+            d.wheels[2 * i] = out.wheels[2 * i];
+            d.wheels[2 * i + 1] = out.wheels[2 * i + 1];
+            d.wheelsets[i] = out.wheelsets[i];
+        }
+        self.feed_wear_depth(i, &out, point.s)?;
+        Ok(SampleJob { i, point, out, pose, nearer })
+    }
+
+    /// U_wk of eq. (1) for wheelset i: the accumulated wear residual at each wheel's contact.
+    fn feed_wear_depth(&mut self, i: usize, out: &crate::dynamics::Outputs, s: f64) -> Result<(), String> {
+        let mut depth = self.sim.state().wear_depth;
+        for side in 0..2 {
+            depth[i][side] = residual_depth(self.map, self.table_wear, side, s, out.wheels[2 * i + side].rail_contact_y, true)?;
+        }
+        self.sim.set_wear_depth(depth)
+    }
+}
+
+/// The wear residual beyond the table's reference wear at (rail, s, y), >= 0.
+pub(super) fn residual_depth(
+    map: &RailWearMap,
+    table_wear: &[SampledWear; 2],
+    rail: usize,
+    s: f64,
+    y: f64,
+    smooth: bool,
+) -> Result<f64, String> {
+    let local = if smooth { map.depth_at_smooth_s(rail, s, y) } else { map.depth_at(rail, s, y) }.map_err(wear_err)?;
+    Ok((local - table_wear[rail].depth(y)).max(0.0))
+}
+
+/// The contact half of a step: reads the committed wear map, owns the solvers, the warm
+/// starts and the grid hints.
+pub(super) struct Sampler<'a> {
+    pub shared: &'a SharedGeometry,
+    pub params: &'a CurvingParams,
+    pub material: &'a WearMaterial,
+    pub map: &'a RailWearMap,
+    pub table_wear: &'a [SampledWear; 2],
+    pub solvers: &'a mut Vec<((usize, usize), ContactSolver)>,
+    pub warm: &'a mut [Option<Warm>],
+    pub grid_hint: &'a mut [(usize, usize, usize)],
+    /// Geometry and contact time and retried solves of this sampler.
+    pub timings: Timings,
+}
+
+impl Sampler<'_> {
+    /// Solve the contacts of one wheelset's sample.
+    pub fn solve(&mut self, job: &SampleJob) -> Result<SampleResult, String> {
+        let point = job.point;
+        let t0 = Instant::now();
+        let sol = self.shared.geometry.solve_pose(&job.pose).map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
+        self.timings.geometry += t0.elapsed().as_secs_f64();
+        let c = &self.params.contact;
+        let transient = if point.analysis && self.params.sampling.transient_at_analysis {
+            match self.params.sampling.transient_steps {
+                0 => c.nx + c.ny,
+                n => n,
+            }
+        } else {
+            0
+        };
+        let mut wheels = [None, None];
+        for (side, slot) in wheels.iter_mut().enumerate() {
+            let k = 2 * job.i + side;
+            let wo = &job.out.wheels[k];
+            if !(wo.normal_load > 0.0 && sol.geometry.wheels[side].count > 0) {
+                continue;
+            }
+            let input = SampleInput {
+                side,
+                load: wo.normal_load,
+                creepage: [wo.creepage_long, wo.creepage_lat, wo.creepage_spin],
+                contact_angle: wo.contact_angle,
+                speed: job.out.speed.max(self.params.dynamics.contact.creep_speed_floor),
+            };
+            let keep = job.nearer && self.params.sampling.field_wheel == k + 1;
+            let mut r = self.solve_enlarging(&sol, k, point.s, &input, transient, keep)?;
+            if keep {
+                r.wheel.fields = Some(sample::fields_of(k + 1, point.s, &r.gap, &r.warm.tangential));
+            }
+            self.warm[k] = Some(r.warm);
+            *slot = Some(r.wheel);
+        }
+        Ok(SampleResult { i: job.i, point, nearer: job.nearer, wheels })
+    }
+
+    /// Solve one wheel's sample on the paper's grid, or on a grid of more elements of the same
+    /// size (nx -> nx + `sample::widen_step(nx)` ... along the rolling direction, likewise
+    /// across, whichever edge the patch reached) when the patch does not fit; the next sample
+    /// starts from the smallest such grid that holds this patch. Rows of a widened grid beside
+    /// the rail head carry no contact (`GapGrid::off_rail`); when a ray misses a profile it
+    /// lies over, the grid is centred on the second contact instead. With S1002 on 60E1 the
+    /// tread and the gauge-corner contact (about 11 mm apart at the centred position) form one
+    /// non-Hertzian patch, solved as one problem with the wheel's whole normal load.
+    fn solve_enlarging(
+        &mut self,
+        sol: &crate::geometry::search::Solution,
+        k: usize,
+        s: f64,
+        input: &SampleInput,
+        transient: usize,
+        keep: bool,
+    ) -> Result<Enlarged, String> {
+        let side = input.side;
+        let base = &self.params.contact;
+        let count = sol.geometry.wheels[side].count;
+        // Start from the grid this wheel needed last time (no failed attempts on every sample).
+        let (mut nx, mut ny, mut index) = match self.grid_hint.get(k) {
+            Some(&(hx, hy, hi)) if hi < count => (hx, hy, hi),
+            _ => (base.nx, base.ny, 0),
+        };
+        let mut last = String::new();
+        for _ in 0..8 {
+            let mut c = base.clone();
+            c.nx = nx;
+            c.ny = ny;
+            let t1 = Instant::now();
+            let spec = crate::geometry::search::GridSpec { nx, ny, dx: c.dx, dy: c.dy };
+            let gap = match self.shared.geometry.gap_grid_of(sol, side, index, &spec, None) {
+                Ok(g) => g,
+                Err(e @ (GapGridError::RailRay { .. } | GapGridError::WheelRay { .. })) if index + 1 < count => {
+                    // A ray missed a profile over it: centre the grid on the second contact instead.
+                    self.timings.retried_solves += 1;
+                    last = e.to_string();
+                    index += 1;
+                    continue;
+                }
+                Err(e) => return Err(format!("contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny})", k + 1)),
+            };
+            self.timings.geometry += t1.elapsed().as_secs_f64();
+            let t2 = Instant::now();
+            let spec = sample::grid_spec(&c, &gap);
+            let mut wear = self.map.wear_on_contact_grid(side, s, &spec).map_err(wear_err)?;
+            let cosa = spec.contact_angle.cos();
+            for j in 0..ny {
+                let tw = self.table_wear[side].depth(spec.y_offset + spec.strip_centre(j) * cosa);
+                for v in &mut wear[j * nx..(j + 1) * nx] {
+                    *v = (*v - tw).max(0.0);
+                }
+            }
+            let slot = match self.solvers.iter().position(|(d, _)| *d == (nx, ny)) {
+                Some(i) => i,
+                None => {
+                    self.solvers.push(((nx, ny), super::CurvingRun::build_solver(&c)?));
+                    self.solvers.len() - 1
+                }
+            };
+            // The previous sample's solution, moved onto this grid when its size changed.
+            let warm = match self.warm[k].as_ref() {
+                Some(w) if (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny) => Some(Cow::Borrowed(w)),
+                Some(w) => sample::warm_on(w, nx, ny).map(Cow::Owned),
+                None => None,
+            };
+            let warm = warm.as_deref();
+            let r = sample::solve_sample(&mut self.solvers[slot].1, &c, self.material, &gap, &wear, input, transient, warm);
+            self.timings.contact += t2.elapsed().as_secs_f64();
+            match r {
+                Ok(solved) => {
+                    let held = keep.then(|| HeldSample {
+                        wheel: k + 1,
+                        pose: sol.pose,
+                        input: *input,
+                        transient_steps: transient,
+                        nx,
+                        ny,
+                        centre_contact: index,
+                        wear,
+                        warm: warm.cloned(),
+                    });
+                    let enlarged = (nx, ny, index) != (base.nx, base.ny, 0);
+                    // Next time: the smallest grid of the ladder (the paper's, widened in steps)
+                    // whose central window holds this patch with one element to spare.
+                    self.grid_hint[k] = if index == 0 {
+                        let (hx, hy) = sample::smallest_fitting(&solved.warm.normal, (base.nx, base.ny));
+                        (hx, hy, 0)
+                    } else {
+                        (nx, ny, index)
+                    };
+                    let wheel = WheelResult {
+                        sample: WheelSample { s, ..solved.sample },
+                        strips: solved.strips,
+                        cosa,
+                        fields: None,
+                        held,
+                        enlarged,
+                        clipped: gap.off_rail.contains(&true),
+                    };
+                    return Ok(Enlarged { wheel, gap, warm: solved.warm });
+                }
+                Err(e) if e.contains("does not fit the grid") => {
+                    // "element (i = .., j = ..) on the grid's edge": widen the direction hit.
+                    let on_x_edge = e.contains("(i = 0,") || e.contains(&format!("(i = {},", nx - 1));
+                    if on_x_edge {
+                        nx += sample::widen_step(base.nx);
+                    } else {
+                        ny += sample::widen_step(base.ny);
+                    }
+                    self.timings.retried_solves += 1;
+                    if nx * ny > 40_000 {
+                        return Err(format!("contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny} too large)", k + 1));
+                    }
+                    last = e;
+                }
+                Err(e) => return Err(format!("contact sample at s = {s} m, wheel {} (load {} N): {e}", k + 1, input.load)),
+            }
+        }
+        Err(format!("contact sample at s = {s} m, wheel {} (load {} N): {last}", k + 1, input.load))
+    }
+}
+
+/// A wheel's solve on the grid it fitted: the result, the gap grid and the solution.
+struct Enlarged {
+    wheel: WheelResult,
+    gap: crate::geometry::GapGrid,
+    warm: Warm,
+}
+
+/// Runs the drive with the sampler, on a worker thread when `threaded`, else inline. Returns
+/// whether the pass end was reached, the samplers' results in sample order (those before a
+/// failure) and the sampler's error, if any; the drive's own error comes first.
+pub(super) fn run(
+    drive: &mut Drive<'_>,
+    mut sampler: Sampler<'_>,
+    h: f64,
+    left: &mut usize,
+    threaded: bool,
+) -> (Result<bool, String>, Vec<SampleResult>, Result<(), String>, Timings) {
+    let stop = AtomicBool::new(false);
+    if !threaded {
+        let mut results = Vec::new();
+        let mut solve = |job: SampleJob| -> Result<(), String> {
+            results.push(sampler.solve(&job)?);
+            Ok(())
+        };
+        // A sampler error stops the drive at once, as its own.
+        let ended = drive.run(h, left, &mut solve, &stop);
+        return (ended, results, Ok(()), sampler.timings);
+    }
+    std::thread::scope(|sc| {
+        let (tx, rx) = std::sync::mpsc::channel::<SampleJob>();
+        let stop = &stop;
+        let worker = sc.spawn(move || {
+            let mut results = Vec::new();
+            for job in rx {
+                match sampler.solve(&job) {
+                    Ok(r) => results.push(r),
+                    Err(e) => {
+                        stop.store(true, Ordering::Relaxed);
+                        return (results, Err(e), sampler.timings);
+                    }
+                }
+            }
+            (results, Ok(()), sampler.timings)
+        });
+        let ended = drive.run(h, left, &mut |job| tx.send(job).map_err(|_| "contact worker: stopped".to_string()), stop);
+        drop(tx);
+        match worker.join() {
+            Ok((results, failure, timings)) => {
+                // A send refused because the worker stopped is its failure, not the drive's.
+                let ended = if failure.is_err() { ended.or(Ok(false)) } else { ended };
+                (ended, results, failure, timings)
+            }
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    })
+}
