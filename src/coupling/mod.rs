@@ -540,6 +540,7 @@ impl CurvingRun {
         };
         let mut drive = pipeline::Drive {
             params: &self.params,
+            shared: &self.shared,
             samples: &self.samples,
             sim: &mut self.sim,
             map: &self.state.map,

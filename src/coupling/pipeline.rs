@@ -1,7 +1,7 @@
 //! One communication step of the coupled run as two halves that share no mutable data: the
-//! [`Drive`] (the dynamics, the sample schedule and U_wk of eq. (1) from the committed wear)
-//! and the [`Sampler`] (each sample's direct contact search, gap grid and Kalker solves, with
-//! their warm starts and grid choices). The dynamics never wait for a contact solve: the
+//! [`Drive`] (the dynamics, the sample schedule, U_wk of eq. (1) from the committed wear and
+//! each sample's direct contact search) and the [`Sampler`] (each sample's gap grids and
+//! Kalker solves, with their warm starts and grid choices). The dynamics never wait for a contact solve: the
 //! Kalker results go to the wear map's staged pass and to the outputs, which the dynamics do
 //! not read before the pass is committed, and the normal loads and creep forces the dynamics
 //! use come from its own Hertz and Shen-Hedrick-Elkins model. So the sampler may run on a
@@ -14,7 +14,7 @@ use super::sample::{self, SampleInput, Warm, WheelSample};
 use super::{wear_err, CurvingOutputs, HeldSample, SamplePoint, SharedGeometry, Timings, WheelsetFigures};
 use crate::contact::ContactSolver;
 use crate::dynamics::Simulation;
-use crate::geometry::search::GapGridError;
+use crate::geometry::search::{GapGridError, Solution};
 use crate::geometry::WheelsetPose;
 use crate::profile::{SampledWear, WearDepth};
 use crate::vehicle;
@@ -28,7 +28,9 @@ pub(super) struct SampleJob {
     pub i: usize,
     pub point: SamplePoint,
     pub out: crate::dynamics::Outputs,
-    pub pose: WheelsetPose,
+    /// The direct contact search at the wheelset's pose (done by the drive: it balances the
+    /// two halves' work).
+    pub sol: Solution,
     /// Nearest sample to the analysis position so far (its figures become the analysis ones).
     pub nearer: bool,
 }
@@ -53,9 +55,10 @@ pub(super) struct SampleResult {
     pub wheels: [Option<WheelResult>; 2],
 }
 
-/// The dynamics' half of a step.
+/// The dynamics' half of a step, with each sample's direct contact search.
 pub(super) struct Drive<'a> {
     pub params: &'a CurvingParams,
+    pub shared: &'a SharedGeometry,
     pub samples: &'a [SamplePoint],
     pub sim: &'a mut Simulation,
     pub map: &'a RailWearMap,
@@ -179,7 +182,10 @@ impl Drive<'_> {
             d.wheelsets[i] = out.wheelsets[i];
         }
         self.feed_wear_depth(i, &out, point.s)?;
-        Ok(SampleJob { i, point, out, pose, nearer })
+        let t0 = Instant::now();
+        let sol = self.shared.geometry.solve_pose(&pose).map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
+        self.timings.geometry += t0.elapsed().as_secs_f64();
+        Ok(SampleJob { i, point, out, sol, nearer })
     }
 
     /// U_wk of eq. (1) for wheelset i: the accumulated wear residual at each wheel's contact.
@@ -205,8 +211,8 @@ pub(super) fn residual_depth(
     Ok((local - table_wear[rail].depth(y)).max(0.0))
 }
 
-/// The contact half of a step: reads the committed wear map, owns the solvers, the warm
-/// starts and the grid hints.
+/// The contact half of a step (gap grids and Kalker solves): reads the committed wear map,
+/// owns the solvers, the warm starts and the grid hints.
 pub(super) struct Sampler<'a> {
     pub shared: &'a SharedGeometry,
     pub params: &'a CurvingParams,
@@ -223,10 +229,7 @@ pub(super) struct Sampler<'a> {
 impl Sampler<'_> {
     /// Solve the contacts of one wheelset's sample.
     pub fn solve(&mut self, job: &SampleJob) -> Result<SampleResult, String> {
-        let point = job.point;
-        let t0 = Instant::now();
-        let sol = self.shared.geometry.solve_pose(&job.pose).map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
-        self.timings.geometry += t0.elapsed().as_secs_f64();
+        let (point, sol) = (job.point, &job.sol);
         let c = &self.params.contact;
         let transient = if point.analysis && self.params.sampling.transient_at_analysis {
             match self.params.sampling.transient_steps {
@@ -251,7 +254,7 @@ impl Sampler<'_> {
                 speed: job.out.speed.max(self.params.dynamics.contact.creep_speed_floor),
             };
             let keep = job.nearer && self.params.sampling.field_wheel == k + 1;
-            let mut r = self.solve_enlarging(&sol, k, point.s, &input, transient, keep)?;
+            let mut r = self.solve_enlarging(sol, k, point.s, &input, transient, keep)?;
             if keep {
                 r.wheel.fields = Some(sample::fields_of(k + 1, point.s, &r.gap, &r.warm.tangential));
             }
