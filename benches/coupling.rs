@@ -52,15 +52,18 @@ fn pass(p: &CurvingParams, short: bool) {
     println!("build (profiles, contact table, track, quasi-static start): {build:.2} s");
     println!(
         "contact samples {}",
-        if p.sampling.contact_thread { "on the worker thread (2 cores): geometry and contact below are the worker's time, overlapping the dynamics" } else { "inline (1 core)" }
+        if p.sampling.contact_thread {
+            "on the worker thread (2 cores): the gap grids and Kalker solves overlap the dynamics and the direct searches; times below are each part's own (their sum exceeds the wall time)"
+        } else {
+            "inline (1 core)"
+        }
     );
     let t = Instant::now();
     run.run_to_end(0.01, 1.0e4).expect("pass");
     let wall = t.elapsed().as_secs_f64();
     let sim = run.simulation().state().time;
     let tm = run.timings;
-    let worker = if p.sampling.contact_thread { tm.geometry + tm.contact } else { 0.0 };
-    let other = wall - tm.dynamics - tm.geometry - tm.contact - tm.wear - tm.table - tm.outputs + worker;
+    let other = wall - tm.dynamics - tm.geometry - tm.contact - tm.wear - tm.table - tm.outputs;
     let o = run.outputs();
     println!("one pass: {wall:.1} s wall for {sim:.2} s simulated: real-time factor {:.3}", sim / wall);
     println!(
@@ -74,8 +77,11 @@ fn pass(p: &CurvingParams, short: bool) {
         ("wear", tm.wear),
         ("table rebuilds", tm.table),
         ("output refresh", tm.outputs),
-        ("other", other),
+        ("other", if p.sampling.contact_thread { f64::NAN } else { other }),
     ] {
+        if v.is_nan() {
+            continue;
+        }
         println!("  {name:<16}{v:>9.2} s  {:>5.1} %", 100.0 * v / wall);
     }
     println!(
