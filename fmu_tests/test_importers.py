@@ -34,6 +34,19 @@ def test_simulate_fmu_default_case(fmu):
     assert r["rail[1].worn_area"][-1] > 0.0 and r["wheel[1].wear_volume"][-1] > 0.0
 
 
+def test_worker_thread_off_gives_the_same_bits(fmu):
+    """contact.worker_thread moves the contact samples to a second thread: every output of a
+    reduced pass (wear loop on) is bit-identical with it off."""
+    md = read_model_description(fmu)
+    names = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    stop = (57.0 + 1.25) / (100 / 3.6)
+    runs = [simulate_fmu(fmu, start_values={**REDUCED, "contact.worker_thread": on}, stop_time=stop,
+                         step_size=0.05, output=names) for on in (True, False)]
+    assert runs[0]["wheel[1].analysis.max_pressure"][-1] > 0.0
+    for n in names:
+        assert runs[0][n].tobytes() == runs[1][n].tobytes(), n
+
+
 def test_simulate_fmu_with_start_values_and_variable_steps(fmu):
     r = simulate_fmu(fmu, start_values={"speed": 20.0, "curve.radius": 500.0}, stop_time=2.0,
                      step_size=0.0123, output=["position"])
