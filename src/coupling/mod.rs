@@ -526,7 +526,6 @@ impl CurvingRun {
     /// the contact samples on the sampler (a worker thread when `sampling.contact_thread`,
     /// see [`pipeline`]), their results applied afterwards in sample order.
     fn run_segment(&mut self, h: f64, left: &mut usize) -> Result<bool, String> {
-        let threaded = self.params.sampling.contact_thread && !self.state.finished;
         let sampler = pipeline::Sampler {
             shared: &self.shared,
             params: &self.params,
@@ -551,6 +550,7 @@ impl CurvingRun {
             timings: &mut self.timings,
             finished: self.state.finished,
         };
+        let threaded = self.params.sampling.contact_thread && drive.expects_samples(h, *left);
         let (ended, results, failure, t) = pipeline::run(&mut drive, sampler, h, left, threaded);
         self.timings.geometry += t.geometry;
         self.timings.contact += t.contact;

@@ -112,6 +112,14 @@ impl Drive<'_> {
         Ok(false)
     }
 
+    /// Whether a sample may fall within the next `left` sub-steps of `h` s (generously: a
+    /// wrong "yes" costs a thread start, a wrong "no" only the overlap, never a result).
+    pub fn expects_samples(&self, h: f64, left: usize) -> bool {
+        let (target, who) = self.next_event();
+        let reach = self.sim.state().s + 2.0 * self.sim.state().speed.abs() * h * left as f64 + 1e-3;
+        !self.finished && who.is_some() && target <= reach
+    }
+
     fn advance(&mut self, h: f64) -> Result<(), String> {
         let t = Instant::now();
         let r = self.sim.step(h);
