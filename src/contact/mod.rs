@@ -154,6 +154,10 @@ pub struct ContactSolver {
     window_convs: Vec<((usize, usize), fft::Convolver)>,
     /// Spectra of the normal kernel for the windows of the normal iteration, by window size.
     normal_spectra: Vec<((usize, usize), fft::Spectrum)>,
+    /// Inverses of the Newton preconditioner's stick line blocks, for the steady and the
+    /// unshifted (transient) kernel, by stick pattern.
+    steady_inverses: newton::StickInverses,
+    plain_inverses: newton::StickInverses,
 }
 
 impl ContactSolver {
@@ -175,6 +179,8 @@ impl ContactSolver {
             plain: None,
             window_convs: Vec::new(),
             normal_spectra: Vec::new(),
+            steady_inverses: newton::StickInverses::default(),
+            plain_inverses: newton::StickInverses::default(),
         })
     }
 

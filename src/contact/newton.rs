@@ -30,6 +30,7 @@ use super::fft::Convolver;
 use super::influence::Kernels;
 use super::tangential::{dot, local_solve, pivot, self_influence, TangKernel};
 use super::Grid;
+use std::sync::Arc;
 
 /// Newton iterations before the caller falls back to the line Gauss-Seidel.
 pub(super) const MAX_NEWTON: usize = 40;
@@ -53,6 +54,9 @@ pub(super) struct Step<'a> {
     pub bound_kinetic: &'a [f64],
     pub b1: &'a [f64],
     pub b2: &'a [f64],
+    /// Steady rolling: b is the rigid slip W over one element (the strip-theory cold start
+    /// of [`strip_start`] applies).
+    pub steady: bool,
 }
 
 /// The result of a solve: converged or not, Newton iterations, FFT products, slip S1, S2 (zero
@@ -132,8 +136,8 @@ struct LineFactor {
     ix: Vec<usize>,
     iy: Vec<usize>,
     is: Vec<usize>,
-    b11: Option<Inverse>,
-    b22: Option<Inverse>,
+    /// The inverses of B11_HH and B22_HH (shared through the solve's cache).
+    stick_inverses: Option<Arc<[Inverse; 2]>>,
     /// D^-1 E for the x and y rows (h x s, row-major) and F (s x h).
     dex: Vec<f64>,
     dey: Vec<f64>,
@@ -204,8 +208,56 @@ impl Inverse {
     }
 }
 
+/// The inverses of B11_HH and B22_HH of the line blocks by the stick columns of a line: within
+/// a line the kernel depends on the column difference only (Toeplitz), so the blocks of lines
+/// whose stick columns have the same offsets from the first are equal. Keyed by those offsets;
+/// one cache per kernel, kept by the solver across solves (at most `MAX_CACHED` patterns,
+/// the oldest dropped). The cache changes the cost only: a cached inverse is the one the
+/// same matrix would give again.
+#[derive(Debug, Default)]
+pub(super) struct StickInverses(Vec<(Vec<usize>, Arc<[Inverse; 2]>)>);
+
+/// Stick patterns kept by [`StickInverses`].
+const MAX_CACHED: usize = 64;
+
+impl StickInverses {
+    /// The inverses for the stick unknowns of `un` whose x components are `ix` (in column
+    /// order): from the cache, else computed and kept.
+    fn get(
+        &mut self,
+        k: &Kernels,
+        un: &[Unknown],
+        ix: &[usize],
+    ) -> Result<Arc<[Inverse; 2]>, String> {
+        let first = un[ix[0]].i;
+        let key: Vec<usize> = ix.iter().map(|&a| un[a].i - first).collect();
+        if let Some((_, inv)) = self.0.iter().find(|(kk, _)| *kk == key) {
+            return Ok(inv.clone());
+        }
+        let h = key.len();
+        let dense = |a: &[f64]| {
+            let mut m = vec![0.0; h * h];
+            for (x, &cx) in key.iter().enumerate() {
+                for (y, &cy) in key.iter().enumerate() {
+                    m[x * h + y] = a[k.index(cx as isize - cy as isize, 0)];
+                }
+            }
+            m
+        };
+        let inv = Arc::new([
+            Inverse::new(dense(&k.a11), h)?,
+            Inverse::new(dense(&k.a22), h)?,
+        ]);
+        if self.0.len() >= MAX_CACHED {
+            self.0.remove(0);
+        }
+        self.0.push((key, inv.clone()));
+        Ok(inv)
+    }
+}
+
 impl LineFactor {
-    fn new(k: &Kernels, un: &[Unknown]) -> Result<Self, String> {
+    fn new(k: &Kernels, un: &[Unknown], cache: &mut StickInverses) -> Result<Self, String> {
         let pick =
             |f: &dyn Fn(&Unknown) -> bool| (0..un.len()).filter(|&a| f(&un[a])).collect::<Vec<_>>();
         let ix = pick(&|u| !u.slip && u.q[0] == 1.0);
@@ -225,13 +277,10 @@ impl LineFactor {
             }
             m
         };
-        let (b11, b22) = if h > 0 {
-            (
-                Some(Inverse::new(dense(&ix, &|a, b| coef(a, b).0), h)?),
-                Some(Inverse::new(dense(&iy, &|a, b| coef(a, b).2), h)?),
-            )
+        let stick_inverses = if h > 0 {
+            Some(cache.get(k, un, &ix)?)
         } else {
-            (None, None)
+            None
         };
         let (mut dex, mut dey) = (vec![0.0; h * ns], vec![0.0; h * ns]);
         let (mut fx, mut fy) = (vec![0.0; ns * h], vec![0.0; ns * h]);
@@ -242,8 +291,8 @@ impl LineFactor {
         for (x, &a) in is.iter().enumerate() {
             g[x * ns + x] += un[a].c;
         }
-        if h > 0 && ns > 0 {
-            let (l11, l22) = (b11.as_ref().expect("h > 0"), b22.as_ref().expect("h > 0"));
+        if let (Some(inv), true) = (&stick_inverses, ns > 0) {
+            let [l11, l22] = &**inv;
             let (mut col, mut tmp) = (vec![0.0; h], Vec::with_capacity(h));
             for (y, &b) in is.iter().enumerate() {
                 for (comp, (lu, idx, de)) in [(l11, &ix, &mut dex), (l22, &iy, &mut dey)]
@@ -289,8 +338,7 @@ impl LineFactor {
             ix,
             iy,
             is,
-            b11,
-            b22,
+            stick_inverses,
             dex,
             dey,
             fx,
@@ -312,9 +360,9 @@ impl LineFactor {
         let (inp, sol) = scratch.split_at_mut(m);
         let (x, rest) = sol.split_at_mut(h);
         let (y, r) = rest.split_at_mut(h);
-        if let (Some(l11), Some(l22)) = (&self.b11, &self.b22) {
-            l11.apply(&inp[..h], x);
-            l22.apply(&inp[h..2 * h], y);
+        if let Some(inv) = &self.stick_inverses {
+            inv[0].apply(&inp[..h], x);
+            inv[1].apply(&inp[h..2 * h], y);
         }
         if let Some(sc) = &self.schur {
             // r = S^-1 (v_s - F D^-1 v_h), then x -= D^-1 E r (likewise y).
@@ -407,6 +455,7 @@ impl Work {
         tk: &TangKernel,
         lines: &[Vec<usize>],
         stick: &[bool],
+        cache: &mut StickInverses,
     ) -> Result<(), String> {
         let k = &tk.k;
         if self.lus.len() != self.blocks.len() {
@@ -421,7 +470,7 @@ impl Work {
             if same {
                 continue;
             }
-            let lu = LineFactor::new(k, &self.unknowns[a..b])?;
+            let lu = LineFactor::new(k, &self.unknowns[a..b], cache)?;
             let pattern = lines[li].iter().map(|&e| stick[e]).collect();
             if li < self.lus.len() {
                 self.lus[li] = lu;
@@ -624,6 +673,69 @@ fn update_active_set(
     (changed, moved)
 }
 
+/// The cold start's active set and tractions by Kalker's simplified theory (FASTSIM; Kalker,
+/// Vehicle System Dynamics 11, 1982, 1-13): along each line from the leading edge (+x) the
+/// stick traction grows by the rigid slip over a flexibility L, p_i = p_(i+1) - W_i / L, and
+/// is cut to the kinetic bound where it exceeds the static one (slip). L1, L2 are not
+/// Kalker's formulas but fitted by least squares to `p` on entry, the full-stick solution of
+/// the real kernel: 1/L_c = sum R_c p_c / sum R_c^2, R_i = R_(i+1) - W_i. It only starts the
+/// Newton iteration (whose active-set rules correct it). Returns false, with nothing
+/// changed, when the fit is degenerate (no rigid slip, or a non-positive flexibility).
+fn strip_start(st: &Step, lines: &[Vec<usize>], p: [&mut [f64]; 2], stick: &mut [bool]) -> bool {
+    let [p1, p2] = p;
+    // Each line's contiguous segments, from the leading edge: `restart` at a segment's start.
+    let restart = |e: usize, prev: Option<usize>| prev != Some(e + 1);
+    let (mut rp, mut rr) = ([0.0f64; 2], [0.0f64; 2]);
+    for line in lines {
+        let (mut prev, mut r) = (None, [0.0f64; 2]);
+        for &e in line.iter().rev() {
+            if restart(e, prev) {
+                r = [0.0, 0.0];
+            }
+            r = [r[0] - st.b1[e], r[1] - st.b2[e]];
+            rp[0] += r[0] * p1[e];
+            rp[1] += r[1] * p2[e];
+            rr[0] += r[0] * r[0];
+            rr[1] += r[1] * r[1];
+            prev = Some(e);
+        }
+    }
+    let total = rr[0] + rr[1];
+    if !(total > 0.0) {
+        return false;
+    }
+    // A component without rigid slip borrows the other's flexibility.
+    let fit = |c: usize| (rr[c] > 1e-6 * total).then(|| rp[c] / rr[c]);
+    let (inv1, inv2) = match (fit(0), fit(1)) {
+        (Some(a), Some(b)) => (a, b),
+        (Some(a), None) => (a, a),
+        (None, Some(b)) => (b, b),
+        (None, None) => return false,
+    };
+    if !(inv1 > 0.0 && inv2 > 0.0 && inv1.is_finite() && inv2.is_finite()) {
+        return false;
+    }
+    for line in lines {
+        let (mut prev, mut q) = (None, [0.0f64; 2]);
+        for &e in line.iter().rev() {
+            if restart(e, prev) {
+                q = [0.0, 0.0];
+            }
+            q = [q[0] - st.b1[e] * inv1, q[1] - st.b2[e] * inv2];
+            let t = norm2(q[0], q[1]);
+            stick[e] = t <= st.bound_static[e];
+            if !stick[e] {
+                let sc = st.bound_kinetic[e] / t;
+                q = [q[0] * sc, q[1] * sc];
+            }
+            p1[e] = q[0];
+            p2[e] = q[1];
+            prev = Some(e);
+        }
+    }
+    true
+}
+
 /// Solve one quasi-static step by the active-set Newton method; `p`, `stick` are the start
 /// (warm or zero / all stick) and the result. Not converged in `MAX_NEWTON` iterations: the
 /// iterate is left in `p`, `stick` for the fallback.
@@ -636,6 +748,7 @@ pub(super) fn solve(
     p2: &mut [f64],
     stick: &mut [bool],
     tolerance: f64,
+    inverses: &mut StickInverses,
 ) -> Result<Solved, String> {
     let g = st.grid;
     let n = g.len();
@@ -658,6 +771,10 @@ pub(super) fn solve(
             }
         }
     }
+    // A cold start of steady rolling: all stick at zero traction. After the full-stick
+    // Newton step the strip theory (`strip_start`) sets the active set.
+    let cold =
+        st.steady && (0..n).all(|e| !st.contact[e] || (stick[e] && p1[e] == 0.0 && p2[e] == 0.0));
     let lines = lines(g, st.contact);
     let mut work = Work {
         unknowns: Vec::new(),
@@ -731,7 +848,7 @@ pub(super) fn solve(
         }
         steps += 1;
         work.build(st, &lines, stick, [p1, p2], [&s1, &s2]);
-        work.factor(tk, &lines, stick)?;
+        work.factor(tk, &lines, stick, inverses)?;
         let m = work.unknowns.len();
         rhs.clear();
         rhs.extend(
@@ -787,6 +904,13 @@ pub(super) fn solve(
         s1.iter_mut().zip(&ks1).for_each(|(a, b)| *a += b);
         s2.iter_mut().zip(&ks2).for_each(|(a, b)| *a += b);
         exact = false;
+        if cold && steps == 1 && strip_start(st, &lines, [&mut *p1, &mut *p2], stick) {
+            slip(p1, p2, &mut s1, &mut s2, conv);
+            products += 1;
+            exact = true;
+            changed = true;
+            continue;
+        }
         let (c, moved) = update_active_set(st, d, [&mut *p1, &mut *p2], stick, [&s1, &s2]);
         changed = c;
         if off.max(moved) > 0.1 * tol {
@@ -807,6 +931,92 @@ pub(super) fn solve(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn strip_start_reproduces_fastsim_on_a_strip() {
+        // Reference: Kalker's simplified theory worked by hand. A 6 x 3 grid, contact on
+        // columns 1..=4 of rows 0 and 2 and on columns 1, 3, 4 of row 1 (two segments), rigid
+        // slip W = (w1, w2) everywhere, bound g = 2.5 w1 / L1. Given p = R / L (the fit's
+        // own model) the fit recovers 1/L1, 1/L2 and the stick traction k |W| / L at the k-th
+        // element from the leading edge; where that exceeds g the traction is g times its
+        // direction (slip). Tolerance 1e-12 relative (round-off).
+        let g = Grid {
+            nx: 6,
+            ny: 3,
+            dx: 1e-3,
+            dy: 1e-3,
+        };
+        let contact: Vec<bool> = (0..g.len())
+            .map(|e| {
+                let (i, j) = (e % g.nx, e / g.nx);
+                (1..=4).contains(&i) && !(j == 1 && i == 2)
+            })
+            .collect();
+        let (w1, w2, inv1, inv2) = (2e-6, -1e-6, 3e11, 2e11);
+        let bound = 2.5 * w1 * inv1;
+        let bs = vec![bound; g.len()];
+        let (b1, b2) = (vec![w1; g.len()], vec![w2; g.len()]);
+        let st = Step {
+            grid: &g,
+            contact: &contact,
+            bound_static: &bs,
+            bound_kinetic: &bs,
+            b1: &b1,
+            b2: &b2,
+            steady: true,
+        };
+        // k-th element from its segment's leading edge (1-based), 0 outside the contact.
+        let rank = |e: usize| -> f64 {
+            let (mut k, mut i) = (0, e % g.nx);
+            while contact[e] && i < g.nx && contact[(e / g.nx) * g.nx + i] {
+                k += 1;
+                i += 1;
+            }
+            k as f64
+        };
+        let mut p1: Vec<f64> = (0..g.len()).map(|e| -rank(e) * w1 * inv1).collect();
+        let mut p2: Vec<f64> = (0..g.len()).map(|e| -rank(e) * w2 * inv2).collect();
+        let mut stick = contact.clone();
+        assert!(strip_start(
+            &st,
+            &lines(&g, &contact),
+            [&mut p1, &mut p2],
+            &mut stick
+        ));
+        for e in (0..g.len()).filter(|&e| contact[e]) {
+            let q = [-rank(e) * w1 * inv1, -rank(e) * w2 * inv2];
+            let t = q[0].hypot(q[1]);
+            let (want, sticks) = if t <= bound {
+                (q, true)
+            } else {
+                ([q[0] * bound / t, q[1] * bound / t], false)
+            };
+            assert_eq!(stick[e], sticks, "element {e}");
+            for (got, w) in [(p1[e], want[0]), (p2[e], want[1])] {
+                assert!(
+                    (got - w).abs() <= 1e-12 * bound,
+                    "element {e}: {got} vs {w}"
+                );
+            }
+        }
+        // Two slipping elements per full line (ranks 3 and 4), none in the short segments.
+        assert_eq!(stick.iter().filter(|s| !**s).count() - (g.len() - 11), 4);
+        // No rigid slip: degenerate fit, nothing changed.
+        let zero = vec![0.0; g.len()];
+        let st0 = Step {
+            b1: &zero,
+            b2: &zero,
+            ..st
+        };
+        let before = p1.clone();
+        assert!(!strip_start(
+            &st0,
+            &lines(&g, &contact),
+            [&mut p1, &mut p2],
+            &mut stick
+        ));
+        assert_eq!(p1, before);
+    }
 
     #[test]
     fn gauss_jordan_inverse_times_matrix_is_identity() {

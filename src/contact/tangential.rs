@@ -610,10 +610,17 @@ impl KernelSet {
 
     /// The kernel on window `win`, with the spectrum of the window's size computed once on
     /// `conv`, the window's convolver (at most 8 sizes are kept).
-    pub(crate) fn on(&mut self, conv: &mut Convolver, win: Window) -> Result<TangKernel<'_>, String> {
+    pub(crate) fn on(
+        &mut self,
+        conv: &mut Convolver,
+        win: Window,
+    ) -> Result<TangKernel<'_>, String> {
         let (w, h) = conv.dims();
         if (w, h) != (win.w, win.h) {
-            return Err(format!("tangential problem: a {w} x {h} convolver for a {} x {} window", win.w, win.h));
+            return Err(format!(
+                "tangential problem: a {w} x {h} convolver for a {} x {} window",
+                win.w, win.h
+            ));
         }
         let i = match self.spectra.iter().position(|(d, _)| *d == (w, h)) {
             Some(i) => i,
@@ -1007,13 +1014,14 @@ fn solve_step(
     p2: &mut [f64],
     stick: &mut [bool],
     opts: &TangentialOptions,
+    inverses: &mut newton::StickInverses,
 ) -> Result<(usize, usize, Vec<f64>, Vec<f64>), String> {
     let (mut iterations, mut products) = (0, 0);
     // With f > f' the solution depends on the iteration path (a band of stick/slip splits
     // satisfies eq. 7): the line Gauss-Seidel, whose results the earlier figures are, decides.
     let single_bound = st.bound_static == st.bound_kinetic;
     if opts.method == TangentialMethod::Newton && single_bound {
-        let r = newton::solve(tk, conv, st, p1, p2, stick, opts.tolerance)?;
+        let r = newton::solve(tk, conv, st, p1, p2, stick, opts.tolerance, inverses)?;
         if r.converged {
             return Ok((r.iterations, r.products, r.s1, r.s2));
         }
@@ -1135,6 +1143,7 @@ impl ContactSolver {
             bound_kinetic: &bk,
             b1: &[],
             b2: &[],
+            steady: false,
         };
         let (mut p1, mut p2) = (vec![0.0; n], vec![0.0; n]);
         let mut stick = contact.clone();
@@ -1154,10 +1163,19 @@ impl ContactSolver {
                 let step = newton::Step {
                     b1: &w1,
                     b2: &w2,
+                    steady: true,
                     ..base
                 };
-                let (sweeps, products, s1, s2) =
-                    solve_step(k, conv, &step, &mut p1, &mut p2, &mut stick, opts)?;
+                let (sweeps, products, s1, s2) = solve_step(
+                    k,
+                    conv,
+                    &step,
+                    &mut p1,
+                    &mut p2,
+                    &mut stick,
+                    opts,
+                    &mut self.steady_inverses,
+                )?;
                 (s1, s2, g.dx, sweeps, products, 1)
             }
             RollingMode::Transient { steps, step_length } => {
@@ -1193,8 +1211,16 @@ impl ContactSolver {
                         b2: &b2,
                         ..base
                     };
-                    let (sw, pr, t1, t2) =
-                        solve_step(plain, conv, &step, &mut p1, &mut p2, &mut stick, opts)?;
+                    let (sw, pr, t1, t2) = solve_step(
+                        plain,
+                        conv,
+                        &step,
+                        &mut p1,
+                        &mut p2,
+                        &mut stick,
+                        opts,
+                        &mut self.plain_inverses,
+                    )?;
                     total += sw;
                     products += pr + 1;
                     s1 = t1;

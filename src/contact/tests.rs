@@ -631,3 +631,27 @@ fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
     }
     assert!((warm.approach - cold.approach).abs() <= 1e-6 * cold.approach);
 }
+
+#[test]
+fn cached_line_inverses_leave_the_solution_bit_identical() {
+    // Reference: a fresh solver (empty cache of the preconditioner's stick line inverses). A
+    // solver that has solved other cases before (its cache filled) must give the same
+    // tangential solution bit for bit (tolerance zero: the cache changes the cost only).
+    let (mut used, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
+    let opts = TangentialOptions::default();
+    let (fr, roll) = (friction(0.3), rolling_steady());
+    for c in [creep(3e-3, 1e-3, 1.0), creep(1e-3, 0.0, 0.0)] {
+        used.solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+            .unwrap();
+    }
+    let c = creep(1e-3, -5e-4, 0.3);
+    let again = used
+        .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+        .unwrap();
+    let (mut fresh, normal2, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
+    assert_eq!(normal2, normal);
+    let first = fresh
+        .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+        .unwrap();
+    assert_eq!(again, first);
+}
