@@ -681,6 +681,7 @@ fn update_active_set(
 /// the real kernel: 1/L_c = sum R_c p_c / sum R_c^2, R_i = R_(i+1) - W_i. It only starts the
 /// Newton iteration (whose active-set rules correct it). Returns false, with nothing
 /// changed, when the fit is degenerate (no rigid slip, or a non-positive flexibility).
+#[inline(never)]
 fn strip_start(st: &Step, lines: &[Vec<usize>], p: [&mut [f64]; 2], stick: &mut [bool]) -> bool {
     let [p1, p2] = p;
     // Each line's contiguous segments, from the leading edge: `restart` at a segment's start.
@@ -800,7 +801,9 @@ pub(super) fn solve(
     // Whether s is the exact product b + K p (not updated by the linearised change).
     let mut exact = true;
     let gmax = st.bound_static.iter().cloned().fold(0.0, f64::max);
-    let (mut rhs, mut u) = (Vec::new(), Vec::new());
+    let (mut rhs, mut u, mut est) = (Vec::new(), Vec::new(), Vec::new());
+    // Whether the estimate of the next Newton step (below) is within the tolerance.
+    let mut small = false;
     // The largest traction change of the last Newton step (Pa): the convergence measure.
     let mut last_step = f64::INFINITY;
     let mut steps = 0;
@@ -815,12 +818,13 @@ pub(super) fn solve(
             .fold(0.0, f64::max)
             .max(1e-12 * gmax);
         let tol = tolerance * pmax;
-        if !changed && last_step <= tol {
+        if !changed && (last_step <= tol || small) {
             if !exact {
                 // Confirm on the exact slip.
                 slip(p1, p2, &mut s1, &mut s2, conv);
                 products += 1;
                 exact = true;
+                small = false;
                 let (c, moved) = update_active_set(st, d, [&mut *p1, &mut *p2], stick, [&s1, &s2]);
                 changed = c;
                 if moved > 0.0 {
@@ -846,7 +850,6 @@ pub(super) fn solve(
         if steps == MAX_NEWTON {
             break;
         }
-        steps += 1;
         work.build(st, &lines, stick, [p1, p2], [&s1, &s2]);
         work.factor(tk, &lines, stick, inverses)?;
         let m = work.unknowns.len();
@@ -856,6 +859,22 @@ pub(super) fn solve(
                 .iter()
                 .map(|un| -(un.q[0] * s1[un.e] + un.q[1] * s2[un.e])),
         );
+        if !changed && last_step.is_finite() {
+            // The line-preconditioned residual M^-1 F estimates the next Newton step (traction
+            // units, the convergence measure); near convergence it was found between 0.35 and
+            // 3 times the step GMRES then takes (bench cases, 21 x 21). At or below a fifth
+            // of the tolerance the next step is within it and need not be taken (the
+            // solution's error against a 1e-12 solve: at most 0.33 tolerance on the bench
+            // cases, 0.07 with the step taken; test `newton_stops_within_its_tolerance`).
+            est.clear();
+            est.extend_from_slice(&rhs);
+            work.precondition(&mut est);
+            if est.iter().fold(0.0f64, |a, b| a.max(b.abs())) <= tol / 5.0 {
+                small = true;
+                continue;
+            }
+        }
+        steps += 1;
         // Inexact Newton step, |F + J u| <= eta |F|: a loose solve while the active set moves,
         // then the reduction expected to bring the error to a third of the tolerance (within
         // limits; the last step only confirms convergence).

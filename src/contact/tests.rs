@@ -655,3 +655,48 @@ fn cached_line_inverses_leave_the_solution_bit_identical() {
         .unwrap();
     assert_eq!(again, first);
 }
+
+#[test]
+fn newton_stops_within_its_tolerance() {
+    // Reference: the same problem solved to tolerance 1e-12 (the converged discrete
+    // solution). At the default tolerance 1e-5 the Newton solution, cold and warm started (from
+    // the solution of 1 % smaller creepages), must lie within the tolerance: largest traction
+    // difference <= 1e-5 times the largest traction, identical stick flags. Cases: the
+    // bench's three creepages on 21 x 21 elements over 1.1 times the Hertz ellipse.
+    let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
+    let (fr, roll) = (friction(0.3), rolling_steady());
+    let opts = TangentialOptions::default();
+    let tight = TangentialOptions {
+        tolerance: 1e-12,
+        ..opts
+    };
+    for (xi, eta, phi) in [(1e-3, 0.0, 0.0), (1e-3, -5e-4, 0.3), (3e-3, 1e-3, 1.0)] {
+        let c = creep(xi, eta, phi);
+        let before = creep(xi / 1.01, eta / 1.01, phi / 1.01);
+        let reference = s
+            .solve_tangential(&normal, &c, &fr, &roll, None, &tight)
+            .unwrap();
+        let prev = s
+            .solve_tangential(&normal, &before, &fr, &roll, None, &opts)
+            .unwrap();
+        let cold = s
+            .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+            .unwrap();
+        let warm = s
+            .solve_tangential(&normal, &c, &fr, &roll, Some(&prev), &opts)
+            .unwrap();
+        let pmax = reference.max_tangential_traction();
+        for (label, sol) in [("cold", &cold), ("warm", &warm)] {
+            assert_eq!(sol.stick, reference.stick, "{c:?} {label}");
+            let d = (0..sol.px.len())
+                .map(|e| (sol.px[e] - reference.px[e]).hypot(sol.py[e] - reference.py[e]))
+                .fold(0.0, f64::max);
+            println!(
+                "{c:?} {label}: {} products, error {:.2e} of the largest traction",
+                sol.products,
+                d / pmax
+            );
+            assert!(d <= opts.tolerance * pmax, "{c:?} {label}: {d} vs {pmax}");
+        }
+    }
+}
