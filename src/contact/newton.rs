@@ -509,7 +509,8 @@ impl Work {
 /// preconditioned basis vectors are kept, as in flexible GMRES, so M^-1 is applied once per
 /// iteration). Stops when |rhs - J x|_2 <= tol. Also returns the slip change K Q x of the
 /// solution in `ks` (grid fields), accumulated from the products of the basis, so neither a
-/// restart nor the caller needs another product. Returns the iterations (= products).
+/// restart nor the caller needs another product. `first`: M^-1 rhs when the caller has it (the
+/// first preconditioning is then not repeated). Returns the iterations (= products).
 #[allow(clippy::too_many_arguments)]
 fn gmres(
     work: &mut Work,
@@ -519,6 +520,7 @@ fn gmres(
     x: &mut [f64],
     ks: [&mut [f64]; 2],
     tol: f64,
+    first: Option<&[f64]>,
 ) -> usize {
     let [ks1, ks2] = ks;
     let n = rhs.len();
@@ -550,8 +552,16 @@ fn gmres(
         for j in 0..RESTART {
             {
                 let zj = slot(&mut gm.z, j, n);
-                zj.copy_from_slice(&gm.v[j]);
-                work.precondition(zj);
+                match first {
+                    // z_0 = M^-1 (rhs / beta) from the given M^-1 rhs (x = 0, r = rhs).
+                    Some(mr) if total == 0 => {
+                        zj.iter_mut().zip(mr).for_each(|(z, m)| *z = m / beta);
+                    }
+                    _ => {
+                        zj.copy_from_slice(&gm.v[j]);
+                        work.precondition(zj);
+                    }
+                }
             }
             work.apply(tk, conv, &gm.z[j], &mut gm.w);
             slot(&mut gm.k1, j, grid).copy_from_slice(&work.w1);
@@ -859,6 +869,7 @@ pub(super) fn solve(
                 .iter()
                 .map(|un| -(un.q[0] * s1[un.e] + un.q[1] * s2[un.e])),
         );
+        est.clear();
         if !changed && last_step.is_finite() {
             // The line-preconditioned residual M^-1 F estimates the next Newton step (traction
             // units, the convergence measure); near convergence it was found between 0.35 and
@@ -866,7 +877,6 @@ pub(super) fn solve(
             // of the tolerance the next step is within it and need not be taken (the
             // solution's error against a 1e-12 solve: at most 0.33 tolerance on the bench
             // cases, 0.07 with the step taken; test `newton_stops_within_its_tolerance`).
-            est.clear();
             est.extend_from_slice(&rhs);
             work.precondition(&mut est);
             if est.iter().fold(0.0f64, |a, b| a.max(b.abs())) <= tol / 5.0 {
@@ -893,6 +903,7 @@ pub(super) fn solve(
             &mut u,
             [&mut ks1, &mut ks2],
             eta * fnorm,
+            (!est.is_empty()).then_some(&est[..]),
         );
         products += gi;
         // Apply: stick tractions move by u, slip tractions turn by u / g and sit on the

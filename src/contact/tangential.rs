@@ -302,6 +302,7 @@ pub(super) fn local_solve(
 
 /// Dot product with four independent partial sums (the compiler may then use SIMD lanes and
 /// need not wait for each addition; a strict left-to-right sum is latency bound).
+#[inline]
 pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
