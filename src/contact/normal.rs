@@ -131,6 +131,52 @@ impl ContactSolver {
         conv.convolve_placed(&self.normal_spectra[idx].1, input, out, at);
     }
 
+    /// A cold start: the pressure shape of a Hertz contact on the gap `h` (minimum 0),
+    /// p = C sqrt(max(0, h_c - h)), sized by one influence product: for a trial h_c0 (the gap
+    /// value below which 30 % of the elements lie) u = A f of f = sqrt(max(0, h_c0 - h)) is
+    /// fitted as u = alpha - beta h over f > 0 (least squares); inside a contact
+    /// C u + h = const, so C = 1 / beta, while the load gives C_L = P / (A0 sum f). For a
+    /// quadratic gap (Hertz, Johnson 1985 sec. 4.2) the contact grows like h_c, sum f like
+    /// h_c^(3/2) and beta does not depend on h_c: C_L = 1 / beta at h_c = h_c0 (C_L beta)^(2/3).
+    /// Only a start (the iteration then solves the actual problem); None when the fit fails.
+    pub(super) fn hertz_like_start(&mut self, h: &[f64], load: f64) -> Option<Vec<f64>> {
+        let g = self.grid;
+        let a0 = g.element_area();
+        let mut sorted = h.to_vec();
+        sorted.sort_by(|a, b| a.total_cmp(b));
+        let hc0 = sorted[(3 * sorted.len()) / 10];
+        let shape = |hc: f64| -> Vec<f64> { h.iter().map(|&v| (hc - v).max(0.0).sqrt()).collect() };
+        let f = shape(hc0);
+        let mut u = vec![0.0; g.len()];
+        self.conv.convolve(&self.normal_spectrum, &f, &mut u);
+        // Least-squares slope of u against h over the trial contact.
+        let (mut m, mut sh, mut su) = (0.0, 0.0, 0.0);
+        for k in (0..g.len()).filter(|&k| f[k] > 0.0) {
+            m += 1.0;
+            sh += h[k];
+            su += u[k];
+        }
+        let (hm, um) = (sh / m, su / m);
+        let (mut cov, mut var) = (0.0, 0.0);
+        for k in (0..g.len()).filter(|&k| f[k] > 0.0) {
+            cov += (h[k] - hm) * (u[k] - um);
+            var += (h[k] - hm) * (h[k] - hm);
+        }
+        let beta = -cov / var;
+        let sum_f: f64 = f.iter().sum();
+        let c_load = load / (a0 * sum_f);
+        let hc = hc0 * (c_load * beta).powf(2.0 / 3.0);
+        if !(m >= 4.0 && beta > 0.0 && hc.is_finite() && hc > 0.0) {
+            return None;
+        }
+        let p = shape(hc);
+        let total: f64 = p.iter().sum::<f64>() * a0;
+        if !(total > 0.0) {
+            return None;
+        }
+        Some(p.iter().map(|v| v * load / total).collect())
+    }
+
     /// Solve the normal problem for undeformed gap `gap` (m), optional rail wear depth `wear` (m,
     /// added to the gap as in eq. 5) and total load `load` (N). `warm` (a previous solution on
     /// the same grid) is the starting pressure. Errors: bad input, non-convergence, or a contact
@@ -166,7 +212,9 @@ impl ContactSolver {
                 let s: f64 = w.pressure.iter().sum::<f64>() * a0;
                 w.pressure.iter().map(|v| v * load / s).collect()
             }
-            _ => vec![load / (a0 * n as f64); n],
+            _ => self
+                .hertz_like_start(&h, load)
+                .unwrap_or_else(|| vec![load / (a0 * n as f64); n]),
         };
         let mut u = vec![0.0; n];
         let mut r = vec![0.0; n];

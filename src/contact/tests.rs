@@ -700,3 +700,35 @@ fn newton_stops_within_its_tolerance() {
         }
     }
 }
+
+#[test]
+fn hertz_like_cold_start_of_the_normal_problem_is_near_hertz() {
+    // Reference: the analytic Hertz solution (elliptic integrals). The cold start of the normal
+    // iteration, sized by one influence product from a trial patch of 30 % of the grid, must
+    // carry the load exactly (1e-12 relative), and for these quadratic gaps come near the
+    // Hertz contact: maximum pressure within 2 % of p0 and contact area (elements with
+    // pressure) within 5 % of pi a b (discretisation and the fit; found 0.5 % and 1.4 %). Cases: the
+    // bench's ellipse (a/b about 0.8) on 41 x 41 elements over 1.5 times the ellipse, and a
+    // circle.
+    for (a1, b1) in [(1.0 / 0.92, 1.0 / 0.6), (1.0, 1.0)] {
+        let (mut s, _, hz) = hertz_case(a1, b1, 70e3, STEEL, 41, 1.5);
+        let g = *s.grid();
+        let h = g.quadratic_gap(a1, b1);
+        let p = s.hertz_like_start(&h, 70e3).expect("a start");
+        let load: f64 = p.iter().sum::<f64>() * g.element_area();
+        assert!((load - 70e3).abs() <= 1e-12 * 70e3, "{load}");
+        let pmax = p.iter().cloned().fold(0.0, f64::max);
+        let area = p.iter().filter(|v| **v > 0.0).count() as f64 * g.element_area();
+        println!(
+            "a1 {a1:.3} b1 {b1:.3}: p max / p0 = {:.4}, area / (pi a b) = {:.4}",
+            pmax / hz.p0,
+            area / hz.area()
+        );
+        assert!((pmax / hz.p0 - 1.0).abs() <= 0.02, "{pmax} vs {}", hz.p0);
+        assert!(
+            (area / hz.area() - 1.0).abs() <= 0.05,
+            "{area} vs {}",
+            hz.area()
+        );
+    }
+}
