@@ -21,14 +21,20 @@
 //! After each step the active set is updated: a stick element over the static bound f p3
 //! slips (traction scaled onto the kinetic disc), a slip element whose own local problem
 //! (with the other elements fixed) sticks goes back to stick. Convergence: no element changed
-//! between stick and slip, and the line-Jacobi correction M^-1 F (traction units, Pa) below
-//! `tolerance` times the largest |p_t|, the same measure as the line Gauss-Seidel's sweep
-//! change. After `MAX_NEWTON` iterations without convergence the caller falls back to the line
-//! Gauss-Seidel, started from the current iterate.
+//! between stick and slip on the exact slip, and either the last Newton step (traction units,
+//! Pa) or the line-Jacobi correction M^-1 F (the estimate of the next step) at most a fifth
+//! of it below `tolerance` times the largest |p_t| (the measure of the line Gauss-Seidel's
+//! sweep change). After `MAX_NEWTON` iterations without convergence the caller falls back to
+//! the line Gauss-Seidel, started from the current iterate.
+//!
+//! A cold start of steady rolling (all stick, zero traction) takes the full-stick Newton step
+//! and then the simplified theory (FASTSIM, [`strip_start`]) for the active set. The stick
+//! blocks' inverses depend on the stick columns of a line only (Toeplitz): the solver keeps
+//! them across solves ([`StickInverses`]).
 
 use super::fft::Convolver;
 use super::influence::Kernels;
-use super::tangential::{dot, local_solve, pivot, self_influence, TangKernel};
+use super::tangential::{dot, local_solve, pivot, self_influence, Lu, TangKernel};
 use super::Grid;
 use std::sync::Arc;
 
@@ -143,7 +149,20 @@ struct LineFactor {
     dey: Vec<f64>,
     fx: Vec<f64>,
     fy: Vec<f64>,
-    schur: Option<Inverse>,
+    schur: Option<Schur>,
+}
+
+/// Above this size the slip Schur complement of a line is kept as an LU factorisation (n^3 / 3
+/// multiply-adds, applied by two triangular solves) rather than as its explicit inverse
+/// (about 1.5 n^3, applied as a matrix-vector product): a warm solve applies it only some
+/// 20 times, and on 61 x 61 in full slip the Gauss-Jordan inverses took a third of the time.
+const LU_ABOVE: usize = 24;
+
+/// The slip Schur complement's factors.
+#[derive(Clone, Debug)]
+enum Schur {
+    Inverse(Inverse),
+    Lu(Lu),
 }
 
 /// The explicit inverse of a small dense matrix (n x n, row-major), by Gauss-Jordan
@@ -329,10 +348,10 @@ impl LineFactor {
                 }
             }
         }
-        let schur = if ns > 0 {
-            Some(Inverse::new(g, ns)?)
-        } else {
-            None
+        let schur = match ns {
+            0 => None,
+            1..=LU_ABOVE => Some(Schur::Inverse(Inverse::new(g, ns)?)),
+            _ => Some(Schur::Lu(Lu::factor(g, ns)?)),
         };
         Ok(LineFactor {
             ix,
@@ -370,7 +389,13 @@ impl LineFactor {
             for (k, rk) in vs.iter_mut().enumerate() {
                 *rk -= dot(&self.fx[k * h..(k + 1) * h], x) + dot(&self.fy[k * h..(k + 1) * h], y);
             }
-            sc.apply(vs, r);
+            match sc {
+                Schur::Inverse(inv) => inv.apply(vs, r),
+                Schur::Lu(lu) => {
+                    lu.solve(vs);
+                    r.copy_from_slice(vs);
+                }
+            }
             for l in 0..h {
                 x[l] -= dot(&self.dex[l * ns..(l + 1) * ns], r);
                 y[l] -= dot(&self.dey[l * ns..(l + 1) * ns], r);
