@@ -737,7 +737,7 @@ fn strip_start(st: &Step, lines: &[Vec<usize>], p: [&mut [f64]; 2], stick: &mut 
         }
     }
     let total = rr[0] + rr[1];
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return false;
     }
     // A component without rigid slip borrows the other's flexibility.

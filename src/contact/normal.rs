@@ -171,7 +171,7 @@ impl ContactSolver {
         }
         let p = shape(hc);
         let total: f64 = p.iter().sum::<f64>() * a0;
-        if !(total > 0.0) {
+        if total.is_nan() || total <= 0.0 {
             return None;
         }
         Some(p.iter().map(|v| v * load / total).collect())

@@ -1011,12 +1011,12 @@ fn solve_step(
     tk: &TangKernel,
     conv: &mut Convolver,
     st: &newton::Step,
-    p1: &mut [f64],
-    p2: &mut [f64],
+    p: [&mut [f64]; 2],
     stick: &mut [bool],
     opts: &TangentialOptions,
     inverses: &mut newton::StickInverses,
 ) -> Result<(usize, usize, Vec<f64>, Vec<f64>), String> {
+    let [p1, p2] = p;
     let (mut iterations, mut products) = (0, 0);
     // With f > f' the solution depends on the iteration path (a band of stick/slip splits
     // satisfies eq. 7): the line Gauss-Seidel, whose results the earlier figures are, decides.
@@ -1167,16 +1167,9 @@ impl ContactSolver {
                     steady: true,
                     ..base
                 };
-                let (sweeps, products, s1, s2) = solve_step(
-                    k,
-                    conv,
-                    &step,
-                    &mut p1,
-                    &mut p2,
-                    &mut stick,
-                    opts,
-                    &mut self.steady_inverses,
-                )?;
+                let (p, inv) = ([&mut p1[..], &mut p2[..]], &mut self.steady_inverses);
+                let (sweeps, products, s1, s2) =
+                    solve_step(k, conv, &step, p, &mut stick, opts, inv)?;
                 (s1, s2, g.dx, sweeps, products, 1)
             }
             RollingMode::Transient { steps, step_length } => {
@@ -1212,16 +1205,9 @@ impl ContactSolver {
                         b2: &b2,
                         ..base
                     };
-                    let (sw, pr, t1, t2) = solve_step(
-                        plain,
-                        conv,
-                        &step,
-                        &mut p1,
-                        &mut p2,
-                        &mut stick,
-                        opts,
-                        &mut self.plain_inverses,
-                    )?;
+                    let (p, inv) = ([&mut p1[..], &mut p2[..]], &mut self.plain_inverses);
+                    let (sw, pr, t1, t2) =
+                        solve_step(plain, conv, &step, p, &mut stick, opts, inv)?;
                     total += sw;
                     products += pr + 1;
                     s1 = t1;
