@@ -230,14 +230,15 @@ impl Inverse {
 /// The inverses of B11_HH and B22_HH of the line blocks by the stick columns of a line: within
 /// a line the kernel depends on the column difference only (Toeplitz), so the blocks of lines
 /// whose stick columns have the same offsets from the first are equal. Keyed by those offsets;
-/// one cache per kernel, kept by the solver across solves (at most `MAX_CACHED` patterns,
-/// the oldest dropped). The cache changes the cost only: a cached inverse is the one the
-/// same matrix would give again.
+/// one cache per kernel, kept by the solver across solves (at most `MAX_CACHED` patterns and
+/// `MAX_CACHED_VALUES` matrix entries, the oldest dropped). The cache changes the cost only: a
+/// cached inverse is the one the same matrix would give again.
 #[derive(Debug, Default)]
 pub(super) struct StickInverses(Vec<(Vec<usize>, Arc<[Inverse; 2]>)>);
 
-/// Stick patterns kept by [`StickInverses`].
+/// Stick patterns kept by [`StickInverses`], and matrix entries (32 MB).
 const MAX_CACHED: usize = 64;
+const MAX_CACHED_VALUES: usize = 1 << 22;
 
 impl StickInverses {
     /// The inverses for the stick unknowns of `un` whose x components are `ix` (in column
@@ -267,10 +268,14 @@ impl StickInverses {
             Inverse::new(dense(&k.a11), h)?,
             Inverse::new(dense(&k.a22), h)?,
         ]);
-        if self.0.len() >= MAX_CACHED {
-            self.0.remove(0);
+        let size = |entry: &(Vec<usize>, Arc<[Inverse; 2]>)| 2 * entry.0.len() * entry.0.len();
+        let mut held: usize = self.0.iter().map(size).sum::<usize>() + 2 * h * h;
+        while !self.0.is_empty() && (self.0.len() >= MAX_CACHED || held > MAX_CACHED_VALUES) {
+            held -= size(&self.0.remove(0));
         }
-        self.0.push((key, inv.clone()));
+        if held <= MAX_CACHED_VALUES {
+            self.0.push((key, inv.clone()));
+        }
         Ok(inv)
     }
 }
@@ -1071,6 +1076,54 @@ mod tests {
             &mut stick
         ));
         assert_eq!(p1, before);
+    }
+
+    #[test]
+    fn stick_inverse_cache_reuses_equal_patterns_and_stays_bounded() {
+        // Reference: the cache's contract. A pattern asked for again is served from the cache
+        // (the same shared inverse, equal to a fresh one to the bit); 70 distinct patterns
+        // leave at most MAX_CACHED; the inverse times its matrix is the identity (1e-12).
+        let m = super::super::Material {
+            shear_modulus: 8.0769e10,
+            poisson: 0.3,
+        };
+        let k = Kernels::new(72, 2, 1e-3, 1e-3, 0.0, &m);
+        let unknown = |i: usize| Unknown {
+            e: i,
+            i,
+            q: [1.0, 0.0],
+            c: 0.0,
+            slip: false,
+        };
+        let mut cache = StickInverses::default();
+        let pair = |d: usize| [unknown(3), unknown(3 + d)];
+        let first = cache.get(&k, &pair(2), &[0, 1]).expect("regular");
+        let again = cache.get(&k, &pair(2), &[0, 1]).expect("regular");
+        assert!(Arc::ptr_eq(&first, &again));
+        let fresh = StickInverses::default()
+            .get(&k, &pair(2), &[0, 1])
+            .expect("regular");
+        assert_eq!(first[0].inv, fresh[0].inv);
+        // [A11(0) A11(-2); A11(2) A11(0)] times its inverse.
+        let a = [
+            k.a11[k.index(0, 0)],
+            k.a11[k.index(-2, 0)],
+            k.a11[k.index(2, 0)],
+            k.a11[k.index(0, 0)],
+        ];
+        for c in 0..2 {
+            let col = [a[c], a[2 + c]];
+            let mut out = [0.0; 2];
+            first[0].apply(&col, &mut out);
+            for (r, v) in out.iter().enumerate() {
+                let e = if r == c { 1.0 } else { 0.0 };
+                assert!((v - e).abs() < 1e-12, "({r}, {c}): {v}");
+            }
+        }
+        for d in 1..=70 {
+            cache.get(&k, &pair(d), &[0, 1]).expect("regular");
+        }
+        assert!(cache.0.len() <= MAX_CACHED, "{}", cache.0.len());
     }
 
     #[test]
