@@ -631,3 +631,104 @@ fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
     }
     assert!((warm.approach - cold.approach).abs() <= 1e-6 * cold.approach);
 }
+
+#[test]
+fn cached_line_inverses_leave_the_solution_bit_identical() {
+    // Reference: a fresh solver (empty cache of the preconditioner's stick line inverses). A
+    // solver that has solved other cases before (its cache filled) must give the same
+    // tangential solution bit for bit (tolerance zero: the cache changes the cost only).
+    let (mut used, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
+    let opts = TangentialOptions::default();
+    let (fr, roll) = (friction(0.3), rolling_steady());
+    for c in [creep(3e-3, 1e-3, 1.0), creep(1e-3, 0.0, 0.0)] {
+        used.solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+            .unwrap();
+    }
+    let c = creep(1e-3, -5e-4, 0.3);
+    let again = used
+        .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+        .unwrap();
+    let (mut fresh, normal2, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
+    assert_eq!(normal2, normal);
+    let first = fresh
+        .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+        .unwrap();
+    assert_eq!(again, first);
+}
+
+#[test]
+fn newton_stops_within_its_tolerance() {
+    // Reference: the same problem solved to tolerance 1e-12 (the converged discrete
+    // solution). At the default tolerance 1e-5 the Newton solution, cold and warm started (from
+    // the solution of 1 % smaller creepages), must lie within the tolerance: largest traction
+    // difference <= 1e-5 times the largest traction, identical stick flags. Cases: the
+    // bench's three creepages on 21 x 21 elements over 1.1 times the Hertz ellipse.
+    let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
+    let (fr, roll) = (friction(0.3), rolling_steady());
+    let opts = TangentialOptions::default();
+    let tight = TangentialOptions {
+        tolerance: 1e-12,
+        ..opts
+    };
+    for (xi, eta, phi) in [(1e-3, 0.0, 0.0), (1e-3, -5e-4, 0.3), (3e-3, 1e-3, 1.0)] {
+        let c = creep(xi, eta, phi);
+        let before = creep(xi / 1.01, eta / 1.01, phi / 1.01);
+        let reference = s
+            .solve_tangential(&normal, &c, &fr, &roll, None, &tight)
+            .unwrap();
+        let prev = s
+            .solve_tangential(&normal, &before, &fr, &roll, None, &opts)
+            .unwrap();
+        let cold = s
+            .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
+            .unwrap();
+        let warm = s
+            .solve_tangential(&normal, &c, &fr, &roll, Some(&prev), &opts)
+            .unwrap();
+        let pmax = reference.max_tangential_traction();
+        for (label, sol) in [("cold", &cold), ("warm", &warm)] {
+            assert_eq!(sol.stick, reference.stick, "{c:?} {label}");
+            let d = (0..sol.px.len())
+                .map(|e| (sol.px[e] - reference.px[e]).hypot(sol.py[e] - reference.py[e]))
+                .fold(0.0, f64::max);
+            println!(
+                "{c:?} {label}: {} products, error {:.2e} of the largest traction",
+                sol.products,
+                d / pmax
+            );
+            assert!(d <= opts.tolerance * pmax, "{c:?} {label}: {d} vs {pmax}");
+        }
+    }
+}
+
+#[test]
+fn hertz_like_cold_start_of_the_normal_problem_is_near_hertz() {
+    // Reference: the analytic Hertz solution (elliptic integrals). The cold start of the normal
+    // iteration, sized by one influence product from a trial patch of 30 % of the grid, must
+    // carry the load exactly (1e-12 relative), and for these quadratic gaps come near the
+    // Hertz contact: maximum pressure within 2 % of p0 and contact area (elements with
+    // pressure) within 5 % of pi a b (discretisation and the fit; found 0.5 % and 1.4 %). Cases: the
+    // bench's ellipse (a/b about 0.8) on 41 x 41 elements over 1.5 times the ellipse, and a
+    // circle.
+    for (a1, b1) in [(1.0 / 0.92, 1.0 / 0.6), (1.0, 1.0)] {
+        let (mut s, _, hz) = hertz_case(a1, b1, 70e3, STEEL, 41, 1.5);
+        let g = *s.grid();
+        let h = g.quadratic_gap(a1, b1);
+        let p = s.hertz_like_start(&h, 70e3).expect("a start");
+        let load: f64 = p.iter().sum::<f64>() * g.element_area();
+        assert!((load - 70e3).abs() <= 1e-12 * 70e3, "{load}");
+        let pmax = p.iter().cloned().fold(0.0, f64::max);
+        let area = p.iter().filter(|v| **v > 0.0).count() as f64 * g.element_area();
+        println!(
+            "a1 {a1:.3} b1 {b1:.3}: p max / p0 = {:.4}, area / (pi a b) = {:.4}",
+            pmax / hz.p0,
+            area / hz.area()
+        );
+        assert!((pmax / hz.p0 - 1.0).abs() <= 0.02, "{pmax} vs {}", hz.p0);
+        assert!(
+            (area / hz.area() - 1.0).abs() <= 0.05,
+            "{area} vs {}",
+            hz.area()
+        );
+    }
+}
