@@ -21,7 +21,7 @@ fn main() {
     if let Some(m) = std::env::var("RAILWEAR_BENCH_MODES").ok().and_then(|v| v.parse().ok()) {
         p.track.mode_count = m;
     }
-    // Inline (one core) first, then with the contact samples on the worker thread (the
+    // Inline (one core) first, then with the contact samples on the worker threads (the
     // results are bit-identical: `coupling::tests::contact_worker_thread_gives_the_inline_results`).
     let modes: Vec<bool> = match std::env::var("RAILWEAR_BENCH_THREAD").as_deref() {
         Ok("0") => vec![false],
@@ -53,7 +53,7 @@ fn pass(p: &CurvingParams, short: bool) {
     println!(
         "contact samples {}",
         if p.sampling.contact_thread {
-            "on the worker thread (2 cores): the gap grids and Kalker solves overlap the dynamics and the direct searches; times below are each part's own (their sum exceeds the wall time)"
+            "on two worker threads, one per wheelset (2 cores): the gap grids and Kalker solves overlap the dynamics and the direct searches; times below are each part's own (their sum exceeds the wall time)"
         } else {
             "inline (1 core)"
         }

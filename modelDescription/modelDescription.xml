@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailWear" guid="{ab3eb608-1b0c-da2c-7e79-d303b358339b}" description="Coupled vehicle-track-contact-wear model of a half passenger car curving (Jin et al. 2009)" author="RailWear project" version="0.1.0" license="MIT" generationTool="railwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWear" guid="{3382c115-68ac-b1c3-d91d-7b6a022691c8}" description="Coupled vehicle-track-contact-wear model of a half passenger car curving (Jin et al. 2009)" author="RailWear project" version="0.1.0" license="MIT" generationTool="railwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -153,7 +153,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="contact.worker_thread" valueReference="3" description="true: the contact samples are solved on a worker thread beside the dynamics (same results, up to twice as fast on two free cores); false: all on the calling thread" causality="parameter" variability="fixed">
+    <ScalarVariable name="contact.worker_thread" valueReference="3" description="true: the contact samples are solved on two worker threads (one per wheelset) beside the dynamics (same results, about 1.4 times as fast on two free cores); false: all on the calling thread" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 26 -->

@@ -254,8 +254,9 @@ pub struct CurvingRun {
     unworn_rail: Profile,
     shared: Arc<SharedGeometry>,
     sim: Simulation,
-    /// Contact solvers: the paper's grid, then the grids widened across (see `solve_enlarging`).
-    solvers: Vec<((usize, usize), ContactSolver)>,
+    /// Contact solvers of each wheelset: the paper's grid, then the widened grids (see
+    /// `pipeline::Sampler::solve_enlarging`).
+    solvers: [Vec<((usize, usize), ContactSolver)>; 2],
     samples: Vec<SamplePoint>,
     material: WearMaterial,
     state: CurvingState,
@@ -335,7 +336,8 @@ impl CurvingRun {
         // Derive the internal step now, so that the start state is all finite (serializable).
         sim.internal_step()?;
         let start = sim.state().clone();
-        let solvers = vec![((params.contact.nx, params.contact.ny), Self::build_solver(&params.contact)?)];
+        let base = (params.contact.nx, params.contact.ny);
+        let solvers = [vec![(base, Self::build_solver(&params.contact)?)], vec![(base, Self::build_solver(&params.contact)?)]];
         let analysis_section = map.section_index(params.analysis_position()).map_err(wear_err)?;
         let samples = sample_points(&map, analysis_section, params.sampling.spacing, params.sampling.analysis_spacing)?;
         let material = WearMaterial { wear_coefficient: w.coefficient.max(f64::MIN_POSITIVE), density: w.density };
@@ -523,20 +525,26 @@ impl CurvingRun {
     }
 
     /// Sub-steps of `h` until `left` is 0 or the pass end is reached (true): the dynamics here,
-    /// the contact samples on the sampler (a worker thread when `sampling.contact_thread`,
-    /// see [`pipeline`]), their results applied afterwards in sample order.
+    /// the contact samples on one sampler per wheelset (each on a worker thread when
+    /// `sampling.contact_thread`, see [`pipeline`]), their results applied afterwards in
+    /// sample order.
     fn run_segment(&mut self, h: f64, left: &mut usize) -> Result<bool, String> {
-        let sampler = pipeline::Sampler {
+        let (warm0, warm1) = self.state.warm.split_at_mut(2);
+        let (hint0, hint1) = self.state.grid_hint.split_at_mut(2);
+        let [solvers0, solvers1] = &mut self.solvers;
+        let sampler = |wheelset, solvers, warm, grid_hint| pipeline::Sampler {
+            wheelset,
             shared: &self.shared,
             params: &self.params,
             material: &self.material,
             map: &self.state.map,
             table_wear: &self.state.table_wear,
-            solvers: &mut self.solvers,
-            warm: &mut self.state.warm,
-            grid_hint: &mut self.state.grid_hint,
+            solvers,
+            warm,
+            grid_hint,
             timings: Timings::default(),
         };
+        let samplers = [sampler(0, solvers0, warm0, hint0), sampler(1, solvers1, warm1, hint1)];
         let mut drive = pipeline::Drive {
             params: &self.params,
             shared: &self.shared,
@@ -549,9 +557,10 @@ impl CurvingRun {
             outputs: &mut self.state.outputs,
             timings: &mut self.timings,
             finished: self.state.finished,
+            recorded: 0,
         };
         let threaded = self.params.sampling.contact_thread && drive.expects_samples(h, *left);
-        let (ended, results, failure, t) = pipeline::run(&mut drive, sampler, h, left, threaded);
+        let (ended, results, failure, t) = pipeline::run(&mut drive, samplers, h, left, threaded);
         self.timings.geometry += t.geometry;
         self.timings.contact += t.contact;
         self.timings.retried_solves += t.retried_solves;

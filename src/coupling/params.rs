@@ -108,7 +108,7 @@ pub struct SamplingParams {
     /// Wheel (1..4) whose pressure, traction and stick/slip fields are kept at the analysis
     /// section.
     pub field_wheel: usize,
-    /// Solve the contact samples on a worker thread while the dynamics go on (the results are
+    /// Solve the contact samples on worker threads (one per wheelset) while the dynamics go on (the results are
     /// bit-identical either way; see `coupling::pipeline`). Default on.
     #[serde(default = "default_true")]
     pub contact_thread: bool,

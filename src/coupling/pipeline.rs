@@ -4,10 +4,11 @@
 //! Kalker solves, with their warm starts and grid choices). The dynamics never wait for a contact solve: the
 //! Kalker results go to the wear map's staged pass and to the outputs, which the dynamics do
 //! not read before the pass is committed, and the normal loads and creep forces the dynamics
-//! use come from its own Hertz and Shen-Hedrick-Elkins model. So the sampler may run on a
-//! worker thread while the dynamics go on (`sampling.contact_thread`), its results applied
-//! in sample order afterwards: the same functions on the same data in the same order as
-//! inline, hence bit-identical results either way (tested).
+//! use come from its own Hertz and Shen-Hedrick-Elkins model; and a wheelset's samples depend
+//! on its own earlier ones only (warm starts, grid choices). So each wheelset's sampler may
+//! run on a worker thread while the dynamics go on (`sampling.contact_thread`), the results
+//! applied in sample order afterwards: the same functions on the same data in the same order
+//! per wheelset as inline, hence bit-identical results either way (tested).
 
 use super::params::CurvingParams;
 use super::sample::{self, SampleInput, Warm, WheelSample};
@@ -25,6 +26,8 @@ use std::time::Instant;
 
 /// What the dynamics leave for one wheelset's contact sample.
 pub(super) struct SampleJob {
+    /// Order of the sample in the step (results are applied in this order).
+    pub seq: usize,
     pub i: usize,
     pub point: SamplePoint,
     pub out: crate::dynamics::Outputs,
@@ -49,6 +52,7 @@ pub(super) struct WheelResult {
 
 /// A wheelset's solved sample: per side, `None` when that wheel carried no load.
 pub(super) struct SampleResult {
+    pub seq: usize,
     pub i: usize,
     pub point: SamplePoint,
     pub nearer: bool,
@@ -68,6 +72,8 @@ pub(super) struct Drive<'a> {
     pub outputs: &'a mut CurvingOutputs,
     pub timings: &'a mut Timings,
     pub finished: bool,
+    /// Samples recorded in this segment.
+    pub recorded: usize,
 }
 
 impl Drive<'_> {
@@ -193,7 +199,8 @@ impl Drive<'_> {
         let t0 = Instant::now();
         let sol = self.shared.geometry.solve_pose(&pose).map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
         self.timings.geometry += t0.elapsed().as_secs_f64();
-        Ok(SampleJob { i, point, out, sol, nearer })
+        self.recorded += 1;
+        Ok(SampleJob { seq: self.recorded, i, point, out, sol, nearer })
     }
 
     /// U_wk of eq. (1) for wheelset i: the accumulated wear residual at each wheel's contact.
@@ -219,15 +226,19 @@ pub(super) fn residual_depth(
     Ok((local - table_wear[rail].depth(y)).max(0.0))
 }
 
-/// The contact half of a step (gap grids and Kalker solves): reads the committed wear map,
-/// owns the solvers, the warm starts and the grid hints.
+/// The contact half of a step for one wheelset (gap grids and Kalker solves): reads the
+/// committed wear map, owns that wheelset's solvers, warm starts and grid hints (a wheelset's
+/// samples depend on its own previous ones only, so the two wheelsets' samplers are
+/// independent).
 pub(super) struct Sampler<'a> {
+    pub wheelset: usize,
     pub shared: &'a SharedGeometry,
     pub params: &'a CurvingParams,
     pub material: &'a WearMaterial,
     pub map: &'a RailWearMap,
     pub table_wear: &'a [SampledWear; 2],
     pub solvers: &'a mut Vec<((usize, usize), ContactSolver)>,
+    /// Warm starts and grid hints of the wheelset's two wheels (left, right).
     pub warm: &'a mut [Option<Warm>],
     pub grid_hint: &'a mut [(usize, usize, usize)],
     /// Geometry and contact time and retried solves of this sampler.
@@ -247,9 +258,12 @@ impl Sampler<'_> {
         } else {
             0
         };
+        if job.i != self.wheelset {
+            return Err(format!("contact sampler of wheelset {} handed a sample of wheelset {}", self.wheelset + 1, job.i + 1));
+        }
         let mut wheels = [None, None];
         for (side, slot) in wheels.iter_mut().enumerate() {
-            let k = 2 * job.i + side;
+            let k = 2 * self.wheelset + side;
             let wo = &job.out.wheels[k];
             if !(wo.normal_load > 0.0 && sol.geometry.wheels[side].count > 0) {
                 continue;
@@ -266,10 +280,10 @@ impl Sampler<'_> {
             if keep {
                 r.wheel.fields = Some(sample::fields_of(k + 1, point.s, &r.gap, &r.warm.tangential));
             }
-            self.warm[k] = Some(r.warm);
+            self.warm[side] = Some(r.warm);
             *slot = Some(r.wheel);
         }
-        Ok(SampleResult { i: job.i, point, nearer: job.nearer, wheels })
+        Ok(SampleResult { seq: job.seq, i: job.i, point, nearer: job.nearer, wheels })
     }
 
     /// Solve one wheel's sample on the paper's grid, or on a grid of more elements of the same
@@ -293,7 +307,7 @@ impl Sampler<'_> {
         let base = &self.params.contact;
         let count = sol.geometry.wheels[side].count;
         // Start from the grid this wheel needed last time (no failed attempts on every sample).
-        let (mut nx, mut ny, mut index) = match self.grid_hint.get(k) {
+        let (mut nx, mut ny, mut index) = match self.grid_hint.get(side) {
             Some(&(hx, hy, hi)) if hi < count => (hx, hy, hi),
             _ => (base.nx, base.ny, 0),
         };
@@ -334,7 +348,7 @@ impl Sampler<'_> {
                 }
             };
             // The previous sample's solution, moved onto this grid when its size changed.
-            let warm = match self.warm[k].as_ref() {
+            let warm = match self.warm[side].as_ref() {
                 Some(w) if (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny) => Some(Cow::Borrowed(w)),
                 Some(w) => sample::warm_on(w, nx, ny).map(Cow::Owned),
                 None => None,
@@ -358,7 +372,7 @@ impl Sampler<'_> {
                     let enlarged = (nx, ny, index) != (base.nx, base.ny, 0);
                     // Next time: the smallest grid of the ladder (the paper's, widened in steps)
                     // whose central window holds this patch with one element to spare.
-                    self.grid_hint[k] = if index == 0 {
+                    self.grid_hint[side] = if index == 0 {
                         let (hx, hy) = sample::smallest_fitting(&solved.warm.normal, (base.nx, base.ny));
                         (hx, hy, 0)
                     } else {
@@ -403,52 +417,89 @@ struct Enlarged {
     warm: Warm,
 }
 
-/// Runs the drive with the sampler, on a worker thread when `threaded`, else inline. Returns
-/// whether the pass end was reached, the samplers' results in sample order (those before a
-/// failure) and the sampler's error, if any; the drive's own error comes first.
+/// Runs the drive with the two wheelsets' samplers, each on a worker thread when `threaded`,
+/// else inline. Returns whether the pass end was reached, the samplers' results in sample
+/// order (those before a failure), the samplers' first error, if any (the drive's own error
+/// comes first), and their timings.
 pub(super) fn run(
     drive: &mut Drive<'_>,
-    mut sampler: Sampler<'_>,
+    samplers: [Sampler<'_>; 2],
     h: f64,
     left: &mut usize,
     threaded: bool,
 ) -> (Result<bool, String>, Vec<SampleResult>, Result<(), String>, Timings) {
     let stop = AtomicBool::new(false);
+    let mut samplers = samplers;
     if !threaded {
         let mut results = Vec::new();
         let mut solve = |job: SampleJob| -> Result<(), String> {
-            results.push(sampler.solve(&job)?);
+            results.push(samplers[job.i].solve(&job)?);
             Ok(())
         };
         // A sampler error stops the drive at once, as its own.
         let ended = drive.run(h, left, &mut solve, &stop);
-        return (ended, results, Ok(()), sampler.timings);
+        return (ended, results, Ok(()), add_timings(samplers.iter().map(|s| &s.timings)));
     }
     std::thread::scope(|sc| {
-        let (tx, rx) = std::sync::mpsc::channel::<SampleJob>();
         let stop = &stop;
-        let worker = sc.spawn(move || {
-            let mut results = Vec::new();
-            for job in rx {
-                match sampler.solve(&job) {
-                    Ok(r) => results.push(r),
-                    Err(e) => {
-                        stop.store(true, Ordering::Relaxed);
-                        return (results, Err(e), sampler.timings);
+        let mut senders = Vec::new();
+        let mut workers = Vec::new();
+        for mut sampler in samplers {
+            let (tx, rx) = std::sync::mpsc::channel::<SampleJob>();
+            senders.push(tx);
+            workers.push(sc.spawn(move || {
+                let mut results = Vec::new();
+                for job in rx {
+                    match sampler.solve(&job) {
+                        Ok(r) => results.push(r),
+                        Err(e) => {
+                            stop.store(true, Ordering::Relaxed);
+                            return (results, Err((job.seq, e)), sampler.timings);
+                        }
                     }
                 }
-            }
-            (results, Ok(()), sampler.timings)
-        });
-        let ended = drive.run(h, left, &mut |job| tx.send(job).map_err(|_| "contact worker: stopped".to_string()), stop);
-        drop(tx);
-        match worker.join() {
-            Ok((results, failure, timings)) => {
-                // A send refused because the worker stopped is its failure, not the drive's.
-                let ended = if failure.is_err() { ended.or(Ok(false)) } else { ended };
-                (ended, results, failure, timings)
-            }
-            Err(panic) => std::panic::resume_unwind(panic),
+                (results, Ok(()), sampler.timings)
+            }));
         }
+        let ended = drive.run(
+            h,
+            left,
+            &mut |job| senders[job.i].send(job).map_err(|_| "contact worker: stopped".to_string()),
+            stop,
+        );
+        drop(senders);
+        let mut results = Vec::new();
+        let mut failures = Vec::new();
+        let mut timings = Vec::new();
+        for w in workers {
+            match w.join() {
+                Ok((r, f, t)) => {
+                    results.extend(r);
+                    failures.extend(f.err());
+                    timings.push(t);
+                }
+                Err(panic) => std::panic::resume_unwind(panic),
+            }
+        }
+        // The first failure in sample order; results after it are dropped, as inline.
+        failures.sort_by_key(|f| f.0);
+        let first = failures.first().map(|f| f.0).unwrap_or(usize::MAX);
+        results.retain(|r| r.seq < first);
+        results.sort_by_key(|r| r.seq);
+        let failure = failures.into_iter().next().map_or(Ok(()), |f| Err(f.1));
+        // A send refused because a worker stopped is its failure, not the drive's.
+        let ended = if failure.is_err() { ended.or(Ok(false)) } else { ended };
+        (ended, results, failure, add_timings(timings.iter()))
     })
+}
+
+/// The samplers' geometry and contact times and retried solves, summed.
+fn add_timings<'a>(all: impl Iterator<Item = &'a Timings>) -> Timings {
+    let mut t = Timings::default();
+    for x in all {
+        t.geometry += x.geometry;
+        t.contact += x.contact;
+        t.retried_solves += x.retried_solves;
+    }
+    t
 }

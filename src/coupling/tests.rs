@@ -585,7 +585,7 @@ fn widened_grids_and_moved_warm_starts_give_the_same_contact() {
 
 /// The contact worker (`sampling.contact_thread`, `pipeline`) changes nothing: two passes of
 /// the reduced case with the wear loop on (scale 20), at communication steps of 0.01 s and of
-/// 0.037 s, run with the contact samples on the worker thread and inline, give identical
+/// 0.037 s, run with the contact samples on the worker threads and inline, give identical
 /// serialized states after every step (warm starts, staged and committed wear, outputs).
 #[test]
 fn contact_worker_thread_gives_the_inline_results() {

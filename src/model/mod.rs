@@ -86,7 +86,7 @@ pub struct ContactSettings {
     /// Lateral wheelset positions of the contact-geometry table over -12..12 mm (default 241,
     /// 0.1 mm apart); fewer build faster (the table is built at ExitInitializationMode).
     pub table_points: i32,
-    /// Solve the contact samples on a worker thread beside the dynamics (bit-identical
+    /// Solve the contact samples on worker threads (one per wheelset) beside the dynamics (bit-identical
     /// results; off: one thread, e.g. when many instances run side by side).
     #[serde(default = "worker_thread_default")]
     pub worker_thread: bool,

@@ -583,7 +583,7 @@ pub fn table() -> Vec<Variable> {
             "true: transient rolling from rest in steps of one element (the paper's Fig. 13) at the analysis section; false: steady rolling",
             bool_field!(params.contact.transient_at_analysis)),
         typed_param("contact.worker_thread", 3, VarType::Boolean, None,
-            "true: the contact samples are solved on a worker thread beside the dynamics (same results, up to twice as fast on two free cores); false: all on the calling thread",
+            "true: the contact samples are solved on two worker threads (one per wheelset) beside the dynamics (same results, about 1.4 times as fast on two free cores); false: all on the calling thread",
             bool_field!(params.contact.worker_thread)),
         {
             let mut v = string_param("fields_file", 3,
