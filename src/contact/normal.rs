@@ -280,16 +280,24 @@ impl ContactSolver {
                     rt += (r[k] - rbar) * t[k];
                 }
             }
+            let mut tau = gt / rt;
             if rt <= 0.0 || gg == 0.0 {
                 converged = gg == 0.0;
                 if converged {
                     break;
                 }
-                return Err(format!(
-                    "normal problem: CG breakdown at iteration {iterations} (t.At = {rt})"
-                ));
+                // A residual at round-off (a start that was already the solution to machine
+                // precision, e.g. the Hertz-like start on a Hertzian gap) leaves t.At of either
+                // sign near 1e-48: no step is left, so take none and let the convergence test
+                // (with its whole-grid check) decide. Anything larger is a real breakdown.
+                let umax = (0..n).filter(|&k| p[k] > 0.0).map(|k| u[k].abs()).fold(0.0, f64::max);
+                if gg > (1e-10 * umax).powi(2) * nc as f64 {
+                    return Err(format!(
+                        "normal problem: CG breakdown at iteration {iterations} (t.At = {rt})"
+                    ));
+                }
+                tau = 0.0;
             }
-            let tau = gt / rt;
             let mut overlap = false;
             let mut total = 0.0;
             corrections.clear();

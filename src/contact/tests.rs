@@ -732,3 +732,37 @@ fn hertz_like_cold_start_of_the_normal_problem_is_near_hertz() {
         );
     }
 }
+
+/// Regression (fresh-clone CI, 13 Dec 2026): a normal problem whose warm start is its solution
+/// to round-off (a coupled run's sample on the tangent, where consecutive samples carry the
+/// same load) must solve, not report a CG breakdown (t.At was -3e-48 at the first iteration).
+/// The data file holds that sample's gap and warm pressure, shortest round-trip decimals. The
+/// solution keeps the load (1e-12 relative) and stays the warm pressure within 1e-6 of its
+/// maximum.
+#[test]
+fn a_warm_start_at_the_solution_is_not_a_breakdown() {
+    #[derive(serde::Deserialize)]
+    struct Case {
+        nx: usize,
+        ny: usize,
+        dx: f64,
+        dy: f64,
+        load: f64,
+        tolerance: f64,
+        h: Vec<f64>,
+        warm_pressure: Vec<f64>,
+    }
+    let c: Case = serde_json::from_str(include_str!("testdata/warm_start_at_the_solution.json")).unwrap();
+    let grid = Grid { nx: c.nx, ny: c.ny, dx: c.dx, dy: c.dy };
+    let mut s = ContactSolver::new(grid, STEEL).unwrap();
+    let warm = NormalSolution { grid, pressure: c.warm_pressure.clone(), approach: 0.0, load: c.load, iterations: 0 };
+    let opts = NormalOptions { tolerance: c.tolerance, max_iterations: 2000 };
+    let wear = vec![0.0; grid.len()];
+    let sol = s.solve_normal(&c.h, Some(&wear), c.load, Some(&warm), &opts).unwrap();
+    let total: f64 = sol.pressure.iter().sum::<f64>() * grid.element_area();
+    assert!((total - c.load).abs() < 1e-12 * c.load, "load {total} vs {}", c.load);
+    let pmax = c.warm_pressure.iter().cloned().fold(0.0, f64::max);
+    for (a, b) in sol.pressure.iter().zip(&c.warm_pressure) {
+        assert!((a - b).abs() <= 1e-6 * pmax, "pressure moved from the warm start: {a} vs {b}");
+    }
+}
