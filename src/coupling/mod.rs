@@ -73,7 +73,6 @@ use crate::geometry::{ContactTable, SearchSettings, TrackPlacement, WheelsetGeom
 use crate::profile::{self, Profile, ProfileKind, SampledWear, WearDepth};
 use crate::track::route::Section;
 use crate::track::{FlexibleTrack, TrackModel};
-
 use crate::wear::{RailWearMap, WearError, WearMaterial};
 use sample::Warm;
 use serde::{Deserialize, Serialize};
@@ -263,7 +262,7 @@ pub struct CurvingRun {
     pub timings: Timings,
 }
 
-/// The route position where a pass ends (bogie centre: the trailing wheelset past the map).
+/// [`CurvingRun::pass_end`] of a run's parameters and wear map.
 fn pass_end_of(params: &CurvingParams, map: &RailWearMap) -> f64 {
     map.params().s_end - params.dynamics.vehicle.wheelset_offset(1)
 }

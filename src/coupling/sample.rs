@@ -290,7 +290,13 @@ pub fn warm_on(w: &Warm, nx: usize, ny: usize) -> Option<Warm> {
     let map_f = |v: &[f64]| (0..nx * ny).map(|e| old(e).map_or(0.0, |k| v[k])).collect::<Vec<f64>>();
     let stick = (0..nx * ny).map(|e| old(e).is_some_and(|k| t.stick[k])).collect();
     Some(Warm {
-        normal: NormalSolution { grid: ng, pressure: map_f(&w.normal.pressure), ..w.normal.clone() },
+        normal: NormalSolution {
+            grid: ng,
+            pressure: map_f(&w.normal.pressure),
+            approach: w.normal.approach,
+            load: w.normal.load,
+            iterations: w.normal.iterations,
+        },
         tangential: TangentialSolution {
             grid: ng,
             px: map_f(&t.px),
@@ -299,7 +305,12 @@ pub fn warm_on(w: &Warm, nx: usize, ny: usize) -> Option<Warm> {
             sx: map_f(&t.sx),
             sy: map_f(&t.sy),
             stick,
-            ..t.clone()
+            step_length: t.step_length,
+            speed: t.speed,
+            creepage: t.creepage,
+            sweeps: t.sweeps,
+            products: t.products,
+            steps: t.steps,
         },
     })
 }
