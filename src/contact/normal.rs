@@ -280,8 +280,7 @@ impl ContactSolver {
                     rt += (r[k] - rbar) * t[k];
                 }
             }
-            let mut tau = gt / rt;
-            if rt <= 0.0 || gg == 0.0 {
+            let tau = if rt <= 0.0 || gg == 0.0 {
                 converged = gg == 0.0;
                 if converged {
                     break;
@@ -296,8 +295,10 @@ impl ContactSolver {
                         "normal problem: CG breakdown at iteration {iterations} (t.At = {rt})"
                     ));
                 }
-                tau = 0.0;
-            }
+                0.0
+            } else {
+                gt / rt
+            };
             let mut overlap = false;
             let mut total = 0.0;
             corrections.clear();

@@ -178,9 +178,10 @@ impl Drive<'_> {
         self.outputs.samples += 1;
         let out = self.sim.outputs().clone();
         let pose = self.pose(i);
-        let nearer = (point.s - self.params.analysis_position()).abs() < self.analysis_distance[i];
+        let distance = (point.s - self.params.analysis_position()).abs();
+        let nearer = distance < self.analysis_distance[i];
         if nearer {
-            self.analysis_distance[i] = (point.s - self.params.analysis_position()).abs();
+            self.analysis_distance[i] = distance;
             let w = &out.wheelsets[i];
             self.outputs.wheelsets_at_analysis[i] = WheelsetFigures { lateral: w.lateral, attack_angle: w.attack_angle };
             let d = &mut self.outputs.dynamics_at_analysis;
@@ -423,13 +424,12 @@ struct Enlarged {
 /// comes first), and their timings.
 pub(super) fn run(
     drive: &mut Drive<'_>,
-    samplers: [Sampler<'_>; 2],
+    mut samplers: [Sampler<'_>; 2],
     h: f64,
     left: &mut usize,
     threaded: bool,
 ) -> (Result<bool, String>, Vec<SampleResult>, Result<(), String>, Timings) {
     let stop = AtomicBool::new(false);
-    let mut samplers = samplers;
     if !threaded {
         let mut results = Vec::new();
         let mut solve = |job: SampleJob| -> Result<(), String> {
