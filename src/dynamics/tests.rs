@@ -153,6 +153,37 @@ fn balance_speed_equal_loads() {
     assert!(rigid_shift(&p).abs() < 5e-3 * p.static_wheel_load());
 }
 
+/// Balance speed sqrt(g R h / s) in the circle, the check as stated: left and right
+/// loads (wheels 1 + 3 against 2 + 4) equal within 2 % of their mean. It holds where its
+/// premise does, that the contacts stay at +-s_c / 2 in the track frame: a pure cone
+/// (`tread_radius` 0) touches the crown where the crown's slope equals the cone's, a point
+/// fixed on the rail head whatever the wheelset's lateral position (asserted within 1 mm).
+/// Conicity 0.2 puts the wheelsets where the paper's Table 1 has them (-7.4 and -3.4 mm here;
+/// the paper's -6.65 and 0.08 mm at 80 km/h, -7.0 and -4.0 mm at 100 km/h); a smaller conicity
+/// lets the vehicle drift further out, and the weight's moment about the track centre,
+/// m g y, grows with it (0.1: 15 and 11 mm, 3 %). With the real profiles the contacts
+/// themselves move across the rail heads: `tests_real::real_balance_speed_loads`.
+#[test]
+fn balance_speed_equal_loads_with_contacts_fixed_on_the_rails() {
+    let mut p = params(0.0);
+    p.standin.conicity = 0.2;
+    p.standin.tread_radius = 0.0;
+    p.solver.speed = p.route.balance_speed(p.gravity);
+    let (_, o) = qs_outputs(&p);
+    let b = 0.5 * p.route.contact_distance;
+    for (k, w) in o.wheels.iter().enumerate() {
+        // From the rails under the wheelset (no versine: the wheelset's own track centre).
+        let y = o.wheelsets[k / 2].lateral + w.contact_arm_y;
+        let nominal = if k % 2 == 0 { -b } else { b };
+        assert!((y - nominal).abs() < 1e-3, "wheel {}: contact at {y} m, nominal {nominal} m", k + 1);
+    }
+    let q = loads(&o);
+    let (l, r) = (q[0] + q[2], q[1] + q[3]);
+    let mean = 0.5 * (l + r);
+    println!("balance speed, pure cone 0.2: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4}", (l - r).abs() / mean);
+    assert!((l - r).abs() < 0.02 * mean, "left {l} vs right {r}");
+}
+
 /// Above the balance speed, the load shift matches the quasi-static moment balance of the
 /// model's own masses m_i and centre heights h_i about the track centre at rail level, with
 /// bodies and contacts at their displaced positions: contact moment + frame moment = 0 within

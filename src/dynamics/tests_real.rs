@@ -78,11 +78,17 @@ fn real_static_equilibrium_on_tangent() {
 /// Balance speed sqrt(g R h / s) in the circle, each cant. The check, left and right
 /// loads (wheels 1 + 3 against 2 + 4) equal within 2 % of their mean, is NOT met by the real
 /// geometry: the figures are printed (|L - R| / mean = 3.8 % at 1:40, 3.9 % at 1:30, 3.5 % at
-/// 1:20; the cone-on-crown stand-in gave 6.2 %). The cause is the model's own moment balance:
-/// at the balance speed the creep forces still steer the leading wheelset 5 to 6 mm towards
-/// the high rail, and the contacts move across the rail heads, so the loads' lever arms differ.
+/// 1:20). The frame load has no roll moment there (`tests::balance_speed_equal_loads`); the
+/// contacts are not at +-s_c / 2. At 1:40 the creep forces hold the leading wheelset 5.1 mm
+/// and the trailing 1.4 mm towards the high rail; the high-rail contacts then sit on the
+/// gauge side of the head (leading: flange root, 23.5 mm in from nominal; trailing: 8.6 mm) and
+/// the low-rail ones 6 to 8 mm to the field side, so the contacts' centre lies about 12 mm
+/// towards the low rail while the weight acts near the track centre, and the high-rail wheels
+/// carry more. With contacts that stay at +-s_c / 2 the check holds
+/// (`tests::balance_speed_equal_loads_with_contacts_fixed_on_the_rails`).
 /// Asserted: the difference equals the moment balance's (contact shift moment less frame
-/// moment, over s_c / 2) within 2 % of the mean load.
+/// moment, over s_c / 2) within 2 % of the mean load, and the contacts' mean shift is towards
+/// the low rail.
 #[test]
 fn real_balance_speed_loads() {
     for cant in CANTS {
@@ -104,12 +110,41 @@ fn real_balance_speed_loads() {
             .sum();
         let expect = (shift_moment - super::tests::frame_moment(&p, &o)) / b;
         let mean = 0.5 * (l + r);
+        let shifts: Vec<f64> = (0..4)
+            .map(|k| o.wheelsets[k / 2].lateral + o.wheels[k].contact_arm_y - if k % 2 == 0 { -b } else { b })
+            .collect();
         println!(
-            "cant 1:{cant}: balance speed {:.2} m/s: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4} (issue's limit 0.02); moment balance expects {expect:.0} N",
+            "cant 1:{cant}: balance speed {:.2} m/s: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4} (issue's limit 0.02); moment balance expects {expect:.0} N; contacts' shifts from +-s_c/2 {:.1?} mm",
             p.solver.speed,
-            (l - r).abs() / mean
+            (l - r).abs() / mean,
+            shifts.iter().map(|d| d * 1e3).collect::<Vec<_>>()
         );
+        assert!(shifts.iter().sum::<f64>() > 0.0, "cant 1:{cant}: contacts' shifts {shifts:?}");
         assert!(((l - r) - expect).abs() < 0.02 * mean, "cant 1:{cant}: left {l} vs right {r}, expected difference {expect}");
+    }
+}
+
+/// The paper's Table 1 (R = 800 m, h_t = 100 mm, cant 1:40): the quasi-static wheel loads at
+/// 80, 100 and 120 km/h within 2.5 kN (4.5 % of the static load) of the paper's normal loads.
+/// The paper's profiles (LM on CHN60) and suspension data are not public; the half carbody's
+/// mass is set from its mean static load and nothing else is fitted (`resources/parameters`).
+/// At 80 km/h, just below the balance speed, the paper's left and right sums are equal
+/// (112.1 kN) while each wheelset has 2 kN more on one side, of opposite signs: the track's
+/// lateral forces on the two wheelsets are opposite and roll them opposite ways.
+#[test]
+fn quasi_static_loads_match_the_papers_table_1() {
+    // Jin et al. (2009), Table 1, normal load (kN), wheels 1-4, at 80, 100, 120 km/h.
+    const PAPER: [(f64, [f64; 4]); 3] =
+        [(80.0, [55.2, 57.2, 56.9, 54.9]), (100.0, [60.4, 52.0, 63.4, 49.0]), (120.0, [66.8, 45.8, 70.7, 41.9])];
+    let g = table(40.0);
+    for (kmh, paper) in PAPER {
+        let p = params(kmh);
+        let (_, o) = qs(&p, &g, p.route.analysis_position()).unwrap();
+        let q = loads(&o);
+        println!("{kmh} km/h: loads {:.2?} kN, paper {paper:?}", q.map(|x| x * 1e-3));
+        for k in 0..4 {
+            assert!((q[k] - 1e3 * paper[k]).abs() < 2.5e3, "{kmh} km/h wheel {}: {} N vs the paper's {} kN", k + 1, q[k], paper[k]);
+        }
     }
 }
 
