@@ -255,8 +255,14 @@ fn real_dynamic_settles_to_quasi_static() {
 /// and disturbed (leading wheelset moving right at 50 mm/s, carbody 3 mm down): the internal
 /// step and the wheel outputs every 1 ms over 0.15 s.
 fn disturbed_flexible_run(p: &Params, g: &Arc<ContactTable>) -> (f64, Vec<[WheelOutput; 4]>) {
+    disturbed_run_with_modes(p, g, crate::track::TrackParams::default().mode_count)
+}
+
+/// [`disturbed_flexible_run`] with `modes` rail modes per bending and torsion direction.
+fn disturbed_run_with_modes(p: &Params, g: &Arc<ContactTable>, modes: usize) -> (f64, Vec<[WheelOutput; 4]>) {
     use crate::track::{FlexibleTrack, TrackParams};
-    let track = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).unwrap();
+    let tp = TrackParams { mode_count: modes, ..TrackParams::default() };
+    let track = FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
     let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
     let mut st = s.state().clone();
     st.v[vehicle::yw(0)] += 0.05;
@@ -334,6 +340,26 @@ fn default_step_matches_small_step_on_the_flexible_track() {
     println!("internal step: small {h_ref:e} s, default {h_def:e} s; largest load difference {:.5} of the static load, creep force difference {:.5} of {f_max:.0} N", dq / q0, df / f_max);
     assert!(dq < 0.01 * q0, "load difference {dq} N");
     assert!(df < 0.01 * f_max, "creep force difference {df} N of {f_max} N");
+}
+
+/// Convergence in the rail modes: doubling them (120 -> 240 per direction) changes the wheel
+/// loads by less than 1 % of the static load, on the flexible track with the real geometry
+/// (cant 1:40) at 120 km/h from the joint equilibrium in the circle, disturbed
+/// (`disturbed_flexible_run`: 0.15 s sampled every 1 ms). The creep forces are printed beside.
+/// (Measured 0.08 % and 0.21 % of the largest creep force; the internal step follows the top
+/// rail mode, 3.6e-5 s with 120 modes and 1.0e-5 s with 240.)
+#[test]
+fn doubling_the_rail_modes_changes_loads_less_than_1_percent() {
+    let g = table(40.0);
+    let mut p = params(120.0);
+    p.solver.start_position = p.route.analysis_position();
+    let (h120, m120) = disturbed_run_with_modes(&p, &g, 120);
+    let (h240, m240) = disturbed_run_with_modes(&p, &g, 240);
+    let q0 = p.static_wheel_load();
+    let (dq, df, f_max) = largest_force_differences(&m240, &m120);
+    println!("internal step: 120 modes {h120:e} s, 240 modes {h240:e} s; largest load difference {:.5} of the static load, creep force difference {:.5} of {f_max:.0} N", dq / q0, df / f_max);
+    assert!(h240 < h120, "the step must follow the top mode: {h240} vs {h120}");
+    assert!(dq < 0.01 * q0, "load difference {dq} N");
 }
 
 /// The sign of the attack angle (the output's convention: positive with the wheelset's front
