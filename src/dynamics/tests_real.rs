@@ -80,8 +80,10 @@ fn real_static_equilibrium_on_tangent() {
 /// geometry: the figures are printed (|L - R| / mean = 3.8 % at 1:40, 3.9 % at 1:30, 3.5 % at
 /// 1:20). The frame load has no roll moment there (`tests::balance_speed_equal_loads`); the
 /// contacts are not at +-s_c / 2. At 1:40 the creep forces hold the leading wheelset 5.1 mm
-/// and the trailing 1.4 mm towards the high rail; the high-rail contacts then sit on the
-/// gauge side of the head (leading: flange root, 23.5 mm in from nominal; trailing: 8.6 mm) and
+/// and the trailing 1.4 mm towards the high rail. S1002 on 60E1 at 1:40 has a contact jump at
+/// |y| = 0.3 mm (`railwear geometry --y-min -1 --y-max 1`: the rolling-radius difference jumps
+/// from 0.05 to 0.53 mm): beyond it the high-rail contact sits on the gauge side of the head
+/// (leading: flange root, 23.5 mm in from nominal; trailing: 8.6 mm) and
 /// the low-rail ones 6 to 8 mm to the field side, so the contacts' centre lies about 12 mm
 /// towards the low rail while the weight acts near the track centre, and the high-rail wheels
 /// carry more. With contacts that stay at +-s_c / 2 the check holds
