@@ -224,13 +224,18 @@ impl ParametricSpline {
         i
     }
 
+    /// The curve of fewer than two points: its point (or the origin) with zero derivatives.
+    fn single_point(&self) -> CurvePoint {
+        let (y, z) = (self.y.value.first().copied().unwrap_or(0.0), self.z.value.first().copied().unwrap_or(0.0));
+        CurvePoint { y, z, dy: 0.0, dz: 0.0, ddy: 0.0, ddz: 0.0 }
+    }
+
     /// Point and derivatives at parameter s (clamped to the curve's range). A spline of fewer
     /// than two points is a single point (or the origin) with zero derivatives.
     #[inline(always)]
     pub fn eval(&self, s: f64) -> CurvePoint {
         if self.coef.is_empty() {
-            let (y, z) = (self.y.value.first().copied().unwrap_or(0.0), self.z.value.first().copied().unwrap_or(0.0));
-            return CurvePoint { y, z, dy: 0.0, dz: 0.0, ddy: 0.0, ddz: 0.0 };
+            return self.single_point();
         }
         let s = s.clamp(0.0, self.length());
         let i = if self.bucket_start.is_empty() { interval_by_bisection(&self.s, s) } else { self.locate(s) };
@@ -252,8 +257,7 @@ impl ParametricSpline {
     /// tested against.
     pub fn eval_reference(&self, s: f64) -> CurvePoint {
         if self.s.len() < 2 {
-            let (y, z) = (self.y.value.first().copied().unwrap_or(0.0), self.z.value.first().copied().unwrap_or(0.0));
-            return CurvePoint { y, z, dy: 0.0, dz: 0.0, ddy: 0.0, ddz: 0.0 };
+            return self.single_point();
         }
         let s = s.clamp(0.0, self.length());
         let i = interval_by_bisection(&self.s, s);
@@ -314,6 +318,20 @@ mod tests {
             let p = sp.eval(sp.length() * k as f64 / 49.0);
             assert!((p.z - (0.025 * p.y + 1e-3)).abs() < 1e-15);
             assert!(p.curvature().abs() < 1e-9);
+        }
+    }
+
+    /// Fewer than two points: both evaluations give the point (the origin when empty) with zero
+    /// derivatives, at any parameter.
+    #[test]
+    fn single_point_and_empty_splines() {
+        for (y, z, at) in [(vec![0.002], vec![-0.001], [0.002, -0.001]), (vec![], vec![], [0.0, 0.0])] {
+            let sp = ParametricSpline::new(&y, &z);
+            for s in [-1.0, 0.0, 0.5] {
+                for p in [sp.eval(s), sp.eval_reference(s)] {
+                    assert_eq!([p.y, p.z, p.dy, p.dz, p.ddy, p.ddz], [at[0], at[1], 0.0, 0.0, 0.0, 0.0]);
+                }
+            }
         }
     }
 
