@@ -7,8 +7,11 @@
 //! contacts at two neighbouring nodes are paired by their wheel position (within
 //! [`ContactTable::JUMP`]) and each pair is interpolated, separation included, so a change of
 //! the primary contact between two contacts both nodes hold (tread and flange) is smooth; an
-//! unpaired contact (a jump of the contact point) comes from the nearer node, so such a jump is
-//! located to within half a table step.
+//! unpaired primary contact (a jump of the contact point) comes from the nearer node, so such a
+//! jump is located to within half a table step; an unpaired secondary contact fades out towards
+//! the node that lacks it (`ContactTable::FADE_GAP`). Next to a jump interval the other branch's
+//! contacts are carried over too, fading out over the interval, so that a contact the
+//! carry-over closed does not vanish at the jump's end node.
 //!
 //! Rail offsets: the table is built for undisplaced rails. It accounts for a common lateral and
 //! vertical rail displacement (a rigid track shift: the wheelset's y relative to the rails, and
@@ -41,6 +44,12 @@ impl ContactTable {
     /// Contacts whose wheel positions differ by more than this (m) between two nodes are
     /// different contacts (a jump lies between the nodes).
     pub const JUMP: f64 = 2.0e-3;
+
+    /// Separation (m) that a secondary contact missing at one node of an interval fades to
+    /// there (`unpaired`), and that a contact carried over from beyond a neighbouring jump fades
+    /// to at the far end of its interval (`carry_from_neighbouring_jumps`): far beyond any Hertz
+    /// approach (0.1 to 0.3 mm), so that such a contact comes and goes without load.
+    pub const FADE_GAP: f64 = 1.0e-3;
 
     /// Build the table: `n` lateral displacements uniformly over `y_range` (m) for each yaw in
     /// `psi` (rad; one value, e.g. `[0.0]`, for a table over y only).
@@ -152,12 +161,11 @@ impl ContactTable {
     fn along_y(&self, iy: usize, ip: usize, t: f64) -> WheelsetGeometry {
         let (a, b) = (self.at(iy, ip), self.at(iy + 1, ip));
         if !primary_jumps(a, b) {
-            return blend(a, b, t);
+            let mut g = blend(a, b, t);
+            self.carry_from_neighbouring_jumps(&mut g, iy, ip, t);
+            return g;
         }
-        let slope = |i: usize, j: usize| {
-            let (p, q) = (self.at(i, ip), self.at(j, ip));
-            (!primary_jumps(p, q)).then(|| ((q.height - p.height) / self.dy, (q.roll - p.roll) / self.dy))
-        };
+        let slope = |i: usize, j: usize| self.smooth_slope(i, j, ip);
         let (sa, sb) = (if iy >= 1 { slope(iy - 1, iy) } else { None }, if iy + 2 < self.ny { slope(iy + 1, iy + 2) } else { None });
         let (da, db) = (t * self.dy, (1.0 - t) * self.dy);
         // Without a smooth neighbour interval on either side (a table edge, or a coarse table
@@ -188,6 +196,57 @@ impl ContactTable {
             };
         }
         g
+    }
+
+    /// The slope (height, roll per metre of y) of the interval (i, j) at yaw index ip, None
+    /// where a primary contact jumps inside it (no smooth branch to extend).
+    fn smooth_slope(&self, i: usize, j: usize, ip: usize) -> Option<(f64, f64)> {
+        let (p, q) = (self.at(i, ip), self.at(j, ip));
+        (!primary_jumps(p, q)).then(|| ((q.height - p.height) / self.dy, (q.roll - p.roll) / self.dy))
+    }
+
+    /// A smooth interval (iy, iy + 1) next to a jump interval: the jump interval carries the
+    /// other branch's contacts over to its resting pose (`along_y`), up to its end node, which
+    /// holds only its own branch's contacts (S1002 on 60E1 near y = -6.3 mm: the node on the
+    /// flange branch has the flange contact only, the flange root being no local minimum of
+    /// the gap there). Without more, a contact the carry-over had closed (the wheelset pressed
+    /// into the flange loads the root too) would vanish at that node. So the other branch,
+    /// extended from its node beyond the jump with its one-sided slope, is carried over into
+    /// this interval as well, its contacts' separations faded towards [`Self::FADE_GAP`] at the
+    /// far node (weight 1 at the node next to the jump, 0 at the other), so that they leave
+    /// without load where no carry-over continues them. Nothing is carried where the other
+    /// branch has no smooth interval to extend.
+    fn carry_from_neighbouring_jumps(&self, g: &mut WheelsetGeometry, iy: usize, ip: usize, t: f64) {
+        // (node beyond the jump, its smooth neighbour, the jump's near node, signed distance
+        // from the far node to the pose in table steps, weight of the carried contacts)
+        let mut sides = [None, None];
+        if iy + 3 < self.ny {
+            sides[0] = Some((iy + 2, iy + 3, iy + 1, -(2.0 - t), t));
+        }
+        if iy >= 2 {
+            sides[1] = Some((iy - 1, iy - 2, iy, 1.0 + t, 1.0 - t));
+        }
+        for (far, beyond, near, steps, weight) in sides.into_iter().flatten() {
+            let (c, n) = (self.at(far, ip), self.at(near, ip));
+            if weight <= 0.0 || !primary_jumps(n, c) {
+                continue;
+            }
+            let Some((sh, sr)) = self.smooth_slope(far.min(beyond), far.max(beyond), ip) else { continue };
+            let from = (c.height + sh * steps * self.dy, c.roll + sr * steps * self.dy);
+            for side in [LEFT, RIGHT] {
+                if !side_jumps(&n.wheels[side], &c.wheels[side]) {
+                    continue;
+                }
+                let mut carried = self.carried_over(&c.wheels[side], side, from, (g.height, g.roll));
+                let count = carried.valid().len();
+                for p in carried.points[..count].iter_mut() {
+                    if p.separation < Self::FADE_GAP {
+                        p.separation += (1.0 - weight) * (Self::FADE_GAP - p.separation);
+                    }
+                }
+                g.wheels[side] = merge_contacts(&g.wheels[side], &carried);
+            }
+        }
     }
 
     /// The contacts of one wheel found at the rigid pose `from` (height, roll), re-expressed
@@ -265,8 +324,9 @@ fn blend(a: &WheelsetGeometry, b: &WheelsetGeometry, t: f64) -> WheelsetGeometry
 /// the search's secondary window) in swapped order, and each keeps its own continuous
 /// separation. Interpolating each pair's separation keeps every contact's normal approach
 /// consistent with the interpolated height to first order, so the normal loads do not jump when
-/// the primary contact changes. Unpaired contacts (a jump of one contact, or a contact that
-/// leaves the secondary window) come from the nearer node. Sorted by separation, primary first.
+/// the primary contact changes. An unpaired primary contact (a jump of one contact) comes from
+/// the nearer node; an unpaired secondary one (a contact that leaves the secondary window) fades
+/// out towards the node that lacks it ([`unpaired`]). Sorted by separation, primary first.
 fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContacts {
     let lin = |x: f64, y: f64| x + (y - x) * t;
     let (pa, pb) = (wa.valid(), wb.valid());
@@ -294,18 +354,42 @@ fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContac
                     separation: lin(p.separation, q.separation),
                 });
             }
-            _ if t < 0.5 => push(*p),
-            _ => {}
+            _ => {
+                if let Some(f) = unpaired(p, pa, t, false) {
+                    push(f);
+                }
+            }
         }
     }
-    if t >= 0.5 {
-        for (k, q) in pb.iter().enumerate() {
-            if !used[k] {
-                push(*q);
+    for (k, q) in pb.iter().enumerate() {
+        if !used[k] {
+            if let Some(f) = unpaired(q, pb, 1.0 - t, true) {
+                push(f);
             }
         }
     }
     closest(&mut list[..n])
+}
+
+/// An unpaired contact `p` of a node whose contacts are `own`, at distance `w` (0 at the node,
+/// 1 at the other; `second`: the interval's second node, which wins the tie at w = 0.5). The
+/// node's primary contact (a jump of the contact point) comes from the nearer node. A
+/// secondary contact is missing at the other node because its gap there lies beyond the
+/// search's window or is no local minimum any more: it stays, its separation faded linearly
+/// towards [`ContactTable::FADE_GAP`] at the other node, so that it gains or loses its load
+/// gradually instead of at mid-interval (a wheelset pressed 0.25 mm into the two-point contact
+/// at the flange root, S1002 on 60E1 at 1:30 and 1:40, saw its vertical support step by 20 to
+/// 36 % there).
+fn unpaired(p: &super::ContactPoint, own: &[super::ContactPoint], w: f64, second: bool) -> Option<super::ContactPoint> {
+    let primary = own.first().is_some_and(|q| std::ptr::eq(q, p));
+    if primary {
+        return (w < 0.5 || (second && w == 0.5)).then_some(*p);
+    }
+    let mut f = *p;
+    if f.separation < ContactTable::FADE_GAP {
+        f.separation += w * (ContactTable::FADE_GAP - f.separation);
+    }
+    (w < 1.0).then_some(f)
 }
 
 impl ContactGeometry for ContactTable {

@@ -693,6 +693,51 @@ fn vertical_support_is_continuous_across_the_flange_jump() {
         assert!(top > 0.0 && step < 0.02 * top, "psi {psi}: support step {step} against {top}");
     }
 }
+/// The flange-side wheel pressed hard into the two-point contact at the flange root (S1002 on
+/// 60E1): a wheelset held at the table's pose pressed 0.25 mm down (the root and the flange
+/// then both carry load, as in a dynamic run at R = 308 m where the root carried 40 kN beside
+/// the flange) and moved in y by 0.1 um steps must see the vertical support of that wheel (sum
+/// over its contacts of approach^1.5 cos delta) change continuously, in windows of 20 um
+/// (a new held pose each) over -7.5 to -4.5 mm: no step above 2 % of the window's largest
+/// value, for cant 1:30 and 1:40, at a table yaw (0) and between yaws (5.6 mrad). Before, two
+/// things stepped by 20 to 85 %: a secondary contact one node lacked appeared at mid-interval,
+/// and at the last node on the flange branch before the jump to the root (near y = -6.3 mm,
+/// which holds the flange contact only, the root being no local minimum of the gap there) the
+/// root carried over by the jump interval vanished. In that run the step was an impact that
+/// lifted the wheelset off both rails.
+#[test]
+fn vertical_support_is_continuous_over_the_flange_region() {
+    for cant in [30.0, 40.0] {
+        let m = standard_model(cant);
+        let t = ContactTable::build(&m, (-8e-3, -4e-3), 41, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap();
+        let at = |y: f64, psi: f64| t.evaluate(&WheelsetPose { lateral: y, yaw: psi, ..Default::default() });
+        for psi in [0.0, 5.6e-3] {
+            let mut worst = (0.0f64, 0.0);
+            for w in 0..150 {
+                let y0 = -7.5e-3 + w as f64 * 20e-6;
+                let g0 = at(y0 + 10e-6, psi);
+                let (z, phi) = (g0.height + 0.25e-3, g0.roll);
+                let support: Vec<f64> = (0..=200)
+                    .map(|j| {
+                        let g = at(y0 + j as f64 * 0.1e-6, psi);
+                        approaches(&g, z, phi, LEFT).iter().map(|&(a, delta)| a.max(0.0).powf(1.5) * delta.cos()).sum()
+                    })
+                    .collect();
+                let top = support.iter().cloned().fold(0.0, f64::max);
+                assert!(top > 0.0, "cant 1:{cant}, psi {psi}: no support near y = {y0}");
+                for (j, s) in support.windows(2).enumerate() {
+                    let step = (s[1] - s[0]).abs() / top;
+                    if step > worst.0 {
+                        worst = (step, y0 + j as f64 * 0.1e-6);
+                    }
+                }
+            }
+            println!("cant 1:{cant}, psi {psi}: largest step {:.2} % of the window's largest support, at y = {:.4} mm", 100.0 * worst.0, worst.1 * 1e3);
+            assert!(worst.0 < 0.02, "cant 1:{cant}, psi {psi}: support step {:.3} at y = {}", worst.0, worst.1);
+        }
+    }
+}
+
 /// A pose from the coupled run at cant 1:20 (reduced case, s = 78.75 m) where the coarse scan
 /// of the yawed wheelset once found no candidate on the left wheel ("not above its rail"): the
 /// search must find both wheels' contacts, as at the same lateral position without yaw.
