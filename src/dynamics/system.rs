@@ -527,8 +527,17 @@ impl Model {
                 forces[i][side] = fr;
             }
             if in_contact == 0 {
+                // Past 4 mm the flange-side wheel is at its flange root (S1002 on 60E1 from
+                // about 4.8 mm): the known limit of hard two-point flange contact (README).
+                let hint = if qv[yw(i)].abs() > 4e-3 {
+                    "; the wheelset was at the flange, where in hard two-point contact (sharp curves, high friction) \
+                     the rigid contact search can drop the flange root's contact under load, a known limit that a \
+                     smaller step does not remove (README, Robustness)"
+                } else {
+                    ""
+                };
                 return Err(format!(
-                    "wheelset {} lost contact on both wheels at t = {time} s, s = {s} m (lateral {} m)",
+                    "wheelset {} lost contact on both wheels at t = {time} s, s = {s} m (lateral {} m){hint}",
                     i + 1,
                     qv[yw(i)]
                 ));

@@ -317,7 +317,7 @@ fn state_round_trip_through_json() {
 }
 
 /// Bad inputs give errors with reasons: a non-positive step, a lifted wheelset (both wheels off
-/// the rails), a wrong-sized state.
+/// the rails; at the flange with the hint at the known limit), a wrong-sized state.
 #[test]
 fn errors_name_the_reason() {
     let mut s = sim(params(100.0));
@@ -326,7 +326,14 @@ fn errors_name_the_reason() {
     let mut st = s.state().clone();
     st.q[vehicle::zw(1)] = -0.01;
     let e = s.set_state(st).unwrap_err();
-    assert!(e.contains("wheelset 2 lost contact"), "{e}");
+    assert!(e.contains("wheelset 2 lost contact") && !e.contains("at the flange"), "{e}");
+    // Lifted at 5 mm towards the high rail (the flange-root region of the real profiles): the
+    // reason names the known limit of hard two-point flange contact.
+    let mut st = s.state().clone();
+    st.q[vehicle::zw(1)] = -0.01;
+    st.q[vehicle::yw(1)] = -0.005;
+    let e = s.set_state(st).unwrap_err();
+    assert!(e.contains("wheelset 2 lost contact") && e.contains("at the flange") && e.contains("README"), "{e}");
     let mut st = s.state().clone();
     st.q.pop();
     assert!(s.set_state(st).unwrap_err().contains("state.q"));
