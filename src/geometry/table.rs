@@ -240,9 +240,7 @@ impl ContactTable {
                 let mut carried = self.carried_over(&c.wheels[side], side, from, (g.height, g.roll));
                 let count = carried.valid().len();
                 for p in carried.points[..count].iter_mut() {
-                    if p.separation < Self::FADE_GAP {
-                        p.separation += (1.0 - weight) * (Self::FADE_GAP - p.separation);
-                    }
+                    p.separation = faded(p.separation, 1.0 - weight);
                 }
                 g.wheels[side] = merge_contacts(&g.wheels[side], &carried);
             }
@@ -385,11 +383,17 @@ fn unpaired(p: &super::ContactPoint, own: &[super::ContactPoint], w: f64, second
     if primary {
         return (w < 0.5 || (second && w == 0.5)).then_some(*p);
     }
-    let mut f = *p;
-    if f.separation < ContactTable::FADE_GAP {
-        f.separation += w * (ContactTable::FADE_GAP - f.separation);
+    (w < 1.0).then_some(super::ContactPoint { separation: faded(p.separation, w), ..*p })
+}
+
+/// A separation faded linearly towards [`ContactTable::FADE_GAP`] over the distance `w` (0: as
+/// it is, 1: the fade gap); one already beyond the fade gap stays.
+fn faded(separation: f64, w: f64) -> f64 {
+    if separation < ContactTable::FADE_GAP {
+        separation + w * (ContactTable::FADE_GAP - separation)
+    } else {
+        separation
     }
-    (w < 1.0).then_some(f)
 }
 
 impl ContactGeometry for ContactTable {
