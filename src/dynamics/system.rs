@@ -527,9 +527,10 @@ impl Model {
                 forces[i][side] = fr;
             }
             if in_contact == 0 {
-                // Past 4 mm the flange-side wheel is at its flange root (S1002 on 60E1 from
-                // about 4.8 mm): the known limit of hard two-point flange contact (README).
-                let hint = if qv[yw(i)].abs() > 4e-3 {
+                // A contact at the flange root or flange (contact angle beyond any tread's): the
+                // known limit of hard two-point flange contact (README).
+                let at_flange = wc.geo.wheels.iter().flat_map(|w| w.valid()).any(|cp| cp.contact_angle > FLANGE_CONTACT_ANGLE);
+                let hint = if at_flange {
                     "; the wheelset was at the flange, where in hard two-point contact (sharp curves, high friction) \
                      the rigid contact search can drop the flange root's contact under load, a known limit that a \
                      smaller step does not remove (README, Robustness)"
@@ -745,3 +746,8 @@ pub fn zhai_step_limit(w2: f64, c: f64) -> f64 {
 
 /// -1 for the left side (index 0), +1 for the right (the geometry's side sign).
 pub use crate::geometry::placement::side_sign;
+
+/// Contact angle (rad) beyond which a contact lies on the flange root or the flange: treads
+/// stay below about 0.1 rad with the rail cant (S1002 on 60E1: the root from 0.3, the flange
+/// 1.22); for the error that names the limit of hard two-point flange contact.
+const FLANGE_CONTACT_ANGLE: f64 = 0.3;

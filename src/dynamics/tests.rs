@@ -3,6 +3,7 @@
 //! needs time to settle, said there).
 
 use super::standins::{ConeOnCrown, RigidTrack};
+use crate::geometry::placement::side_sign;
 use super::*;
 use crate::track::route::Route;
 use crate::vehicle;
@@ -142,7 +143,7 @@ fn balance_speed_equal_loads() {
         .iter()
         .enumerate()
         .map(|(k, w)| {
-            let nominal = if k % 2 == 0 { -b } else { b };
+            let nominal = side_sign(k % 2) * b;
             (wheelset_y(&p, &o, k / 2) + w.contact_arm_y - nominal) * w.vertical_load
         })
         .sum();
@@ -174,7 +175,7 @@ fn balance_speed_equal_loads_with_contacts_fixed_on_the_rails() {
     for (k, w) in o.wheels.iter().enumerate() {
         // From the rails under the wheelset (no versine: the wheelset's own track centre).
         let y = o.wheelsets[k / 2].lateral + w.contact_arm_y;
-        let nominal = if k % 2 == 0 { -b } else { b };
+        let nominal = side_sign(k % 2) * b;
         assert!((y - nominal).abs() < 1e-3, "wheel {}: contact at {y} m, nominal {nominal} m", k + 1);
     }
     let q = loads(&o);
@@ -317,7 +318,8 @@ fn state_round_trip_through_json() {
 }
 
 /// Bad inputs give errors with reasons: a non-positive step, a lifted wheelset (both wheels off
-/// the rails; at the flange with the hint at the known limit), a wrong-sized state.
+/// the rails; on the treads, so without the flange hint of
+/// `tests_real::a_wheelset_lost_at_the_flange_names_the_limit`), a wrong-sized state.
 #[test]
 fn errors_name_the_reason() {
     let mut s = sim(params(100.0));
@@ -327,13 +329,6 @@ fn errors_name_the_reason() {
     st.q[vehicle::zw(1)] = -0.01;
     let e = s.set_state(st).unwrap_err();
     assert!(e.contains("wheelset 2 lost contact") && !e.contains("at the flange"), "{e}");
-    // Lifted at 5 mm towards the high rail (the flange-root region of the real profiles): the
-    // reason names the known limit of hard two-point flange contact.
-    let mut st = s.state().clone();
-    st.q[vehicle::zw(1)] = -0.01;
-    st.q[vehicle::yw(1)] = -0.005;
-    let e = s.set_state(st).unwrap_err();
-    assert!(e.contains("wheelset 2 lost contact") && e.contains("at the flange") && e.contains("README"), "{e}");
     let mut st = s.state().clone();
     st.q.pop();
     assert!(s.set_state(st).unwrap_err().contains("state.q"));

@@ -2,6 +2,7 @@
 //! (cant 1:40, 1:30, 1:20) through the interpolated `ContactTable`, rigid track.
 
 use super::standins::RigidTrack;
+use crate::geometry::placement::side_sign;
 use super::*;
 use crate::geometry::{ContactTable, TrackPlacement, WheelsetGeometryModel};
 use crate::profile::standard::{rail_60e1, s1002};
@@ -106,14 +107,14 @@ fn real_balance_speed_loads() {
             .iter()
             .enumerate()
             .map(|(k, w)| {
-                let nominal = if k % 2 == 0 { -b } else { b };
+                let nominal = side_sign(k % 2) * b;
                 (super::tests::wheelset_y(&p, &o, k / 2) + w.contact_arm_y - nominal) * w.vertical_load
             })
             .sum();
         let expect = (shift_moment - super::tests::frame_moment(&p, &o)) / b;
         let mean = 0.5 * (l + r);
         let shifts: Vec<f64> = (0..4)
-            .map(|k| o.wheelsets[k / 2].lateral + o.wheels[k].contact_arm_y - if k % 2 == 0 { -b } else { b })
+            .map(|k| o.wheelsets[k / 2].lateral + o.wheels[k].contact_arm_y - side_sign(k % 2) * b)
             .collect();
         println!(
             "cant 1:{cant}: balance speed {:.2} m/s: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4} (issue's limit 0.02); moment balance expects {expect:.0} N; contacts' shifts from +-s_c/2 {:.1?} mm",
@@ -147,6 +148,24 @@ fn quasi_static_loads_match_the_papers_table_1() {
         for k in 0..4 {
             assert!((q[k] - 1e3 * paper[k]).abs() < 2.5e3, "{kmh} km/h wheel {}: {} N vs the paper's {} kN", k + 1, q[k], paper[k]);
         }
+    }
+}
+
+/// A wheelset that loses both contacts at the flange (lifted 10 mm while 6.3 mm towards the
+/// high rail, on the flange of S1002 on 60E1) fails with the reason naming the known limit of
+/// hard two-point flange contact; lifted on the treads (centred), without it.
+#[test]
+fn a_wheelset_lost_at_the_flange_names_the_limit() {
+    let g = table(40.0);
+    let p = params(80.0);
+    let mut s = Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g).unwrap();
+    for (y, hint) in [(0.0, false), (-6.3e-3, true)] {
+        let mut st = s.state().clone();
+        st.q[vehicle::zw(0)] = -0.01;
+        st.q[vehicle::yw(0)] = y;
+        let e = s.set_state(st).unwrap_err();
+        assert!(e.contains("wheelset 1 lost contact"), "{e}");
+        assert_eq!(e.contains("at the flange") && e.contains("README"), hint, "y {y}: {e}");
     }
 }
 

@@ -693,6 +693,7 @@ fn vertical_support_is_continuous_across_the_flange_jump() {
         assert!(top > 0.0 && step < 0.02 * top, "psi {psi}: support step {step} against {top}");
     }
 }
+
 /// The flange-side wheel pressed hard into the two-point contact at the flange root (S1002 on
 /// 60E1): a wheelset held at the table's pose pressed 0.25 mm down (the root and the flange
 /// then both carry load, as in a dynamic run at R = 308 m where the root carried 40 kN beside
