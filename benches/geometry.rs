@@ -3,7 +3,7 @@
 //! `RAILWEAR_GEOMETRY_DUMP=path cargo bench --bench geometry` writes the search results of a pose
 //! sweep instead (see `dump`), to compare two builds number by number.
 
-use railwear::geometry::{ContactGeometry, ContactTable, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
+use railwear::geometry::{ContactGeometry, ContactTable, TableWithSearch, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
 use railwear::profile::standard::{rail_60e1, s1002};
 use std::hint::black_box;
 use std::time::Instant;
@@ -61,6 +61,32 @@ fn main() {
         n += 1;
     }
     println!("gap grid 21 x 21 of a solved pose: {:.1} us", t.elapsed().as_secs_f64() / n as f64 * 1e6);
+
+    // The table with search near the flank (hard two-point contact): poses over -6.4 to -6.1 mm
+    // with yaw, at a roll 0.02 mrad below the touching one.
+    let flank: Vec<(WheelsetPose, f64)> = (0..50)
+        .map(|i| {
+            let p = WheelsetPose { lateral: -6.4e-3 + 0.3e-3 * (i as f64 + 0.37) / 50.0, yaw: 1e-3 * ((i % 5) as f64), ..Default::default() };
+            (p, table.evaluate(&p).roll - 2e-5)
+        })
+        .collect();
+    let both = TableWithSearch::new(std::sync::Arc::new(table), std::sync::Arc::new(model.clone()));
+    let searched = flank.iter().filter(|(p, _)| both.searches(p)).count();
+    for (name, whole) in [("whole profiles", true), ("windows around the table's flank contacts", false)] {
+        let t = Instant::now();
+        let mut n = 0u64;
+        while t.elapsed().as_secs_f64() < 1.0 {
+            for (p, roll) in &flank {
+                if whole {
+                    black_box(model.search_at_roll(black_box(p), *roll).ok());
+                } else {
+                    black_box(both.evaluate_at_roll(black_box(p), *roll));
+                }
+                n += 1;
+            }
+        }
+        println!("search at roll near the flank, {name}: {:.1} us per wheelset position ({searched} of {} poses searched)", t.elapsed().as_secs_f64() / n as f64 * 1e6, flank.len());
+    }
 }
 
 /// Write the direct search's results (roll, height, every contact's fields) and gap grids for a

@@ -1,7 +1,8 @@
 //! The coupled curving run: the paper's Fig. 2 loop closed (issue 6 items 1-4, issue 5's wiring).
 //!
 //! [`CurvingRun`] holds the vehicle-track dynamics ([`crate::dynamics::Simulation`]), the contact
-//! geometry (direct search [`WheelsetGeometryModel`] and the [`ContactTable`] the dynamics sees),
+//! geometry (direct search [`WheelsetGeometryModel`] and the [`ContactTable`]; the dynamics sees
+//! both as [`TableWithSearch`]: the table, and the search at the wheelset's roll near the flank),
 //! one Kalker solver ([`ContactSolver`], warm-started per wheel) and the rail wear map
 //! ([`RailWearMap`]). Its plain serde state is [`CurvingState`]; the trait objects and caches are
 //! rebuilt from [`CurvingParams`] ([`CurvingRun::from_state`]), the contact geometry and table
@@ -69,7 +70,7 @@ pub use sample::{ContactFields, SampleInput, WheelSample};
 use crate::contact::{ContactSolver, Grid, Material};
 use crate::dynamics::standins::RigidTrack;
 use crate::dynamics::{SimState, Simulation};
-use crate::geometry::{ContactTable, SearchSettings, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
+use crate::geometry::{ContactTable, SearchSettings, TableWithSearch, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
 use crate::profile::{self, Profile, ProfileKind, SampledWear, WearDepth};
 use crate::track::route::Section;
 use crate::track::{FlexibleTrack, TrackModel};
@@ -242,7 +243,7 @@ pub struct SharedGeometry {
     key: GeometryKey,
     /// The wear (per rail) the rail profiles of `geometry` and `table` carry.
     pub table_wear: [SampledWear; 2],
-    pub geometry: WheelsetGeometryModel,
+    pub geometry: Arc<WheelsetGeometryModel>,
     pub table: Arc<ContactTable>,
 }
 
@@ -326,12 +327,12 @@ impl CurvingRun {
                     SearchSettings::default(),
                 )?;
                 let table = Arc::new(Self::build_table(&params, &geometry)?);
-                Arc::new(SharedGeometry { key, table_wear: Default::default(), geometry, table })
+                Arc::new(SharedGeometry { key, table_wear: Default::default(), geometry: Arc::new(geometry), table })
             }
         };
         let w = &params.wear;
         let map = RailWearMap::new(w.map.clone()).map_err(wear_err)?;
-        let mut sim = Self::build_sim(&params, Arc::clone(&shared.table))?;
+        let mut sim = Self::build_sim(&params, &shared)?;
         // Derive the internal step now, so that the start state is all finite (serializable).
         sim.internal_step()?;
         let start = sim.state().clone();
@@ -372,14 +373,17 @@ impl CurvingRun {
         ContactTable::build(geometry, (t.y_min, t.y_max), t.y_count, &t.yaw)
     }
 
-    fn build_sim(params: &CurvingParams, table: Arc<ContactTable>) -> Result<Simulation, String> {
+    /// The dynamics on the shared geometry: its table, with the direct search at the actual
+    /// roll near the flange ([`TableWithSearch`]).
+    fn build_sim(params: &CurvingParams, shared: &SharedGeometry) -> Result<Simulation, String> {
+        let geometry = Arc::new(TableWithSearch::new(Arc::clone(&shared.table), Arc::clone(&shared.geometry)));
         let half = params.dynamics.vehicle.half_wheelbase;
         let track: Box<dyn TrackModel> = if params.flexible_track {
             Box::new(FlexibleTrack::centred(params.track.clone(), half).map_err(|e| e.to_string())?)
         } else {
             Box::new(RigidTrack::new(half))
         };
-        Simulation::new(params.dynamics.clone(), track, table)
+        Simulation::new(params.dynamics.clone(), track, geometry)
     }
 
     fn build_solver(c: &ContactLoopParams) -> Result<ContactSolver, String> {
@@ -707,9 +711,9 @@ impl CurvingRun {
         let geometry = self.shared.geometry.with_rails(rails)?;
         let table = Arc::new(Self::build_table(&self.params, &geometry)?);
         let key = self.shared.key.clone();
-        self.shared = Arc::new(SharedGeometry { key, table_wear: wear.clone(), geometry, table });
+        self.shared = Arc::new(SharedGeometry { key, table_wear: wear.clone(), geometry: Arc::new(geometry), table });
         let st = self.sim.state().clone();
-        self.sim = Self::build_sim(&self.params, Arc::clone(&self.shared.table))?;
+        self.sim = Self::build_sim(&self.params, &self.shared)?;
         self.sim.set_state(st)?;
         self.timings.table += t.elapsed().as_secs_f64();
         Ok(())

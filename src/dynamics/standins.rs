@@ -194,10 +194,8 @@ impl ContactGeometry for ConeOnCrown {
             // Contact angle: positive when the normal pushes the wheel towards the track centre.
             let delta = (-sgn * t.normal[0]).atan2(-t.normal[1]);
             let r = t.wheel_point[1];
-            out.wheels[side] = WheelContacts {
-                count: 1,
-                points: [
-                    ContactPoint {
+            let mut w = WheelContacts { count: 1, ..Default::default() };
+            w.points[0] = ContactPoint {
                         wheel_y: sgn * t.wheel_point[0] - self.half_contact_distance,
                         rail_y: sgn * (t.rail_point[0] - pose.rails[side].lateral) - self.half_contact_distance,
                         contact_angle: delta,
@@ -205,10 +203,8 @@ impl ContactGeometry for ConeOnCrown {
                         curvature_a: 1.0 / (2.0 * r),
                         curvature_b: self.transverse_curvature(),
                         separation: t.gap.max(0.0),
-                    },
-                    ContactPoint::default(),
-                ],
             };
+            out.wheels[side] = w;
         }
         out
     }

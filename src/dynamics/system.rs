@@ -5,7 +5,7 @@ use super::params::Params;
 use super::wheel_rail::{
     eq2_rail_forces, hertz_ellipse, hertz_normal_load, shen_hedrick_elkins, Creepage,
 };
-use crate::geometry::{ContactGeometry, ContactPoint, WheelsetGeometry, WheelsetPose};
+use crate::geometry::{ContactGeometry, ContactPoint, WheelsetGeometry, WheelsetPose, MAX_CONTACTS};
 use crate::track::route::Route;
 use crate::track::{RailMotion, TrackModel, WheelForces, WheelRailForce};
 use crate::vehicle::{
@@ -46,6 +46,11 @@ pub struct WheelOutput {
     /// lateral (+right) and vertical (+down).
     pub contact_arm_y: f64,
     pub contact_arm_z: f64,
+    /// Roll moment about the wheelset centre's X axis of the rail forces of all this wheel's
+    /// contacts, each at its own arm: sum of (-arm_y vertical + arm_z lateral) (N m). With
+    /// two or three contacts sharing the load, the primary's arm alone misses the others'.
+    #[serde(default)]
+    pub arm_moment: f64,
     /// Hertz semi-axes of the primary contact (m).
     pub semi_axis_a: f64,
     pub semi_axis_b: f64,
@@ -249,7 +254,7 @@ fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
 /// The contact of one wheelset: geometry and per-wheel, per-point approaches.
 struct WheelsetContact {
     geo: WheelsetGeometry,
-    approach: [[f64; 2]; 2],
+    approach: [[f64; MAX_CONTACTS]; 2],
 }
 
 impl Model {
@@ -304,14 +309,15 @@ impl Model {
 
     /// Err when wheelset i's pose lies outside what the contact geometry covers (a table's
     /// lateral or yaw range): its geometry there would be the table edge's, a wrong number.
-    /// In a curve too sharp for the table the leading wheelset's attack angle leaves the
-    /// table's yaw range; past its lateral range the wheel climbs the flange.
+    /// In a curve too sharp for a table the leading wheelset's attack angle leaves the
+    /// table's yaw range; past its lateral range the wheel climbs the flange. (The table with
+    /// search the FMU runs on covers what the direct search accepts, +-50 mm and +-0.2 rad.)
     fn check_covered(&self, i: usize, time: f64, s: f64, q: &[f64], rails: &[RailMotion; 2]) -> Result<(), String> {
         let pose = WheelsetPose { lateral: q[yw(i)], yaw: q[ww(i)], rails: [rails[0].offset, rails[1].offset] };
         match self.geometry.uncovered(&pose) {
             None => Ok(()),
             Some(why) => Err(format!(
-                "wheelset {}: {why} at t = {time} s, s = {s} m (a curve too sharp for the table's range, or flange climbing)",
+                "wheelset {}: {why} at t = {time} s, s = {s} m (a curve too sharp for the contact geometry's range, or flange climbing)",
                 i + 1
             )),
         }
@@ -322,15 +328,16 @@ impl Model {
     /// Y_k (phi_w - phi0), lateral -Z_k (phi_w - phi0) from the roll about the wheelset centre)
     /// projected on each contact's normal, less the point's separation and the wear depth U_wk:
     /// the argument of eq. (1). Its gradient is the normal's direction, so the Hertz springs
-    /// derive from a potential (checked by the energy test).
+    /// derive from a potential (checked by the energy test). A geometry that searches at the
+    /// wheelset's actual roll (near the flank) returns that roll, and the roll term vanishes.
     fn wheelset_contact(&self, i: usize, q: &[f64], rails: &[RailMotion; 2], wear: &[f64; 2]) -> WheelsetContact {
         let pose = WheelsetPose {
             lateral: q[yw(i)],
             yaw: q[ww(i)],
             rails: [rails[0].offset, rails[1].offset],
         };
-        let geo = self.geometry.evaluate(&pose);
-        let mut approach = [[0.0; 2]; 2];
+        let geo = self.geometry.evaluate_at_roll(&pose, q[rw(i)]);
+        let mut approach = [[0.0; MAX_CONTACTS]; 2];
         for side in 0..2 {
             let droll = q[rw(i)] - geo.roll;
             for (j, p) in geo.wheels[side].valid().iter().enumerate() {
@@ -491,6 +498,7 @@ impl Model {
                     // `rail_y` is outward from the rail profile's origin (its centre line): the
                     // lever arm e of Fig. 5 in the track frame is m rail_y.
                     fr.contact_offset += vert * sgn * cp.rail_y;
+                    wo.arm_moment += -yk * vert + zk * lat;
                     wo.normal_load += pn;
                     if pn > 0.0 {
                         wo.contacts += 1;
@@ -529,7 +537,7 @@ impl Model {
             if in_contact == 0 {
                 // A contact at the flange root or flange (contact angle beyond any tread's): the
                 // known limit of hard two-point flange contact (README).
-                let at_flange = wc.geo.wheels.iter().flat_map(|w| w.valid()).any(|cp| cp.contact_angle > FLANGE_CONTACT_ANGLE);
+                let at_flange = wc.geo.wheels.iter().flat_map(|w| w.valid()).any(|cp| cp.contact_angle > crate::geometry::hybrid::FLANGE_CONTACT_ANGLE);
                 let hint = if at_flange {
                     "; the wheelset was at the flange, where in hard two-point contact (sharp curves, high friction) \
                      the rigid contact search can drop the flange root's contact under load, a known limit that a \
@@ -747,7 +755,3 @@ pub fn zhai_step_limit(w2: f64, c: f64) -> f64 {
 /// -1 for the left side (index 0), +1 for the right (the geometry's side sign).
 pub use crate::geometry::placement::side_sign;
 
-/// Contact angle (rad) beyond which a contact lies on the flange root or the flange: treads
-/// stay below about 0.1 rad with the rail cant (S1002 on 60E1: the root from 0.3, the flange
-/// 1.22); for the error that names the limit of hard two-point flange contact.
-const FLANGE_CONTACT_ANGLE: f64 = 0.3;

@@ -88,16 +88,16 @@ pub(super) fn wheelset_y(p: &Params, o: &Outputs, i: usize) -> f64 {
 
 /// The roll moment (about +X) of the contact forces on the wheels about the track centre line
 /// at rail level, with the contact points at their displaced positions: wheelset centre
-/// (Y_w, -r0 + Z_w) plus the contact's arm; M = y F_z - z F_y with F = -(rail forces).
+/// (Y_w, -r0 + Z_w) plus each contact's arm (`arm_moment`); M = y F_z - z F_y with F = -(rail
+/// forces).
 pub(super) fn contact_moment(p: &Params, o: &Outputs) -> f64 {
     o.wheels
         .iter()
         .enumerate()
         .map(|(k, w)| {
             let ws = &o.wheelsets[k / 2];
-            let y = wheelset_y(p, o, k / 2) + w.contact_arm_y;
-            let z = -p.vehicle.wheel_radius + ws.vertical + w.contact_arm_z;
-            -y * w.vertical_load + z * w.lateral_force
+            let (y, z) = (wheelset_y(p, o, k / 2), -p.vehicle.wheel_radius + ws.vertical);
+            -y * w.vertical_load + z * w.lateral_force + w.arm_moment
         })
         .sum()
 }

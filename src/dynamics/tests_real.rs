@@ -436,3 +436,55 @@ fn poses_outside_the_contact_table_are_refused() {
         }
     }
 }
+
+/// Hard two-point flange contact in a sharp curve (a case of the random sweep that failed
+/// before: R = 218 m, h = 32 mm, cant 1:30, friction 0.56, 39 km/h, rigid track): the leading
+/// wheelset runs on its flank beside the root. With the table alone its root contact vanished
+/// under load (the rigid touching pose climbs the flank, where the root's minimum of the gap
+/// is gone) and the wheelset was thrown off ("lost contact"); the table with the search at the
+/// actual roll near the flank runs the route. In the circle, averaged over 2 s ending 3 m
+/// before its end, the rail forces balance the frame loads (centrifugal and the cant's share of gravity) within
+/// 1 % laterally and 0.5 % vertically, and the whole vehicle's roll moment about the track
+/// centre within 1 % of the frame load's: a quasi-static check independent of the contact
+/// model. The flank carries over 20 kN there.
+#[test]
+fn hard_flange_contact_in_a_sharp_curve_runs_through() {
+    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(30.0)).unwrap();
+    let t = Arc::new(ContactTable::build(&m, (-0.012, 0.012), 241, &[-12e-3, -8e-3, -4e-3, 0.0, 4e-3, 8e-3, 12e-3]).unwrap());
+    let mut p = Params::paper_default().unwrap();
+    p.route = Route { tangent_in: 5.0, transition_in: 40.0, circle: 70.0, transition_out: 40.0, tangent_out: 5.0, radius: 218.0, superelevation: 0.032, contact_distance: 1.5 };
+    p.solver.speed = 10.9;
+    p.contact.friction = 0.56;
+    let run = |g: Arc<dyn crate::geometry::ContactGeometry>, averaged: &mut Vec<Outputs>| -> Result<(), String> {
+        let mut s = Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g)?;
+        let circle_end = p.route.tangent_in + p.route.transition_in + p.route.circle;
+        while s.outputs().s < circle_end + 10.0 {
+            s.step(0.01)?;
+            let o = s.outputs();
+            if o.s > circle_end - 3.0 - 2.0 * p.solver.speed && o.s < circle_end - 3.0 {
+                averaged.push(o.clone());
+            }
+        }
+        Ok(())
+    };
+    let e = run(t.clone(), &mut vec![]).unwrap_err();
+    assert!(e.contains("lost contact"), "{e}");
+    let mut outs = vec![];
+    run(Arc::new(crate::geometry::TableWithSearch::new(t, Arc::new(m))), &mut outs).unwrap();
+    let n = outs.len() as f64;
+    let mean = |f: &dyn Fn(&Outputs) -> f64| outs.iter().map(f).sum::<f64>() / n;
+    let tp = p.route.at(p.route.analysis_position());
+    let (ay, az) = crate::vehicle::frame_acceleration(p.gravity, p.solver.speed, tp.curvature, tp.cant);
+    let masses = p.vehicle.body_masses();
+    let (fy, fz) = (masses.iter().sum::<f64>() * ay, masses.iter().sum::<f64>() * az);
+    let lat = mean(&|o: &Outputs| o.wheels.iter().map(|w| w.lateral_force).sum());
+    let vert = mean(&|o: &Outputs| o.wheels.iter().map(|w| w.vertical_load).sum());
+    let flank = mean(&|o: &Outputs| o.wheels[0].flange_normal_load);
+    println!("circle: rail forces lateral {lat:.0} N vertical {vert:.0} N, frame loads {fy:.0} {fz:.0} N; flank load {flank:.0} N; y {:.2} mm", mean(&|o: &Outputs| o.wheelsets[0].lateral) * 1e3);
+    assert!(flank > 20e3, "flank load {flank} N");
+    assert!((lat - fy).abs() < 0.01 * fy.abs(), "lateral {lat} vs {fy}");
+    assert!((vert - fz).abs() < 0.005 * fz.abs(), "vertical {vert} vs {fz}");
+    let (mc, mf) = (mean(&|o: &Outputs| super::tests::contact_moment(&p, o)), mean(&|o: &Outputs| super::tests::frame_moment(&p, o)));
+    println!("roll moments: contact {mc:.0} frame {mf:.0} N m");
+    assert!((mc + mf).abs() < 0.01 * mf.abs(), "contact {mc} vs frame {mf}");
+}

@@ -12,6 +12,8 @@
 //! - [`search`]: [`WheelsetGeometryModel`], the direct contact search (roll and height balance,
 //!   yaw, second contact), the gap grid h(x1, x2) of Fig. 12 with the rail wear depth, worn rails;
 //! - [`table`]: [`ContactTable`], precomputed and interpolated for the dynamics' hot loop;
+//! - [`hybrid`]: [`TableWithSearch`], the table with the direct search at the actual roll near
+//!   the flange, what the dynamics runs on;
 //! - [`conicity`]: equivalent conicity after EN 15302 (Annex B integration, Annex C regression).
 //!
 //! Build the model and the table:
@@ -25,6 +27,7 @@
 //! ```
 
 pub mod conicity;
+pub mod hybrid;
 pub mod placement;
 pub mod search;
 pub mod table;
@@ -34,6 +37,7 @@ mod tests;
 pub use placement::TrackPlacement;
 pub use search::{GapGrid, GridSpec, SearchSettings, Solution, WheelsetGeometryModel};
 pub use table::ContactTable;
+pub use hybrid::TableWithSearch;
 
 /// Side index of the left wheel and rail.
 pub const LEFT: usize = 0;
@@ -102,8 +106,11 @@ impl ContactPoint {
     }
 }
 
-/// At most two contact points per wheel (tread and flange).
-pub const MAX_CONTACTS: usize = 2;
+/// At most three contact points per wheel: tread and flange root or flank, and a second tread
+/// contact (S1002 on 60E1 at cant 1:20 or on upright rails touches the tread at two points
+/// 20 mm apart; beside the root they are three contacts, and with two slots the pair kept
+/// changed from one step to the next with the load of the one dropped).
+pub const MAX_CONTACTS: usize = 3;
 
 /// The contacts of one wheel: `points[..count]` are valid, the primary (smallest separation)
 /// first. Fixed size so that the dynamics' hot loop never allocates.
@@ -138,6 +145,15 @@ pub struct WheelsetGeometry {
 pub trait ContactGeometry: Send + Sync {
     /// Evaluate the contact geometry for one pose.
     fn evaluate(&self, pose: &WheelsetPose) -> WheelsetGeometry;
+
+    /// The contact geometry for the pose with the wheelset at roll `roll` (rad, track frame):
+    /// its `roll` is either the rigid touching roll of [`Self::evaluate`] (the default; the
+    /// dynamics then adds the roll difference to first order through each contact's lever arm)
+    /// or `roll` itself, with the contacts at that roll (a geometry that searches at the
+    /// actual roll, where the first-order step misses a contact: hard flange contact).
+    fn evaluate_at_roll(&self, pose: &WheelsetPose, _roll: f64) -> WheelsetGeometry {
+        self.evaluate(pose)
+    }
 
     /// Why `pose` lies outside the poses this geometry covers (a table's lateral and yaw
     /// range), or None where it is covered. A geometry valid everywhere (the direct search,

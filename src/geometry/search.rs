@@ -86,6 +86,12 @@ enum RailStart {
     Point(RailPoint),
 }
 
+/// Half-width (m) of the windows of the wheel profile around known contacts that
+/// [`WheelsetGeometryModel::search_at_roll_near`] scans: wider than the 5 mm between S1002's
+/// flange root and flank contacts, so that a root contact the rigid pose lost is inside the
+/// flank's window.
+pub const NEAR_WINDOW: f64 = 8e-3;
+
 /// Residual |Y(s) - y| (m) at which the rail point below a lateral coordinate is accepted.
 const RAIL_BELOW_TOLERANCE: f64 = 1e-13;
 
@@ -210,7 +216,7 @@ pub struct WheelsetGeometryModel {
     pub settings: SearchSettings,
     nominal: [RailNominal; 2],
     /// Scan parameters over each wheel profile.
-    scan: [Vec<f64>; 2],
+    pub(crate) scan: [Vec<f64>; 2],
     /// The wheel profile points at the scan parameters (derived from `wheels` and `scan`, as
     /// `scan` is; not serialized: a deserialized model evaluates them when it scans).
     #[serde(skip)]
@@ -308,6 +314,87 @@ impl WheelsetGeometryModel {
         let mut sol = self.solve_from(pose, roll).or_else(|_| self.solve_from(pose, 0.0))?;
         sol.geometry.height -= self.reference_height;
         Ok(sol.geometry)
+    }
+
+    /// The contacts of the wheelset at a given roll `roll` (rad, track frame) instead of the
+    /// roll at which both wheels touch: each wheel's local minima of the vertical distance to
+    /// its rail at that roll. `height` is the smaller of the two wheels' closest distances
+    /// (relative to the centred pose, as in [`Self::search`]); each contact's separation is its
+    /// normal distance above that height, so the wheel on the other side may start separated.
+    /// What the dynamics needs in hard flange contact: at the wheelset's actual roll, a loaded
+    /// flange root keeps its local minimum of the gap where, at the rigid touching roll (the
+    /// wheel lifted up the flange), that minimum has vanished (issue 5, sharp curves).
+    pub fn search_at_roll(&self, pose: &WheelsetPose, roll: f64) -> Result<WheelsetGeometry, GeometryError> {
+        // A scan that skips nothing always gives a result or an error.
+        Ok(self.at_roll_scanning(pose, roll, &[vec![], vec![]])?.unwrap_or_default())
+    }
+
+    /// [`Self::search_at_roll`] scanning only the parts of a wheel profile within
+    /// [`NEAR_WINDOW`] of the contacts `near` on that wheel (a contact table's at the same
+    /// pose, found at the rigid touching roll: the contacts at a nearby roll lie close to
+    /// them, or to where the table lost them); a wheel without contacts in `near` is scanned
+    /// whole. Meant for a wheel on its flange: another part of that wheel was open by more than
+    /// the table's 1 mm window of secondary contacts at the touching pose and cannot close at
+    /// a nearby roll. (On the tread a new minimum of the gap can appear anywhere on the
+    /// profile as the wheelset rolls: scan such a wheel whole.) Where a minimum found lies at a
+    /// window's edge (the distance may still fall beyond it), both wheels are scanned whole.
+    pub fn search_at_roll_near(&self, pose: &WheelsetPose, roll: f64, near: &[WheelContacts; 2]) -> Result<WheelsetGeometry, GeometryError> {
+        let mut skip: [Vec<bool>; 2] = [vec![], vec![]];
+        for side in [LEFT, RIGHT] {
+            let centres = near[side].valid();
+            if centres.is_empty() {
+                continue;
+            }
+            skip[side] = self.scan[side]
+                .iter()
+                .enumerate()
+                .map(|(i, &s)| {
+                    let y = self.scan_points[side].get(i).map(|w| w.y).unwrap_or_else(|| self.wheels[side].at(s).y);
+                    !centres.iter().any(|c| (y - c.wheel_y).abs() < NEAR_WINDOW)
+                })
+                .collect();
+        }
+        match self.at_roll_scanning(pose, roll, &skip)? {
+            Some(g) => Ok(g),
+            None => self.search_at_roll(pose, roll),
+        }
+    }
+
+    /// The search at roll over the scan samples not in `skip` (empty: all). None when a local
+    /// minimum found lies next to a skipped sample (it may not be one), or none is found.
+    fn at_roll_scanning(&self, pose: &WheelsetPose, roll: f64, skip: &[Vec<bool>; 2]) -> Result<Option<WheelsetGeometry>, GeometryError> {
+        Self::check_pose(pose)?;
+        if !(roll.is_finite() && roll.abs() < 0.1) {
+            return Err(format!("wheelset pose: roll {roll} rad is not finite or beyond 0.1 rad"));
+        }
+        let frames = [self.rail_frame(pose, LEFT), self.rail_frame(pose, RIGHT)];
+        let mut minima: [Vec<Probe>; 2] = [vec![], vec![]];
+        for side in [LEFT, RIGHT] {
+            let probes = self.scan_skipping(pose, roll, side, &frames[side], &skip[side]);
+            minima[side] = self.local_minima_of(pose, roll, side, &frames[side], &probes);
+            let skipped = |i: usize| skip[side].get(i).copied().unwrap_or(false);
+            let at_edge = minima[side].iter().any(|p| {
+                let i = self.scan[side].partition_point(|&s| s <= p.s_w);
+                (i.saturating_sub(2)..=i + 1).any(skipped)
+            });
+            if at_edge || (minima[side].is_empty() && !skip[side].is_empty()) {
+                return Ok(None);
+            }
+            if minima[side].is_empty() {
+                return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", pose.lateral, pose.yaw));
+            }
+        }
+        let height = minima[LEFT][0].d.min(minima[RIGHT][0].d);
+        let mut geometry = WheelsetGeometry { roll, height: height - self.reference_height, ..Default::default() };
+        for side in [LEFT, RIGHT] {
+            let mut wc = WheelContacts::default();
+            for p in self.contacts(side, &minima[side]).iter().take(MAX_CONTACTS) {
+                wc.points[wc.count] = self.contact_point(pose, roll, side, &frames[side], p, height);
+                wc.count += 1;
+            }
+            geometry.wheels[side] = wc;
+        }
+        Ok(Some(geometry))
     }
 
     /// The direct search, keeping what [`Self::gap_grid_of`] needs.
@@ -461,14 +548,9 @@ impl WheelsetGeometryModel {
         self.nominal[side].frame(side, &pose.rails[side])
     }
 
-    /// Solve roll and height for a pose; height relative to the wheelset frame's zero.
-    fn solve(&self, pose: &WheelsetPose) -> Result<Solution, GeometryError> {
-        self.solve_from(pose, 0.0)
-    }
-
-    /// [`Self::solve`] with the roll iteration started at `roll_start` (rad; 0 when it is not
-    /// finite or beyond 0.1 rad).
-    fn solve_from(&self, pose: &WheelsetPose, roll_start: f64) -> Result<Solution, GeometryError> {
+    /// Err unless the pose's lateral displacement and yaw are finite and within +-0.05 m and
+    /// +-0.2 rad.
+    pub fn check_pose(pose: &WheelsetPose) -> Result<(), GeometryError> {
         for (name, v) in [("lateral", pose.lateral), ("yaw", pose.yaw)] {
             if !v.is_finite() {
                 return Err(format!("wheelset pose: {name} = {v} is not finite"));
@@ -480,6 +562,18 @@ impl WheelsetGeometryModel {
                 pose.lateral, pose.yaw
             ));
         }
+        Ok(())
+    }
+
+    /// Solve roll and height for a pose; height relative to the wheelset frame's zero.
+    fn solve(&self, pose: &WheelsetPose) -> Result<Solution, GeometryError> {
+        self.solve_from(pose, 0.0)
+    }
+
+    /// [`Self::solve`] with the roll iteration started at `roll_start` (rad; 0 when it is not
+    /// finite or beyond 0.1 rad).
+    fn solve_from(&self, pose: &WheelsetPose, roll_start: f64) -> Result<Solution, GeometryError> {
+        Self::check_pose(pose)?;
         let frames = [self.rail_frame(pose, LEFT), self.rail_frame(pose, RIGHT)];
         // Full scans find the candidate contacts; the roll iteration then follows only the
         // candidates (each refined near its last position), and a scan at the balanced roll
@@ -919,17 +1013,20 @@ impl WheelsetGeometryModel {
         out
     }
 
-    /// The primary contact and at most one secondary (distinct, within max_secondary_gap),
-    /// from the refined local minima sorted by distance.
+    /// The primary contact and the secondaries (each distinct from those kept, within
+    /// max_secondary_gap), at most [`MAX_CONTACTS`], from the refined local minima sorted by
+    /// distance.
     fn contacts(&self, side: usize, minima: &[Probe]) -> Vec<Probe> {
         let Some(first) = minima.first().copied() else { return vec![] };
         let y_of = |p: &Probe| self.wheels[side].at(p.s_w).y;
         let mut out = vec![first];
-        if let Some(second) = minima.iter().skip(1).find(|p| {
-            (y_of(p) - y_of(&first)).abs() > self.settings.min_contact_spacing
-                && p.d - first.d < self.settings.max_secondary_gap
-        }) {
-            out.push(*second);
+        for p in minima.iter().skip(1) {
+            if out.len() == MAX_CONTACTS || p.d - first.d >= self.settings.max_secondary_gap {
+                break;
+            }
+            if out.iter().all(|q| (y_of(p) - y_of(q)).abs() > self.settings.min_contact_spacing) {
+                out.push(*p);
+            }
         }
         out
     }
@@ -1164,5 +1261,11 @@ impl super::ContactGeometry for WheelsetGeometryModel {
     /// The direct search; a pose the search cannot solve gives no contacts (count 0).
     fn evaluate(&self, pose: &WheelsetPose) -> WheelsetGeometry {
         self.search(pose).unwrap_or_default()
+    }
+
+    /// The contacts at the given roll ([`WheelsetGeometryModel::search_at_roll`]); a pose the
+    /// search cannot solve gives no contacts.
+    fn evaluate_at_roll(&self, pose: &WheelsetPose, roll: f64) -> WheelsetGeometry {
+        self.search_at_roll(pose, roll).unwrap_or_default()
     }
 }

@@ -1,0 +1,103 @@
+//! The contact table where it is exact enough, the direct search at the wheelset's actual roll
+//! where it is not: what the dynamics runs on.
+//!
+//! The table holds each pose's rigid touching roll and height; the dynamics adds the wheelset's
+//! roll and bounce relative to them to first order through the contacts' lever arms. On the
+//! tread that is exact to far below a Hertz approach. In hard two-point flange contact (sharp
+//! curves) it is not: the rigid wheelset climbs the flange (its height changes by 12 mm per mm
+//! of lateral displacement for S1002 on 60E1), and at the rigid climbed pose the flange root's
+//! local minimum of the gap vanishes while the actual wheelset, pressed into both contacts,
+//! still loads the root with tens of kN. Its contact disappeared with its load, and the
+//! wheelset was thrown off the rail (random sharp-curve cases, R 115-308 m). At the actual
+//! roll the root's minimum exists as long as the root is loaded
+//! ([`WheelsetGeometryModel::search_at_roll`]), so near the flange the contacts come from the
+//! direct search at that roll. Outside the table's range (yaw of very sharp curves) too.
+
+use super::search::WheelsetGeometryModel;
+use super::{ContactGeometry, ContactTable, WheelsetGeometry, WheelsetPose};
+use std::sync::Arc;
+
+/// Contact angle (rad) beyond which a contact lies on the flange root or the flange: treads
+/// stay below about 0.1 rad with the rail cant (S1002 on 60E1: the root from 0.3, the flange
+/// 1.22). What the dynamics' lost-contact error calls "at the flange".
+pub const FLANGE_CONTACT_ANGLE: f64 = 0.3;
+
+/// Contact angle (rad) beyond which a contact lies on the flange's flank: S1002's flank is
+/// inclined 70 degrees (1.22 rad), its root reaches 0.65 rad in hard flange contact on 60E1.
+/// Where the flank takes over from the root, the root's minimum of the rigid gap vanishes.
+pub const FLANK_CONTACT_ANGLE: f64 = 0.8;
+
+/// A flank contact open by less than this at a neighbouring table node (m) switches to the
+/// direct search: several Hertz approaches (0.1 mm at 50 kN), so that the switch happens
+/// before the flank takes load, and far below the table's 1 mm window of secondary contacts.
+pub const SEARCH_WITHIN: f64 = 0.5e-3;
+
+/// The contact table, with the direct search at the actual roll near the flange and outside
+/// the table (see the module doc).
+#[derive(Clone, Debug)]
+pub struct TableWithSearch {
+    pub table: Arc<ContactTable>,
+    pub model: Arc<WheelsetGeometryModel>,
+}
+
+impl TableWithSearch {
+    pub fn new(table: Arc<ContactTable>, model: Arc<WheelsetGeometryModel>) -> TableWithSearch {
+        TableWithSearch { table, model }
+    }
+
+    /// Whether the pose needs the direct search: outside the table, or where a table node of
+    /// the pose's cell has a contact on the flank within [`SEARCH_WITHIN`] of closing.
+    pub fn searches(&self, pose: &WheelsetPose) -> bool {
+        self.table.uncovered(pose).is_some()
+            || self.table.flange_near(
+                ContactTable::relative_lateral(pose),
+                pose.yaw,
+                FLANK_CONTACT_ANGLE,
+                SEARCH_WITHIN,
+            )
+    }
+}
+
+impl ContactGeometry for TableWithSearch {
+    /// The table's geometry at the rigid touching roll; outside the table the direct search's.
+    fn evaluate(&self, pose: &WheelsetPose) -> WheelsetGeometry {
+        if self.table.uncovered(pose).is_some() {
+            self.model.evaluate(pose)
+        } else {
+            self.table.evaluate(pose)
+        }
+    }
+
+    /// Near the flange and outside the table, the direct search at `roll`; else the table's
+    /// geometry at the rigid touching roll. A pose the search cannot solve (a wheel off its
+    /// rail) gives no contacts.
+    fn evaluate_at_roll(&self, pose: &WheelsetPose, roll: f64) -> WheelsetGeometry {
+        if self.table.uncovered(pose).is_some() {
+            return self.model.search_at_roll(pose, roll).unwrap_or_default();
+        }
+        if self.searches(pose) {
+            // The table's contacts of a wheel on its flank tell the search where to look on
+            // that wheel; the other wheel is scanned whole.
+            let mut near = self.table.evaluate(pose).wheels;
+            for w in near.iter_mut() {
+                if !w.valid().iter().any(|c| c.contact_angle > FLANK_CONTACT_ANGLE) {
+                    w.count = 0;
+                }
+            }
+            self.model
+                .search_at_roll_near(pose, roll, &near)
+                .unwrap_or_default()
+        } else {
+            self.table.evaluate(pose)
+        }
+    }
+
+    /// Poses beyond the direct search's own limits (+-50 mm, +-0.2 rad).
+    fn uncovered(&self, pose: &WheelsetPose) -> Option<String> {
+        WheelsetGeometryModel::check_pose(pose).err()
+    }
+}
+
+#[cfg(test)]
+#[path = "hybrid_tests.rs"]
+mod tests;
