@@ -539,9 +539,9 @@ impl Model {
                 // known limit of hard two-point flange contact (README).
                 let at_flange = wc.geo.wheels.iter().flat_map(|w| w.valid()).any(|cp| cp.contact_angle > crate::geometry::hybrid::FLANGE_CONTACT_ANGLE);
                 let hint = if at_flange {
-                    "; the wheelset was at the flange, where in hard two-point contact (sharp curves, high friction) \
-                     the rigid contact search can drop the flange root's contact under load, a known limit that a \
-                     smaller step does not remove (README, Robustness)"
+                    "; the wheelset was at the flange, where in hard two-point contact at the near-conformal flange \
+                     root (sharp curves, high friction) the Hertz contact forces are not exactly conservative and can \
+                     feed a growing oscillation, a known limit that a smaller step does not remove (README, Robustness)"
                 } else {
                     ""
                 };

@@ -14,7 +14,7 @@
 //! direct search at that roll. Outside the table's range (yaw of very sharp curves) too.
 
 use super::search::WheelsetGeometryModel;
-use super::{ContactGeometry, ContactTable, WheelsetGeometry, WheelsetPose};
+use super::{ContactGeometry, ContactTable, WheelsetGeometry, WheelsetPose, LEFT, RIGHT};
 use std::sync::Arc;
 
 /// Contact angle (rad) beyond which a contact lies on the flange root or the flange: treads
@@ -48,13 +48,13 @@ impl TableWithSearch {
     /// Whether the pose needs the direct search: outside the table, or where a table node of
     /// the pose's cell has a contact on the flank within [`SEARCH_WITHIN`] of closing.
     pub fn searches(&self, pose: &WheelsetPose) -> bool {
-        self.table.uncovered(pose).is_some()
-            || self.table.flange_near(
-                ContactTable::relative_lateral(pose),
-                pose.yaw,
-                FLANK_CONTACT_ANGLE,
-                SEARCH_WITHIN,
-            )
+        self.table.uncovered(pose).is_some() || self.flank_near(pose).iter().any(|&f| f)
+    }
+
+    /// Per wheel, whether a node of the pose's table cell has a contact on that wheel's flank
+    /// within [`SEARCH_WITHIN`] of closing.
+    fn flank_near(&self, pose: &WheelsetPose) -> [bool; 2] {
+        self.table.flange_near(ContactTable::relative_lateral(pose), pose.yaw, FLANK_CONTACT_ANGLE, SEARCH_WITHIN)
     }
 }
 
@@ -68,27 +68,24 @@ impl ContactGeometry for TableWithSearch {
         }
     }
 
-    /// Near the flange and outside the table, the direct search at `roll`; else the table's
-    /// geometry at the rigid touching roll. A pose the search cannot solve (a wheel off its
-    /// rail) gives no contacts.
+    /// Outside the table, the direct search at `roll`. Where a wheel may touch its flank, that
+    /// wheel's contacts from the search at `roll` around the table's contacts, the other
+    /// wheel's from the table moved to `roll` to first order
+    /// ([`WheelsetGeometryModel::search_side_at_roll`]). Elsewhere the table's geometry at the
+    /// rigid touching roll. A pose the search cannot solve (a wheel off its rail) gives no
+    /// contacts.
     fn evaluate_at_roll(&self, pose: &WheelsetPose, roll: f64) -> WheelsetGeometry {
         if self.table.uncovered(pose).is_some() {
             return self.model.search_at_roll(pose, roll).unwrap_or_default();
         }
-        if self.searches(pose) {
-            // The table's contacts of a wheel on its flank tell the search where to look on
-            // that wheel; the other wheel is scanned whole.
-            let mut near = self.table.evaluate(pose).wheels;
-            for w in near.iter_mut() {
-                if !w.valid().iter().any(|c| c.contact_angle > FLANK_CONTACT_ANGLE) {
-                    w.count = 0;
-                }
-            }
-            self.model
-                .search_at_roll_near(pose, roll, &near)
-                .unwrap_or_default()
-        } else {
-            self.table.evaluate(pose)
+        let tab = self.table.evaluate(pose);
+        match self.flank_near(pose) {
+            [false, false] => tab,
+            // One wheel on its flank (hard flange contact): that wheel searched around the
+            // table's contacts, the other (on its tread) moved from the table's pose.
+            [true, false] => self.model.search_side_at_roll(pose, roll, LEFT, &tab.wheels[LEFT], &tab).unwrap_or_default(),
+            [false, true] => self.model.search_side_at_roll(pose, roll, RIGHT, &tab.wheels[RIGHT], &tab).unwrap_or_default(),
+            [true, true] => self.model.search_at_roll_near(pose, roll, &tab.wheels).unwrap_or_default(),
         }
     }
 

@@ -278,3 +278,39 @@ fn search_at_roll_approach_gradient_is_the_normal_plus_the_angle_term() {
     println!("{checked} contacts; largest angle term {:.1} % of the gradient", 100.0 * largest_angle_term);
     assert!(checked >= 10, "{checked} contacts checked");
 }
+
+/// One wheel searched, the other moved from the rigid pose to first order
+/// (`search_side_at_roll`, what the table with search does in hard flange contact): the searched
+/// wheel's contacts are the whole search's at that roll (approaches within 10 nm: the heights
+/// differ, and the vertical-to-normal factors of rail and wheel by round-off), and the moved
+/// wheel's approaches match
+/// the whole search's within the first-order step's error, below 0.5 um (1 % of a 60 um Hertz
+/// approach) at 0.1 mrad from the touching roll, over -7 to -6 mm with yaw.
+#[test]
+fn one_wheel_searched_matches_both_searched() {
+    let m = model(30.0);
+    let mut worst = 0.0f64;
+    for k in 0..20 {
+        let y = -7.0e-3 + k as f64 * 0.05e-3;
+        for yaw in [0.0, 2.5e-3] {
+            let p = pose(y, yaw);
+            let g = m.search(&p).unwrap();
+            for dphi in [-1e-4, 0.0, 5e-5] {
+                let phi = g.roll + dphi;
+                let full = m.search_at_roll(&p, phi).unwrap();
+                let side = m.search_side_at_roll(&p, phi, LEFT, &g.wheels[LEFT], &g).unwrap();
+                let z = g.height + 60e-6;
+                let (a, b) = (approaches(&full, z, phi, LEFT), approaches(&side, z, phi, LEFT));
+                assert_eq!(a.len(), b.len(), "y {y} yaw {yaw} dphi {dphi}");
+                for (x, w) in a.iter().zip(&b) {
+                    assert!((x.0 - w.0).abs() < 1e-8 && (x.1 - w.1).abs() < 1e-9, "y {y} yaw {yaw} dphi {dphi}: searched wheel {a:?} vs {b:?}");
+                }
+                let (a, b) = (approaches(&full, z, phi, RIGHT), approaches(&side, z, phi, RIGHT));
+                let (amax, bmax) = (a.iter().map(|x| x.0).fold(f64::MIN, f64::max), b.iter().map(|x| x.0).fold(f64::MIN, f64::max));
+                worst = worst.max((amax - bmax).abs());
+            }
+        }
+    }
+    println!("moved wheel: largest approach difference {:.3} um", worst * 1e6);
+    assert!(worst < 0.5e-6, "moved wheel's approach differs by {worst} m");
+}

@@ -360,6 +360,83 @@ impl WheelsetGeometryModel {
         }
     }
 
+    /// The contacts at `roll` with only wheel `side` searched (within [`NEAR_WINDOW`] of `near`,
+    /// as [`Self::search_at_roll_near`]; whole if `near` is empty) and the other wheel's taken
+    /// from `rigid`, this pose's geometry at the rigid touching roll (a table's), moved to `roll`
+    /// to first order through their lever arms: the dynamics' own step, exact to second order on
+    /// the tread. Each contact k then has a vertical distance D_k at `roll` (searched: the
+    /// gap's minimum; moved: rigid.height - (c_k (roll - rigid.roll) - separation_k) / cos
+    /// delta_k with c_k the lever coefficient); the height is the smallest, the separations
+    /// (D_k - height) cos delta_k. Half the cost of searching both wheels when one runs on
+    /// its flank and the other on its tread.
+    pub fn search_side_at_roll(&self, pose: &WheelsetPose, roll: f64, side: usize, near: &WheelContacts, rigid: &WheelsetGeometry) -> Result<WheelsetGeometry, GeometryError> {
+        Self::check_pose(pose)?;
+        if !(roll.is_finite() && roll.abs() < 0.1) {
+            return Err(format!("wheelset pose: roll {roll} rad is not finite or beyond 0.1 rad"));
+        }
+        let frame = self.rail_frame(pose, side);
+        let window: Vec<bool> = if near.count == 0 {
+            vec![]
+        } else {
+            self.scan[side]
+                .iter()
+                .enumerate()
+                .map(|(i, &s)| {
+                    let y = self.scan_points[side].get(i).map(|w| w.y).unwrap_or_else(|| self.wheels[side].at(s).y);
+                    !near.valid().iter().any(|c| (y - c.wheel_y).abs() < NEAR_WINDOW)
+                })
+                .collect()
+        };
+        let minima_with = |skip: &[bool]| {
+            let probes = self.scan_skipping(pose, roll, side, &frame, skip);
+            let minima = self.local_minima_of(pose, roll, side, &frame, &probes);
+            let at_edge = minima.iter().any(|p| {
+                let i = self.scan[side].partition_point(|&s| s <= p.s_w);
+                (i.saturating_sub(2)..=i + 1).any(|i| skip.get(i).copied().unwrap_or(false))
+            });
+            (minima, at_edge)
+        };
+        let (mut minima, at_edge) = minima_with(&window);
+        if at_edge || (minima.is_empty() && !window.is_empty()) {
+            minima = minima_with(&[]).0;
+        }
+        if minima.is_empty() {
+            return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", pose.lateral, pose.yaw));
+        }
+        let found = self.contacts(side, &minima);
+        // Vertical distances at `roll`, relative to the centred pose's height.
+        let other = 1 - side;
+        let dphi = roll - rigid.roll;
+        let moved: Vec<(ContactPoint, f64)> = rigid.wheels[other]
+            .valid()
+            .iter()
+            .map(|c| {
+                let (ay, az) = c.arm(other, self.placement.datum_offset(), rigid.roll);
+                let (sd, cd) = c.contact_angle.sin_cos();
+                let lever = ay * cd - side_sign(other) * sd * az;
+                (*c, rigid.height - (lever * dphi - c.separation) / cd)
+            })
+            .collect();
+        let searched_min = found.iter().map(|p| p.d).fold(f64::INFINITY, f64::min) - self.reference_height;
+        let height = moved.iter().map(|m| m.1).fold(searched_min, f64::min);
+        let mut geometry = WheelsetGeometry { roll, height, ..Default::default() };
+        let mut wc = WheelContacts::default();
+        for p in found.iter().take(MAX_CONTACTS) {
+            wc.points[wc.count] = self.contact_point(pose, roll, side, &frame, p, height + self.reference_height);
+            wc.count += 1;
+        }
+        geometry.wheels[side] = wc;
+        let mut list: Vec<ContactPoint> = moved.iter().map(|(c, d)| ContactPoint { separation: (d - height) * c.contact_angle.cos(), ..*c }).collect();
+        list.sort_by(|a, b| a.separation.total_cmp(&b.separation));
+        let mut wo = WheelContacts::default();
+        for c in list.iter().take(MAX_CONTACTS) {
+            wo.points[wo.count] = *c;
+            wo.count += 1;
+        }
+        geometry.wheels[other] = wo;
+        Ok(geometry)
+    }
+
     /// The search at roll over the scan samples not in `skip` (empty: all). None when a local
     /// minimum found lies next to a skipped sample (it may not be one), or none is found.
     fn at_roll_scanning(&self, pose: &WheelsetPose, roll: f64, skip: &[Vec<bool>; 2]) -> Result<Option<WheelsetGeometry>, GeometryError> {

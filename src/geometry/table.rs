@@ -106,19 +106,23 @@ impl ContactTable {
         &self.nodes[ip * self.ny + iy]
     }
 
-    /// Whether a node of the table cell around (y, psi) (the two y nodes of its interval at
-    /// the two neighbouring yaw nodes) holds, on either wheel, a contact with a contact angle
-    /// beyond `angle` (rad) that is closed or open by less than `separation` (m): where a flange
-    /// contact may carry load.
-    pub fn flange_near(&self, y: f64, psi: f64, angle: f64, separation: f64) -> bool {
+    /// For each wheel, whether a node of the table cell around (y, psi) (the two y nodes of
+    /// its interval at the two neighbouring yaw nodes) holds on that wheel a contact with a
+    /// contact angle beyond `angle` (rad) that is closed or open by less than `separation` (m):
+    /// where a flange contact may carry load.
+    pub fn flange_near(&self, y: f64, psi: f64, angle: f64, separation: f64) -> [bool; 2] {
         let u = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
         let iy = (u.floor() as usize).min(self.ny - 2);
         let psi = psi.clamp(self.psi[0], self.psi[self.psi.len() - 1]);
         let ip = self.psi.partition_point(|&p| p <= psi).clamp(1, self.psi.len().max(2) - 1) - 1;
         let yaws = if self.psi.len() == 1 { 0..1 } else { ip..ip + 2 };
-        yaws.flat_map(|ip| [self.at(iy, ip), self.at(iy + 1, ip)]).any(|g| {
-            g.wheels.iter().flat_map(|w| w.valid()).any(|p| p.contact_angle.abs() > angle && p.separation < separation)
-        })
+        let mut out = [false; 2];
+        for g in yaws.flat_map(|ip| [self.at(iy, ip), self.at(iy + 1, ip)]) {
+            for (side, w) in g.wheels.iter().enumerate() {
+                out[side] |= w.valid().iter().any(|p| p.contact_angle.abs() > angle && p.separation < separation);
+            }
+        }
+        out
     }
 
     /// Interpolated geometry for undisplaced rails at (y, psi); Err outside the table.
