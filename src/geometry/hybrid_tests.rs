@@ -1,16 +1,11 @@
 //! Tests of the search at the actual roll and of the table with search.
 
 use super::*;
-use crate::geometry::{TrackPlacement, LEFT, RIGHT};
-use crate::profile::standard::{rail_60e1, s1002};
+use crate::geometry::{LEFT, RIGHT};
+use crate::geometry::tests::{approaches, largest_relative_step, standard_model, vertical_support};
 
 fn model(cant_n: f64) -> WheelsetGeometryModel {
-    WheelsetGeometryModel::new(
-        s1002(),
-        rail_60e1(),
-        TrackPlacement::default().with_cant_ratio(cant_n),
-    )
-    .unwrap()
+    standard_model(cant_n)
 }
 
 fn pose(y: f64, yaw: f64) -> WheelsetPose {
@@ -19,27 +14,6 @@ fn pose(y: f64, yaw: f64) -> WheelsetPose {
         yaw,
         ..Default::default()
     }
-}
-
-/// Each contact's normal approach for the wheelset at height z and roll phi (m, rad), from a
-/// geometry at its own roll and height, as the dynamics forms it (first order in the roll
-/// difference through the contact's lever arm): (approach, contact angle).
-fn approaches(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> Vec<(f64, f64)> {
-    let sign = crate::geometry::placement::side_sign(side);
-    let droll = phi - g.roll;
-    g.wheels[side]
-        .valid()
-        .iter()
-        .map(|p| {
-            let (ay, az) = p.arm(side, 0.75, g.roll);
-            let dz = (z - g.height) + ay * droll;
-            let (sd, cd) = p.contact_angle.sin_cos();
-            (
-                dz * cd + sign * sd * (-az * droll) - p.separation,
-                p.contact_angle,
-            )
-        })
-        .collect()
 }
 
 /// At the rigid touching roll the search at roll is the direct search: same height, same
@@ -207,17 +181,13 @@ fn support_is_continuous_where_the_table_hands_over_to_the_search() {
                         switches += 1;
                     }
                     last = Some(s);
-                    let g = t.evaluate_at_roll(&p, phi);
-                    approaches(&g, z, phi, LEFT).iter().map(|&(a, d)| a.max(0.0).powf(1.5) * d.cos()).sum()
+                    vertical_support(&t.evaluate_at_roll(&p, phi), z, phi, LEFT)
                 })
                 .collect();
-            let top = support.iter().cloned().fold(0.0, f64::max);
-            assert!(top > 0.0, "cant 1:{cant}: no support near y = {y0}");
-            for (j, s) in support.windows(2).enumerate() {
-                let step = (s[1] - s[0]).abs() / top;
-                if step > worst.0 {
-                    worst = (step, y0 + j as f64 * 0.1e-6);
-                }
+            let (step, at_j) = largest_relative_step(&support);
+            assert!(step.is_finite(), "cant 1:{cant}: no support near y = {y0}");
+            if step > worst.0 {
+                worst = (step, y0 + at_j as f64 * 0.1e-6);
             }
         }
         println!("cant 1:{cant}: {switches} hand-overs, largest step {:.2} % at y = {:.4} mm", 100.0 * worst.0, worst.1 * 1e3);

@@ -345,14 +345,7 @@ impl WheelsetGeometryModel {
             if centres.is_empty() {
                 continue;
             }
-            skip[side] = self.scan[side]
-                .iter()
-                .enumerate()
-                .map(|(i, &s)| {
-                    let y = self.scan_points[side].get(i).map(|w| w.y).unwrap_or_else(|| self.wheels[side].at(s).y);
-                    !centres.iter().any(|c| (y - c.wheel_y).abs() < NEAR_WINDOW)
-                })
-                .collect();
+            skip[side] = self.outside_windows(side, &near[side]);
         }
         match self.at_roll_scanning(pose, roll, &skip)? {
             Some(g) => Ok(g),
@@ -367,33 +360,19 @@ impl WheelsetGeometryModel {
     /// the tread. Each contact k then has a vertical distance D_k at `roll` (searched: the
     /// gap's minimum; moved: rigid.height - (c_k (roll - rigid.roll) - separation_k) / cos
     /// delta_k with c_k the lever coefficient); the height is the smallest, the separations
-    /// (D_k - height) cos delta_k. Half the cost of searching both wheels when one runs on
-    /// its flank and the other on its tread.
+    /// (D_k - height) cos delta_k. A quarter of the cost of searching both wheels when one
+    /// runs on its flank and the other on its tread (`cargo bench --bench geometry`).
     pub fn search_side_at_roll(&self, pose: &WheelsetPose, roll: f64, side: usize, near: &WheelContacts, rigid: &WheelsetGeometry) -> Result<WheelsetGeometry, GeometryError> {
         Self::check_pose(pose)?;
         if !(roll.is_finite() && roll.abs() < 0.1) {
             return Err(format!("wheelset pose: roll {roll} rad is not finite or beyond 0.1 rad"));
         }
         let frame = self.rail_frame(pose, side);
-        let window: Vec<bool> = if near.count == 0 {
-            vec![]
-        } else {
-            self.scan[side]
-                .iter()
-                .enumerate()
-                .map(|(i, &s)| {
-                    let y = self.scan_points[side].get(i).map(|w| w.y).unwrap_or_else(|| self.wheels[side].at(s).y);
-                    !near.valid().iter().any(|c| (y - c.wheel_y).abs() < NEAR_WINDOW)
-                })
-                .collect()
-        };
+        let window: Vec<bool> = if near.count == 0 { vec![] } else { self.outside_windows(side, near) };
         let minima_with = |skip: &[bool]| {
             let probes = self.scan_skipping(pose, roll, side, &frame, skip);
             let minima = self.local_minima_of(pose, roll, side, &frame, &probes);
-            let at_edge = minima.iter().any(|p| {
-                let i = self.scan[side].partition_point(|&s| s <= p.s_w);
-                (i.saturating_sub(2)..=i + 1).any(|i| skip.get(i).copied().unwrap_or(false))
-            });
+            let at_edge = self.next_to_skipped(side, &minima, skip);
             (minima, at_edge)
         };
         let (mut minima, at_edge) = minima_with(&window);
@@ -437,6 +416,28 @@ impl WheelsetGeometryModel {
         Ok(geometry)
     }
 
+    /// Per scan sample of wheel `side`: true where the sample lies farther than [`NEAR_WINDOW`]
+    /// from every contact of `near` on the wheel profile (a sample to skip).
+    fn outside_windows(&self, side: usize, near: &WheelContacts) -> Vec<bool> {
+        self.scan[side]
+            .iter()
+            .enumerate()
+            .map(|(i, &s)| {
+                let y = self.scan_points[side].get(i).map(|w| w.y).unwrap_or_else(|| self.wheels[side].at(s).y);
+                !near.valid().iter().any(|c| (y - c.wheel_y).abs() < NEAR_WINDOW)
+            })
+            .collect()
+    }
+
+    /// Whether one of `minima` (of wheel `side`) lies next to a skipped scan sample: the
+    /// distance may fall further beyond it, so it may be no minimum.
+    fn next_to_skipped(&self, side: usize, minima: &[Probe], skip: &[bool]) -> bool {
+        minima.iter().any(|p| {
+            let i = self.scan[side].partition_point(|&s| s <= p.s_w);
+            (i.saturating_sub(2)..=i + 1).any(|i| skip.get(i).copied().unwrap_or(false))
+        })
+    }
+
     /// The search at roll over the scan samples not in `skip` (empty: all). None when a local
     /// minimum found lies next to a skipped sample (it may not be one), or none is found.
     fn at_roll_scanning(&self, pose: &WheelsetPose, roll: f64, skip: &[Vec<bool>; 2]) -> Result<Option<WheelsetGeometry>, GeometryError> {
@@ -449,11 +450,7 @@ impl WheelsetGeometryModel {
         for side in [LEFT, RIGHT] {
             let probes = self.scan_skipping(pose, roll, side, &frames[side], &skip[side]);
             minima[side] = self.local_minima_of(pose, roll, side, &frames[side], &probes);
-            let skipped = |i: usize| skip[side].get(i).copied().unwrap_or(false);
-            let at_edge = minima[side].iter().any(|p| {
-                let i = self.scan[side].partition_point(|&s| s <= p.s_w);
-                (i.saturating_sub(2)..=i + 1).any(skipped)
-            });
+            let at_edge = self.next_to_skipped(side, &minima[side], &skip[side]);
             if at_edge || (minima[side].is_empty() && !skip[side].is_empty()) {
                 return Ok(None);
             }

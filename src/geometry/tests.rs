@@ -79,7 +79,7 @@ fn cone_on_circular_crown_is_exact() {
     }
 }
 
-fn standard_model(cant_n: f64) -> WheelsetGeometryModel {
+pub(crate) fn standard_model(cant_n: f64) -> WheelsetGeometryModel {
     WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(cant_n)).unwrap()
 }
 
@@ -639,7 +639,7 @@ fn pruned_search_equals_full_search() {
 /// The normal approach the dynamics forms from a geometry for a wheelset at height `z` and roll
 /// `phi` (eq. 1's argument, as `dynamics::system` computes it), for each of a wheel's contacts
 /// with the contact angle: 0 for the primary contact at the rigid touching pose.
-fn approaches(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> Vec<(f64, f64)> {
+pub(crate) fn approaches(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> Vec<(f64, f64)> {
     let sign = super::placement::side_sign(side);
     let droll = phi - g.roll;
     g.wheels[side]
@@ -652,6 +652,22 @@ fn approaches(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> Vec<(f64, 
             (dz * cd + sign * sd * (-az * droll) - p.separation, p.contact_angle)
         })
         .collect()
+}
+
+/// The vertical support of a wheel held at (z, phi): the sum over its contacts of
+/// approach^1.5 cos delta, the Hertz law's vertical component up to its coefficient.
+pub(crate) fn vertical_support(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> f64 {
+    approaches(g, z, phi, side).iter().map(|&(a, delta)| a.max(0.0).powf(1.5) * delta.cos()).sum()
+}
+
+/// The largest step between neighbours of `values` relative to their largest value, and the
+/// index before it; NaN when no value is positive.
+pub(crate) fn largest_relative_step(values: &[f64]) -> (f64, usize) {
+    let top = values.iter().cloned().fold(0.0, f64::max);
+    if top <= 0.0 {
+        return (f64::NAN, 0);
+    }
+    values.windows(2).enumerate().map(|(j, s)| ((s[1] - s[0]).abs() / top, j)).fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
 }
 
 /// The largest of [`approaches`]: 0 at the rigid touching pose of the direct search.
@@ -718,19 +734,11 @@ fn vertical_support_is_continuous_over_the_flange_region() {
                 let y0 = -7.5e-3 + w as f64 * 20e-6;
                 let g0 = at(y0 + 10e-6, psi);
                 let (z, phi) = (g0.height + 0.25e-3, g0.roll);
-                let support: Vec<f64> = (0..=200)
-                    .map(|j| {
-                        let g = at(y0 + j as f64 * 0.1e-6, psi);
-                        approaches(&g, z, phi, LEFT).iter().map(|&(a, delta)| a.max(0.0).powf(1.5) * delta.cos()).sum()
-                    })
-                    .collect();
-                let top = support.iter().cloned().fold(0.0, f64::max);
-                assert!(top > 0.0, "cant 1:{cant}, psi {psi}: no support near y = {y0}");
-                for (j, s) in support.windows(2).enumerate() {
-                    let step = (s[1] - s[0]).abs() / top;
-                    if step > worst.0 {
-                        worst = (step, y0 + j as f64 * 0.1e-6);
-                    }
+                let support: Vec<f64> = (0..=200).map(|j| vertical_support(&at(y0 + j as f64 * 0.1e-6, psi), z, phi, LEFT)).collect();
+                let (step, at_j) = largest_relative_step(&support);
+                assert!(step.is_finite(), "cant 1:{cant}, psi {psi}: no support near y = {y0}");
+                if step > worst.0 {
+                    worst = (step, y0 + at_j as f64 * 0.1e-6);
                 }
             }
             println!("cant 1:{cant}, psi {psi}: largest step {:.2} % of the window's largest support, at y = {:.4} mm", 100.0 * worst.0, worst.1 * 1e3);
