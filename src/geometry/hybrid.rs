@@ -11,7 +11,15 @@
 //! wheelset was thrown off the rail (random sharp-curve cases, R 115-308 m). At the actual
 //! roll the root's minimum exists as long as the root is loaded
 //! ([`WheelsetGeometryModel::search_at_roll`]), so near the flange the contacts come from the
-//! direct search at that roll. Outside the table's range (yaw of very sharp curves) too.
+//! direct search at that roll: the wheel near its flank is searched, in windows around the
+//! table's contacts, and the other wheel's table contacts are moved to that roll to first order
+//! ([`WheelsetGeometryModel::search_side_at_roll`]). Outside the table's range (yaw of very
+//! sharp curves) both wheels are searched.
+//!
+//! Known limit: at the near-conformal root (S1002 on 60E1 at y about -6.1 to -6.3 mm) the
+//! approach's gradient has, besides the normal, a term from the fast-turning contact angle (up
+//! to 14 %) that the Hertz springs along the normal leave out, so the contact forces are not
+//! exactly conservative there (README, Robustness).
 
 use super::search::WheelsetGeometryModel;
 use super::{ContactGeometry, ContactTable, WheelsetGeometry, WheelsetPose, LEFT, RIGHT};
