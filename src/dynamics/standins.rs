@@ -196,13 +196,13 @@ impl ContactGeometry for ConeOnCrown {
             let r = t.wheel_point[1];
             let mut w = WheelContacts { count: 1, ..Default::default() };
             w.points[0] = ContactPoint {
-                        wheel_y: sgn * t.wheel_point[0] - self.half_contact_distance,
-                        rail_y: sgn * (t.rail_point[0] - pose.rails[side].lateral) - self.half_contact_distance,
-                        contact_angle: delta,
-                        rolling_radius: r,
-                        curvature_a: 1.0 / (2.0 * r),
-                        curvature_b: self.transverse_curvature(),
-                        separation: t.gap.max(0.0),
+                wheel_y: sgn * t.wheel_point[0] - self.half_contact_distance,
+                rail_y: sgn * (t.rail_point[0] - pose.rails[side].lateral) - self.half_contact_distance,
+                contact_angle: delta,
+                rolling_radius: r,
+                curvature_a: 1.0 / (2.0 * r),
+                curvature_b: self.transverse_curvature(),
+                separation: t.gap.max(0.0),
             };
             out.wheels[side] = w;
         }

@@ -754,4 +754,3 @@ pub fn zhai_step_limit(w2: f64, c: f64) -> f64 {
 
 /// -1 for the left side (index 0), +1 for the right (the geometry's side sign).
 pub use crate::geometry::placement::side_sign;
-

@@ -271,7 +271,6 @@ fn real_dynamic_settles_to_quasi_static() {
     }
 }
 
-
 /// A run on the flexible track (120 modes) with the real geometry, from the joint equilibrium
 /// and disturbed (leading wheelset moving right at 50 mm/s, carbody 3 mm down): the internal
 /// step and the wheel outputs every 1 ms over 0.15 s.
@@ -443,10 +442,10 @@ fn poses_outside_the_contact_table_are_refused() {
 /// under load (the rigid touching pose climbs the flank, where the root's minimum of the gap
 /// is gone) and the wheelset was thrown off ("lost contact"); the table with the search at the
 /// actual roll near the flank runs the route. In the circle, averaged over 2 s ending 3 m
-/// before its end, the rail forces balance the frame loads (centrifugal and the cant's share of gravity) within
-/// 1 % laterally and 0.5 % vertically, and the whole vehicle's roll moment about the track
-/// centre within 1 % of the frame load's: a quasi-static check independent of the contact
-/// model. The flank carries over 20 kN there.
+/// before its end, the rail forces balance the frame loads (centrifugal and the cant's share
+/// of gravity) within 1 % laterally and 0.5 % vertically, and the whole vehicle's roll moment
+/// about the track centre within 1 % of the frame load's: a quasi-static check independent of
+/// the contact model. The flank carries over 20 kN there.
 #[test]
 fn hard_flange_contact_in_a_sharp_curve_runs_through() {
     let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(30.0)).unwrap();

@@ -125,6 +125,36 @@ impl WheelContacts {
     pub fn valid(&self) -> &[ContactPoint] {
         &self.points[..self.count.min(MAX_CONTACTS)]
     }
+
+    /// The contacts of `list` sorted by separation (primary first), the closest
+    /// [`MAX_CONTACTS`] kept.
+    pub fn closest_of(list: &mut [ContactPoint]) -> WheelContacts {
+        list.sort_by(|p, q| p.separation.total_cmp(&q.separation));
+        let count = list.len().min(MAX_CONTACTS);
+        let mut w = WheelContacts { count, ..Default::default() };
+        w.points[..count].copy_from_slice(&list[..count]);
+        w
+    }
+
+    /// This wheel's contacts (of side `side`, tread datums at `datum_half` from the wheelset
+    /// centre) found at the rigid pose `from` (height, roll), re-expressed at the pose `to`:
+    /// each contact's separation grows by the normal displacement of its wheel point between
+    /// the poses, with the lever arm (Y, Z) = R(roll) (m (s_c / 2 + wheel_y), r) about the
+    /// wheelset centre that the dynamics' approach uses (vertical (h_from - h_to) + Y
+    /// (phi_from - phi_to), lateral Z (phi_to - phi_from), projected on the normal
+    /// (m sin delta, cos delta)). The dynamics' first-order step, so equal poses change
+    /// nothing. Not re-sorted; a separation may turn negative (closer than the pose `to`).
+    pub fn moved(&self, side: usize, datum_half: f64, from: (f64, f64), to: (f64, f64)) -> WheelContacts {
+        let m = placement::side_sign(side);
+        let (dh, droll) = (from.0 - to.0, from.1 - to.1);
+        let mut out = *self;
+        for p in out.points[..self.valid().len()].iter_mut() {
+            let (ay, az) = p.arm(side, datum_half, to.1);
+            let (sd, cd) = p.contact_angle.sin_cos();
+            p.separation += (dh + ay * droll) * cd - m * sd * az * droll;
+        }
+        out
+    }
 }
 
 /// The result of the contact search for one wheelset pose: the rigid wheelset's roll and height

@@ -216,7 +216,7 @@ pub struct WheelsetGeometryModel {
     pub settings: SearchSettings,
     nominal: [RailNominal; 2],
     /// Scan parameters over each wheel profile.
-    pub(crate) scan: [Vec<f64>; 2],
+    scan: [Vec<f64>; 2],
     /// The wheel profile points at the scan parameters (derived from `wheels` and `scan`, as
     /// `scan` is; not serialized: a deserialized model evaluates them when it scans).
     #[serde(skip)]
@@ -356,17 +356,14 @@ impl WheelsetGeometryModel {
     /// The contacts at `roll` with only wheel `side` searched (within [`NEAR_WINDOW`] of `near`,
     /// as [`Self::search_at_roll_near`]; whole if `near` is empty) and the other wheel's taken
     /// from `rigid`, this pose's geometry at the rigid touching roll (a table's), moved to `roll`
-    /// to first order through their lever arms: the dynamics' own step, exact to second order on
-    /// the tread. Each contact k then has a vertical distance D_k at `roll` (searched: the
-    /// gap's minimum; moved: rigid.height - (c_k (roll - rigid.roll) - separation_k) / cos
-    /// delta_k with c_k the lever coefficient); the height is the smallest, the separations
-    /// (D_k - height) cos delta_k. A quarter of the cost of searching both wheels when one
+    /// to first order through their lever arms ([`WheelContacts::moved`], the dynamics' own
+    /// step, exact to second order on the tread). The height is the closest of all contacts'
+    /// (the searched wheel's gap minimum, or a moved contact's), the separations are measured
+    /// from it. A quarter of the cost of searching both wheels when one
     /// runs on its flank and the other on its tread (`cargo bench --bench geometry`).
     pub fn search_side_at_roll(&self, pose: &WheelsetPose, roll: f64, side: usize, near: &WheelContacts, rigid: &WheelsetGeometry) -> Result<WheelsetGeometry, GeometryError> {
         Self::check_pose(pose)?;
-        if !(roll.is_finite() && roll.abs() < 0.1) {
-            return Err(format!("wheelset pose: roll {roll} rad is not finite or beyond 0.1 rad"));
-        }
+        Self::check_roll(roll)?;
         let frame = self.rail_frame(pose, side);
         let window: Vec<bool> = if near.count == 0 { vec![] } else { self.outside_windows(side, near) };
         let minima_with = |skip: &[bool]| {
@@ -383,21 +380,13 @@ impl WheelsetGeometryModel {
             return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", pose.lateral, pose.yaw));
         }
         let found = self.contacts(side, &minima);
-        // Vertical distances at `roll`, relative to the centred pose's height.
+        // The other wheel's contacts moved to `roll` at the searched wheel's closest distance,
+        // then to the height of the closest of all (relative to the centred pose's height).
         let other = 1 - side;
-        let dphi = roll - rigid.roll;
-        let moved: Vec<(ContactPoint, f64)> = rigid.wheels[other]
-            .valid()
-            .iter()
-            .map(|c| {
-                let (ay, az) = c.arm(other, self.placement.datum_offset(), rigid.roll);
-                let (sd, cd) = c.contact_angle.sin_cos();
-                let lever = ay * cd - side_sign(other) * sd * az;
-                (*c, rigid.height - (lever * dphi - c.separation) / cd)
-            })
-            .collect();
+        let datum = self.placement.datum_offset();
         let searched_min = found.iter().map(|p| p.d).fold(f64::INFINITY, f64::min) - self.reference_height;
-        let height = moved.iter().map(|m| m.1).fold(searched_min, f64::min);
+        let moved = rigid.wheels[other].moved(other, datum, (rigid.height, rigid.roll), (searched_min, roll));
+        let height = moved.valid().iter().map(|c| searched_min + c.separation / c.contact_angle.cos()).fold(searched_min, f64::min);
         let mut geometry = WheelsetGeometry { roll, height, ..Default::default() };
         let mut wc = WheelContacts::default();
         for p in found.iter().take(MAX_CONTACTS) {
@@ -405,14 +394,8 @@ impl WheelsetGeometryModel {
             wc.count += 1;
         }
         geometry.wheels[side] = wc;
-        let mut list: Vec<ContactPoint> = moved.iter().map(|(c, d)| ContactPoint { separation: (d - height) * c.contact_angle.cos(), ..*c }).collect();
-        list.sort_by(|a, b| a.separation.total_cmp(&b.separation));
-        let mut wo = WheelContacts::default();
-        for c in list.iter().take(MAX_CONTACTS) {
-            wo.points[wo.count] = *c;
-            wo.count += 1;
-        }
-        geometry.wheels[other] = wo;
+        let mut list = moved.moved(other, datum, (searched_min, roll), (height, roll)).valid().to_vec();
+        geometry.wheels[other] = WheelContacts::closest_of(&mut list);
         Ok(geometry)
     }
 
@@ -442,9 +425,7 @@ impl WheelsetGeometryModel {
     /// minimum found lies next to a skipped sample (it may not be one), or none is found.
     fn at_roll_scanning(&self, pose: &WheelsetPose, roll: f64, skip: &[Vec<bool>; 2]) -> Result<Option<WheelsetGeometry>, GeometryError> {
         Self::check_pose(pose)?;
-        if !(roll.is_finite() && roll.abs() < 0.1) {
-            return Err(format!("wheelset pose: roll {roll} rad is not finite or beyond 0.1 rad"));
-        }
+        Self::check_roll(roll)?;
         let frames = [self.rail_frame(pose, LEFT), self.rail_frame(pose, RIGHT)];
         let mut minima: [Vec<Probe>; 2] = [vec![], vec![]];
         for side in [LEFT, RIGHT] {
@@ -637,6 +618,15 @@ impl WheelsetGeometryModel {
             ));
         }
         Ok(())
+    }
+
+    /// Err unless a roll given to the search at roll is finite and within +-0.1 rad.
+    fn check_roll(roll: f64) -> Result<(), GeometryError> {
+        if roll.is_finite() && roll.abs() < 0.1 {
+            Ok(())
+        } else {
+            Err(format!("wheelset pose: roll {roll} rad is not finite or beyond 0.1 rad"))
+        }
     }
 
     /// Solve roll and height for a pose; height relative to the wheelset frame's zero.

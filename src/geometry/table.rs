@@ -20,7 +20,6 @@
 //! direct search when they matter.
 
 use super::search::{GeometryError, WheelsetGeometryModel};
-use super::placement::side_sign;
 use super::{ContactGeometry, WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, RIGHT};
 use serde::{Deserialize, Serialize};
 
@@ -111,11 +110,8 @@ impl ContactTable {
     /// contact angle beyond `angle` (rad) that is closed or open by less than `separation` (m):
     /// where a flange contact may carry load.
     pub fn flange_near(&self, y: f64, psi: f64, angle: f64, separation: f64) -> [bool; 2] {
-        let u = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
-        let iy = (u.floor() as usize).min(self.ny - 2);
-        let psi = psi.clamp(self.psi[0], self.psi[self.psi.len() - 1]);
-        let ip = self.psi.partition_point(|&p| p <= psi).clamp(1, self.psi.len().max(2) - 1) - 1;
-        let yaws = if self.psi.len() == 1 { 0..1 } else { ip..ip + 2 };
+        let ((iy, _), yaw) = self.cell(y, psi);
+        let yaws = yaw.map_or(0..1, |(ip, _)| ip..ip + 2);
         let mut out = [false; 2];
         for g in yaws.flat_map(|ip| [self.at(iy, ip), self.at(iy + 1, ip)]) {
             for (side, w) in g.wheels.iter().enumerate() {
@@ -154,18 +150,28 @@ impl ContactTable {
         pose.lateral - 0.5 * (l.lateral + r.lateral)
     }
 
-    fn interpolate(&self, y: f64, psi: f64) -> WheelsetGeometry {
+    /// The table cell of (y, psi), clamped to the table: the y interval (iy, iy + 1) with the
+    /// fraction ty, and, for a table over several yaws, the yaw interval (ip, ip + 1) with the
+    /// fraction tp (None for a table of one yaw).
+    fn cell(&self, y: f64, psi: f64) -> ((usize, f64), Option<(usize, f64)>) {
         let u = ((y - self.y0) / self.dy).clamp(0.0, (self.ny - 1) as f64);
         let iy = (u.floor() as usize).min(self.ny - 2);
-        let ty = u - iy as f64;
-        let along_y = |ip: usize| self.along_y(iy, ip, ty);
         if self.psi.len() == 1 {
-            return along_y(0);
+            return ((iy, u - iy as f64), None);
         }
         let psi = psi.clamp(self.psi[0], self.psi[self.psi.len() - 1]);
         let ip = self.psi.partition_point(|&p| p <= psi).clamp(1, self.psi.len() - 1) - 1;
         let tp = (psi - self.psi[ip]) / (self.psi[ip + 1] - self.psi[ip]);
-        blend(&along_y(ip), &along_y(ip + 1), tp)
+        ((iy, u - iy as f64), Some((ip, tp)))
+    }
+
+    fn interpolate(&self, y: f64, psi: f64) -> WheelsetGeometry {
+        let ((iy, ty), yaw) = self.cell(y, psi);
+        let along_y = |ip: usize| self.along_y(iy, ip, ty);
+        match yaw {
+            None => along_y(0),
+            Some((ip, tp)) => blend(&along_y(ip), &along_y(ip + 1), tp),
+        }
     }
 
     /// The geometry at fraction `t` of the interval (iy, iy + 1) at yaw index ip. Where the
@@ -267,21 +273,9 @@ impl ContactTable {
     }
 
     /// The contacts of one wheel found at the rigid pose `from` (height, roll), re-expressed
-    /// at the resting pose `to`: each contact's separation grows by the normal displacement
-    /// of its wheel point between the poses, with the lever arm (Y, Z) = R(roll) (m (s_c / 2 +
-    /// wheel_y), r) about the wheelset centre that the dynamics' approach uses (vertical
-    /// (h_from - h_to) + Y (phi_from - phi_to), lateral Z (phi_to - phi_from), projected on the
-    /// normal (m sin delta, cos delta)). At the switching point (equal poses) nothing changes.
+    /// at the resting pose `to` ([`WheelContacts::moved`]).
     fn carried_over(&self, w: &WheelContacts, side: usize, from: (f64, f64), to: (f64, f64)) -> WheelContacts {
-        let m = side_sign(side);
-        let (dh, droll) = (from.0 - to.0, from.1 - to.1);
-        let mut out = *w;
-        for p in out.points[..w.valid().len()].iter_mut() {
-            let (ay, az) = p.arm(side, self.datum_half, to.1);
-            let (sd, cd) = p.contact_angle.sin_cos();
-            p.separation += (dh + ay * droll) * cd - m * sd * az * droll;
-        }
-        out
+        w.moved(side, self.datum_half, from, to)
     }
 }
 
@@ -308,7 +302,8 @@ fn side_jumps(wa: &WheelContacts, wb: &WheelContacts) -> bool {
 }
 
 /// The contacts of `primary` followed by those of `extra` that are not the same contact as one
-/// of them ([`same_contact`]), sorted by separation, the closest [`super::MAX_CONTACTS`] kept.
+/// of them ([`same_contact`]), sorted by separation, the closest [`super::MAX_CONTACTS`] kept
+/// ([`WheelContacts::closest_of`]).
 fn merge_contacts(primary: &WheelContacts, extra: &WheelContacts) -> WheelContacts {
     let mut list = [super::ContactPoint::default(); 2 * super::MAX_CONTACTS];
     let mut n = 0;
@@ -322,7 +317,7 @@ fn merge_contacts(primary: &WheelContacts, extra: &WheelContacts) -> WheelContac
             n += 1;
         }
     }
-    closest(&mut list[..n])
+    WheelContacts::closest_of(&mut list[..n])
 }
 
 /// Linear blend of two geometries with weight t for `b` (see the module doc for contacts).
@@ -385,7 +380,7 @@ fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContac
             }
         }
     }
-    closest(&mut list[..n])
+    WheelContacts::closest_of(&mut list[..n])
 }
 
 /// An unpaired contact `p` of a node whose contacts are `own`, at distance `w` (0 at the node,
@@ -434,14 +429,4 @@ impl ContactGeometry for ContactTable {
         let yaw = if self.psi.len() == 1 { self.psi[0] } else { pose.yaw };
         self.outside(Self::relative_lateral(pose), yaw).map(|why| format!("{why} (contact table; lateral relative to the rails)"))
     }
-}
-
-/// The contacts of `list` sorted by separation (primary first), the closest
-/// [`super::MAX_CONTACTS`] kept.
-fn closest(list: &mut [super::ContactPoint]) -> WheelContacts {
-    list.sort_by(|p, q| p.separation.total_cmp(&q.separation));
-    let count = list.len().min(super::MAX_CONTACTS);
-    let mut w = WheelContacts { count, ..Default::default() };
-    w.points[..count].copy_from_slice(&list[..count]);
-    w
 }
