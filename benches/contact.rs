@@ -27,11 +27,7 @@ fn time<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, f64, T) {
 fn fft_versus_direct(grid: Grid, m: &Material, reps: usize) -> (f64, f64) {
     let k = Kernels::new(grid.nx, grid.ny, grid.dx, grid.dy, 0.0, m);
     let mut conv = Convolver::new(grid.nx, grid.ny);
-    let spec = [
-        conv.spectrum(&k.a11),
-        conv.spectrum(&k.a12),
-        conv.spectrum(&k.a22),
-    ];
+    let spec = [conv.spectrum(&k.a11), conv.spectrum(&k.a12), conv.spectrum(&k.a22)];
     let spec = Spectrum2::new([&spec[0], &spec[1], &spec[2]]);
     let n = grid.len();
     let p1: Vec<f64> = (0..n).map(|e| (e % 7) as f64).collect();
@@ -62,26 +58,14 @@ fn fft_versus_direct(grid: Grid, m: &Material, reps: usize) -> (f64, f64) {
 }
 
 fn main() {
-    let m = Material {
-        shear_modulus: 8.0769e10,
-        poisson: 0.3,
-    };
+    let m = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
     let (a1, b1, load) = (1.0 / 0.92, 1.0 / 0.6, 70e3);
     let hz = Hertz::solve(a1, b1, load, m.combined_modulus()).expect("hertz");
-    let fr = Friction {
-        static_coefficient: 0.3,
-        kinetic: 0.3,
-    };
-    let roll = Rolling {
-        speed: 30.0,
-        mode: RollingMode::Steady,
-    };
+    let fr = Friction { static_coefficient: 0.3, kinetic: 0.3 };
+    let roll = Rolling { speed: 30.0, mode: RollingMode::Steady };
     let nopt = NormalOptions::default();
     let newton = TangentialOptions::default();
-    let gs = TangentialOptions {
-        method: TangentialMethod::LineGaussSeidel,
-        ..newton
-    };
+    let gs = TangentialOptions { method: TangentialMethod::LineGaussSeidel, ..newton };
     println!("time per solve in ms: minimum over repetitions [median]; warm = previous sample's");
     println!(
         "solutions as start, load and creepages changed by 1 %; tangential tolerance {:e}",
@@ -98,10 +82,8 @@ fn main() {
         .ok()
         .map(|v| v.split(',').map(|t| t.trim().to_string()).collect())
         .unwrap_or_else(|| ["21", "21c", "41", "61"].map(String::from).to_vec());
-    let repeat: usize = std::env::var("CONTACT_BENCH_REPEAT")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1);
+    let repeat: usize =
+        std::env::var("CONTACT_BENCH_REPEAT").ok().and_then(|v| v.parse().ok()).unwrap_or(1);
     for label in grids {
         let coupled = label.ends_with('c');
         let Ok(n) = label.trim_end_matches('c').parse::<usize>() else {
@@ -109,19 +91,9 @@ fn main() {
             continue;
         };
         let grid = if coupled {
-            Grid {
-                nx: n,
-                ny: n,
-                dx: 0.8e-3,
-                dy: 0.8e-3,
-            }
+            Grid { nx: n, ny: n, dx: 0.8e-3, dy: 0.8e-3 }
         } else {
-            Grid {
-                nx: n,
-                ny: n,
-                dx: 2.2 * hz.a / n as f64,
-                dy: 2.2 * hz.b / n as f64,
-            }
+            Grid { nx: n, ny: n, dx: 2.2 * hz.a / n as f64, dy: 2.2 * hz.b / n as f64 }
         };
         let n = label.as_str();
         let reps = match grid.nx {
@@ -137,22 +109,12 @@ fn main() {
         let mut s = ContactSolver::new(grid, m).expect("solver");
         let h = grid.quadratic_gap(a1, b1);
         for &(xi, eta, phi) in &[(1e-3, 0.0, 0.0), (1e-3, -5e-4, 0.3), (3e-3, 1e-3, 1.0)] {
-            let c = Creepage {
-                longitudinal: xi,
-                lateral: eta,
-                spin: phi,
-            };
-            let c2 = Creepage {
-                longitudinal: xi * 1.01,
-                lateral: eta * 1.01,
-                spin: phi * 1.01,
-            };
-            let (n_min, n_med, normal) = time(reps, || {
-                s.solve_normal(&h, None, load, None, &nopt).expect("normal")
-            });
+            let c = Creepage { longitudinal: xi, lateral: eta, spin: phi };
+            let c2 = Creepage { longitudinal: xi * 1.01, lateral: eta * 1.01, spin: phi * 1.01 };
+            let (n_min, n_med, normal) =
+                time(reps, || s.solve_normal(&h, None, load, None, &nopt).expect("normal"));
             let (nw_min, nw_med, n2) = time(reps, || {
-                s.solve_normal(&h, None, load * 1.01, Some(&normal), &nopt)
-                    .expect("normal")
+                s.solve_normal(&h, None, load * 1.01, Some(&normal), &nopt).expect("normal")
             });
             let mut cols = Vec::new();
             // CONTACT_BENCH_NEWTON_ONLY=1 times the default solver only (profiling).
@@ -163,16 +125,14 @@ fn main() {
             };
             for opts in methods {
                 let (t_min, t_med, tang) = time(reps, || {
-                    s.solve_tangential(&normal, &c, &fr, &roll, None, opts)
-                        .expect("tangential")
+                    s.solve_tangential(&normal, &c, &fr, &roll, None, opts).expect("tangential")
                 });
                 cols.push(format!(
                     "{t_min:7.3} [{t_med:7.3}] ({:2}/{:3})",
                     tang.sweeps, tang.products
                 ));
                 let (tw_min, tw_med, tw) = time(reps, || {
-                    s.solve_tangential(&n2, &c2, &fr, &roll, Some(&tang), opts)
-                        .expect("tangential")
+                    s.solve_tangential(&n2, &c2, &fr, &roll, Some(&tang), opts).expect("tangential")
                 });
                 cols.push(format!(
                     "{tw_min:7.3} [{tw_med:7.3}] ({:2}/{:3})",

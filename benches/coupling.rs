@@ -65,7 +65,10 @@ fn pass(p: &CurvingParams, short: bool) {
     let tm = run.timings;
     let other = wall - tm.dynamics - tm.geometry - tm.contact - tm.wear - tm.table - tm.outputs;
     let o = run.outputs();
-    println!("one pass: {wall:.1} s wall for {sim:.2} s simulated: real-time factor {:.3}", sim / wall);
+    println!(
+        "one pass: {wall:.1} s wall for {sim:.2} s simulated: real-time factor {:.3}",
+        sim / wall
+    );
     println!(
         "contact samples (wheelsets): {}, wheel solves on widened grids: {}, on clipped grids: {}, retried: {}",
         o.samples, o.enlarged_samples, o.clipped_samples, tm.retried_solves

@@ -13,7 +13,10 @@
 use railwear::dynamics::standins::RigidTrack;
 use railwear::dynamics::wheel_rail::{hertz_ellipse, shen_hedrick_elkins, Creepage};
 use railwear::dynamics::{Params, Simulation};
-use railwear::geometry::{ContactGeometry, ContactTable, TrackPlacement, WheelsetGeometry, WheelsetGeometryModel, WheelsetPose};
+use railwear::geometry::{
+    ContactGeometry, ContactTable, TrackPlacement, WheelsetGeometry, WheelsetGeometryModel,
+    WheelsetPose,
+};
 use railwear::profile::standard::{rail_60e1, s1002};
 use railwear::track::{FlexibleTrack, RailMotion, TrackModel, TrackParams, WheelForces};
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -102,7 +105,14 @@ fn contact_call_time(p: &Params) -> f64 {
         let load = 5.0e4 + (i % 100) as f64 * 100.0;
         let el = hertz_ellipse(1.09, 0.55 + 1e-4 * (i % 7) as f64, load, e_star);
         let c = Creepage { long: 1e-4, lat: -2e-4, spin: 0.1 };
-        let f = shen_hedrick_elkins(&el, load, &c, p.contact.shear_modulus, p.contact.poisson, p.contact.friction);
+        let f = shen_hedrick_elkins(
+            &el,
+            load,
+            &c,
+            p.contact.shear_modulus,
+            p.contact.poisson,
+            p.contact.friction,
+        );
         acc += f.long + f.lat;
     }
     let dt = t.elapsed().as_secs_f64() / n as f64;
@@ -111,14 +121,22 @@ fn contact_call_time(p: &Params) -> f64 {
 }
 
 /// Run one case for `t_end` simulated seconds (or the whole route) and print its figures.
-fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTable, track: T, t_end: Option<f64>) {
+fn run_case<T: TrackModel + 'static>(
+    name: &str,
+    p: &Params,
+    table: &ContactTable,
+    track: T,
+    t_end: Option<f64>,
+) {
     let track_ns = Arc::new(AtomicU64::new(0));
     let geo_ns = Arc::new(AtomicU64::new(0));
     let geo_calls = Arc::new(AtomicU64::new(0));
     let track = TimedTrack { inner: track, nanos: track_ns.clone() };
-    let geometry = TimedGeometry { inner: table.clone(), nanos: geo_ns.clone(), calls: geo_calls.clone() };
+    let geometry =
+        TimedGeometry { inner: table.clone(), nanos: geo_ns.clone(), calls: geo_calls.clone() };
     let setup = Instant::now();
-    let mut sim = Simulation::new(p.clone(), Box::new(track), Arc::new(geometry)).expect("simulation");
+    let mut sim =
+        Simulation::new(p.clone(), Box::new(track), Arc::new(geometry)).expect("simulation");
     let h = sim.internal_step().expect("step");
     let setup = setup.elapsed().as_secs_f64();
     let comm = 1e-3;
@@ -167,22 +185,42 @@ fn run_case<T: TrackModel + 'static>(name: &str, p: &Params, table: &ContactTabl
     );
     println!(
         "  end state: s = {:.1} m, wheel loads {:.0} {:.0} {:.0} {:.0} N",
-        o.s, o.wheels[0].vertical_load, o.wheels[1].vertical_load, o.wheels[2].vertical_load, o.wheels[3].vertical_load
+        o.s,
+        o.wheels[0].vertical_load,
+        o.wheels[1].vertical_load,
+        o.wheels[2].vertical_load,
+        o.wheels[3].vertical_load
     );
 }
 
 fn main() {
     let p = Params::paper_default().expect("default parameters");
     let t = Instant::now();
-    let model = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(40.0)).expect("geometry");
-    let table = ContactTable::build(&model, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).expect("table");
+    let model = WheelsetGeometryModel::new(
+        s1002(),
+        rail_60e1(),
+        TrackPlacement::default().with_cant_ratio(40.0),
+    )
+    .expect("geometry");
+    let table = ContactTable::build(&model, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3])
+        .expect("table");
     println!("dynamics benchmark: paper default case, S1002 on 60E1 (cant 1:40) through a contact table (built in {:.2} s)", t.elapsed().as_secs_f64());
-    println!("(contact share estimated from a timed loop of the same calls; the timers add overhead)");
-    run_case("rigid track, whole route", &p, &table, RigidTrack::new(p.vehicle.half_wheelbase), None);
-    let flex = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).expect("track");
+    println!(
+        "(contact share estimated from a timed loop of the same calls; the timers add overhead)"
+    );
+    run_case(
+        "rigid track, whole route",
+        &p,
+        &table,
+        RigidTrack::new(p.vehicle.half_wheelbase),
+        None,
+    );
+    let flex =
+        FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).expect("track");
     run_case("flexible track (120 modes), implicit creep, whole route", &p, &table, flex, None);
     let mut pe = p.clone();
     pe.solver.implicit_creep = 0.0;
-    let flex = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).expect("track");
+    let flex =
+        FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).expect("track");
     run_case("flexible track (120 modes), explicit creep, first 1 s", &pe, &table, flex, Some(1.0));
 }

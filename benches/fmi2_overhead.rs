@@ -6,10 +6,8 @@ use std::ffi::CString;
 use std::time::Instant;
 
 fn main() {
-    let guid = CString::new(railwear::model::xml::guid(
-        &railwear::model::variables::table(),
-    ))
-    .unwrap();
+    let guid =
+        CString::new(railwear::model::xml::guid(&railwear::model::variables::table())).unwrap();
     let name = CString::new("bench").unwrap();
     let f = CallbackFunctions {
         logger: None,

@@ -3,19 +3,27 @@
 //! `RAILWEAR_GEOMETRY_DUMP=path cargo bench --bench geometry` writes the search results of a pose
 //! sweep instead (see `dump`), to compare two builds number by number.
 
-use railwear::geometry::{ContactGeometry, ContactTable, TableWithSearch, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
+use railwear::geometry::{
+    ContactGeometry, ContactTable, TableWithSearch, TrackPlacement, WheelsetGeometryModel,
+    WheelsetPose,
+};
 use railwear::profile::standard::{rail_60e1, s1002};
 use std::hint::black_box;
 use std::time::Instant;
 
 fn main() {
-    let model = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default()).expect("model");
+    let model =
+        WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default()).expect("model");
     if let Ok(path) = std::env::var("RAILWEAR_GEOMETRY_DUMP") {
         dump(&model, &path);
         return;
     }
     let poses: Vec<WheelsetPose> = (0..200)
-        .map(|i| WheelsetPose { lateral: -9e-3 + 18e-3 * (i as f64 + 0.37) / 200.0, yaw: 1e-3 * ((i % 7) as f64 - 3.0), ..Default::default() })
+        .map(|i| WheelsetPose {
+            lateral: -9e-3 + 18e-3 * (i as f64 + 0.37) / 200.0,
+            yaw: 1e-3 * ((i % 7) as f64 - 3.0),
+            ..Default::default()
+        })
         .collect();
 
     let t = Instant::now();
@@ -30,7 +38,8 @@ fn main() {
     println!("direct search: {:.1} us per wheelset position ({n} searches)", direct * 1e6);
 
     let t = Instant::now();
-    let table = ContactTable::build(&model, (-10e-3, 10e-3), 401, &[-4e-3, -2e-3, 0.0, 2e-3, 4e-3]).expect("table");
+    let table = ContactTable::build(&model, (-10e-3, 10e-3), 401, &[-4e-3, -2e-3, 0.0, 2e-3, 4e-3])
+        .expect("table");
     println!("table build (401 y x 5 yaw = 2005 searches): {:.2} s", t.elapsed().as_secs_f64());
 
     let t = Instant::now();
@@ -51,28 +60,44 @@ fn main() {
         black_box(model.gap_grid(&grid_pose, 1, 0, 21, 21, 0.8e-3, 0.8e-3, None).expect("grid"));
         n += 1;
     }
-    println!("gap grid 21 x 21 (search included): {:.1} us", t.elapsed().as_secs_f64() / n as f64 * 1e6);
+    println!(
+        "gap grid 21 x 21 (search included): {:.1} us",
+        t.elapsed().as_secs_f64() / n as f64 * 1e6
+    );
 
     let sol = model.solve_pose(&grid_pose).expect("solve");
     let t = Instant::now();
     let mut n = 0;
     while t.elapsed().as_secs_f64() < 1.0 {
-        black_box(model.gap_grid_of(black_box(&sol), 1, 0, &railwear::geometry::GridSpec::default(), None).expect("grid"));
+        black_box(
+            model
+                .gap_grid_of(black_box(&sol), 1, 0, &railwear::geometry::GridSpec::default(), None)
+                .expect("grid"),
+        );
         n += 1;
     }
-    println!("gap grid 21 x 21 of a solved pose: {:.1} us", t.elapsed().as_secs_f64() / n as f64 * 1e6);
+    println!(
+        "gap grid 21 x 21 of a solved pose: {:.1} us",
+        t.elapsed().as_secs_f64() / n as f64 * 1e6
+    );
 
     // The table with search near the flank (hard two-point contact): poses over -6.4 to -6.1 mm
     // with yaw, at a roll 0.02 mrad below the touching one.
     let flank: Vec<(WheelsetPose, f64)> = (0..50)
         .map(|i| {
-            let p = WheelsetPose { lateral: -6.4e-3 + 0.3e-3 * (i as f64 + 0.37) / 50.0, yaw: 1e-3 * ((i % 5) as f64), ..Default::default() };
+            let p = WheelsetPose {
+                lateral: -6.4e-3 + 0.3e-3 * (i as f64 + 0.37) / 50.0,
+                yaw: 1e-3 * ((i % 5) as f64),
+                ..Default::default()
+            };
             (p, table.evaluate(&p).roll - 2e-5)
         })
         .collect();
     let both = TableWithSearch::new(std::sync::Arc::new(table), std::sync::Arc::new(model.clone()));
     let searched = flank.iter().filter(|(p, _)| both.searches(p)).count();
-    for (name, whole) in [("whole profiles", true), ("windows around the table's flank contacts", false)] {
+    for (name, whole) in
+        [("whole profiles", true), ("windows around the table's flank contacts", false)]
+    {
         let t = Instant::now();
         let mut n = 0u64;
         while t.elapsed().as_secs_f64() < 1.0 {
@@ -102,7 +127,11 @@ fn dump(model: &WheelsetGeometryModel, path: &str) {
     for (k, off) in offsets.iter().enumerate() {
         for &yaw in &[-6e-3, 0.0, 3e-3] {
             for i in 0..=220 {
-                let pose = WheelsetPose { lateral: -11e-3 + 0.1e-3 * i as f64, yaw, rails: [*off, railwear::geometry::RailOffset::default()] };
+                let pose = WheelsetPose {
+                    lateral: -11e-3 + 0.1e-3 * i as f64,
+                    yaw,
+                    rails: [*off, railwear::geometry::RailOffset::default()],
+                };
                 let _ = write!(out, "{k} {:?} {:?}", pose.lateral, yaw);
                 match model.solve_pose(&pose) {
                     Ok(sol) => {
@@ -113,15 +142,31 @@ fn dump(model: &WheelsetGeometryModel, path: &str) {
                                 let _ = write!(
                                     out,
                                     " {:?} {:?} {:?} {:?} {:?} {:?} {:?}",
-                                    c.wheel_y, c.rail_y, c.contact_angle, c.rolling_radius, c.curvature_a, c.curvature_b, c.separation
+                                    c.wheel_y,
+                                    c.rail_y,
+                                    c.contact_angle,
+                                    c.rolling_radius,
+                                    c.curvature_a,
+                                    c.curvature_b,
+                                    c.separation
                                 );
                                 if i % 10 == 0 {
-                                    match model.gap_grid_of(&sol, side, index, &railwear::geometry::GridSpec::default(), None) {
+                                    match model.gap_grid_of(
+                                        &sol,
+                                        side,
+                                        index,
+                                        &railwear::geometry::GridSpec::default(),
+                                        None,
+                                    ) {
                                         Ok(grid) => grid.h.iter().for_each(|h| {
                                             let _ = write!(out, " {h:?}");
                                         }),
                                         Err(e) => {
-                                            let _ = write!(out, " grid-error:{}", e.to_string().replace(' ', "_"));
+                                            let _ = write!(
+                                                out,
+                                                " grid-error:{}",
+                                                e.to_string().replace(' ', "_")
+                                            );
                                         }
                                     }
                                 }

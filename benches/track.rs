@@ -28,19 +28,10 @@ fn time_per_call(calls: usize, mut f: impl FnMut()) -> f64 {
 fn main() {
     // TRACK_BENCH_CALLS=N: N accelerations calls at 120 modes only (for instruction counts
     // under valgrind, which are not disturbed by other processes).
-    let quick: Option<usize> = std::env::var("TRACK_BENCH_CALLS")
-        .ok()
-        .and_then(|s| s.parse().ok());
-    let sizes: &[usize] = if quick.is_some() {
-        &[120]
-    } else {
-        &[60, 120, 240]
-    };
+    let quick: Option<usize> = std::env::var("TRACK_BENCH_CALLS").ok().and_then(|s| s.parse().ok());
+    let sizes: &[usize] = if quick.is_some() { &[120] } else { &[60, 120, 240] };
     for &modes in sizes {
-        let params = TrackParams {
-            mode_count: modes,
-            ..TrackParams::default()
-        };
+        let params = TrackParams { mode_count: modes, ..TrackParams::default() };
         let t0 = Instant::now();
         let track = match FlexibleTrack::centred(params, 1.25) {
             Ok(t) => t,
@@ -54,12 +45,8 @@ fn main() {
         let omega = track.max_circular_frequency();
         let bound = t0.elapsed().as_secs_f64();
         let n = track.dof();
-        let q: Vec<f64> = (0..n)
-            .map(|i| 1e-6 * ((i * 37 % 101) as f64 - 50.0))
-            .collect();
-        let v: Vec<f64> = (0..n)
-            .map(|i| 1e-4 * ((i * 53 % 97) as f64 - 48.0))
-            .collect();
+        let q: Vec<f64> = (0..n).map(|i| 1e-6 * ((i * 37 % 101) as f64 - 50.0)).collect();
+        let v: Vec<f64> = (0..n).map(|i| 1e-4 * ((i * 53 % 97) as f64 - 48.0)).collect();
         let mut forces = WheelForces::default();
         for pair in forces.iter_mut() {
             for f in pair.iter_mut() {

@@ -99,26 +99,15 @@ unsafe fn get_real_status_time(c: Component) -> f64 {
 fn every_real_parameter_refuses_nan_inf_and_out_of_range_and_recovers() {
     let imp = Importer::new();
     let params = real_parameters();
-    assert!(
-        params.len() >= 9,
-        "speed, superelevation, cant, friction, wear, 4 curve lengths"
-    );
+    assert!(params.len() >= 9, "speed, superelevation, cant, friction, wear, 4 curve lengths");
     let mut tried = 0;
     for v in &params {
-        assert!(
-            v.min.is_some() && v.max.is_some(),
-            "{} has no accepted range",
-            v.name
-        );
+        assert!(v.min.is_some() && v.max.is_some(), "{} has no accepted range", v.name);
         let start = match v.start() {
             Some(railwear::model::variables::Value::Real(x)) => x,
             other => panic!("{}: start {other:?}", v.name),
         };
-        let range = format!(
-            "[{}, {}]",
-            format_real(v.min.unwrap()),
-            format_real(v.max.unwrap())
-        );
+        let range = format!("[{}, {}]", format_real(v.min.unwrap()), format_real(v.max.unwrap()));
         let previous = other_valid(v, start);
         for state in settable_states(v) {
             for bad in bad_values(v) {
@@ -132,25 +121,13 @@ fn every_real_parameter_refuses_nan_inf_and_out_of_range_and_recovers() {
                     let why = imp.errors();
                     // The reason names the variable, the value and the accepted range.
                     assert!(why.contains(&format!("'{}'", v.name)), "{why}");
-                    assert!(
-                        why.contains(&format_real(bad)),
-                        "value {bad} not named: {why}"
-                    );
+                    assert!(why.contains(&format_real(bad)), "value {bad} not named: {why}");
                     assert!(why.contains(&range), "range {range} not named: {why}");
                     // Previous value intact and readable in the error state (Get* is allowed
                     // there "for debugging", FMI 2.0.4 4.2.4).
-                    assert_eq!(
-                        get_real(c, v.vr).to_bits(),
-                        previous.to_bits(),
-                        "{}",
-                        v.name
-                    );
+                    assert_eq!(get_real(c, v.vr).to_bits(), previous.to_bits(), "{}", v.name);
                     // The standard's error state: a step or a further set is refused now.
-                    assert_eq!(
-                        set_real(c, v.vr, previous),
-                        ERR,
-                        "error state until recovered"
-                    );
+                    assert_eq!(set_real(c, v.vr, previous), ERR, "error state until recovered");
                     // Recovery 1: the state saved before the bad value.
                     assert_eq!(fmi2SetFMUstate(c, saved), OK);
                     continues(&imp, c, state);
@@ -167,10 +144,7 @@ fn every_real_parameter_refuses_nan_inf_and_out_of_range_and_recovers() {
             }
         }
     }
-    println!(
-        "bad Real values tried: {tried} over {} parameters",
-        params.len()
-    );
+    println!("bad Real values tried: {tried} over {} parameters", params.len());
     assert!(tried >= params.len() * 7 * 2);
 }
 
@@ -206,10 +180,7 @@ fn fixed_parameters_are_refused_after_initialization() {
             imp.take_messages();
             assert_eq!(set_real(c, v.vr, before), ERR, "{}", v.name);
             let why = imp.errors();
-            assert!(
-                why.contains(&v.name) && why.contains("stepComplete"),
-                "{why}"
-            );
+            assert!(why.contains(&v.name) && why.contains("stepComplete"), "{why}");
             assert_eq!(get_real(c, v.vr).to_bits(), before.to_bits());
             fmi2FreeInstance(c);
             tried += 1;
@@ -231,11 +202,7 @@ fn a_refused_value_in_a_batch_writes_none_after_it() {
         assert_eq!(fmi2SetReal(c, vrs.as_ptr(), 2, vals.as_ptr()), ERR);
         assert_eq!(fmi2Reset(c), OK);
         assert_eq!(fmi2EnterInitializationMode(c), OK);
-        assert_eq!(
-            get_real(c, fric),
-            0.3,
-            "the value after the refused one is not written"
-        );
+        assert_eq!(get_real(c, fric), 0.3, "the value after the refused one is not written");
         fmi2FreeInstance(c);
     }
 }
@@ -271,12 +238,7 @@ fn every_string_parameter_refuses_empty_and_blank() {
         unsafe {
             let c = imp.instantiate("null string", false);
             let p: *const std::ffi::c_char = std::ptr::null();
-            assert_eq!(
-                fmi2SetString(c, &v.vr, 1, &p),
-                ERR,
-                "NULL string for {}",
-                v.name
-            );
+            assert_eq!(fmi2SetString(c, &v.vr, 1, &p), ERR, "NULL string for {}", v.name);
             fmi2FreeInstance(c);
             null_tried += 1;
         }
@@ -289,16 +251,8 @@ fn every_string_parameter_refuses_empty_and_blank() {
 fn bad_profile_cases(dir: &std::path::Path) -> Vec<(String, String, &'static str)> {
     let mut cases = Vec::new();
     let missing = dir.join("no_such_profile.prw");
-    cases.push((
-        "missing".into(),
-        missing.display().to_string(),
-        "wheel_profile",
-    ));
-    cases.push((
-        "missing".into(),
-        dir.join("no_such.prr").display().to_string(),
-        "rail_profile",
-    ));
+    cases.push(("missing".into(), missing.display().to_string(), "wheel_profile"));
+    cases.push(("missing".into(), dir.join("no_such.prr").display().to_string(), "rail_profile"));
     for (label, content) in [
         ("empty", ""),
         ("malformed", "this is not a profile\n1.0 abc\n\u{1}\u{2}\n"),
@@ -340,19 +294,12 @@ fn bad_profile_files_are_refused_at_exit_initialization() {
         unsafe {
             let c = imp.instantiate("profiles", false);
             let saved = save(c);
-            assert_eq!(
-                set_string(c, vr(param), path),
-                OK,
-                "a path is a valid string"
-            );
+            assert_eq!(set_string(c, vr(param), path), OK, "a path is a valid string");
             assert_eq!(fmi2EnterInitializationMode(c), OK);
             imp.take_messages();
             assert_eq!(fmi2ExitInitializationMode(c), ERR, "{label} {param} {path}");
             let why = imp.errors();
-            assert!(
-                why.contains(param) && why.contains(path.as_str()),
-                "{label}: {why}"
-            );
+            assert!(why.contains(param) && why.contains(path.as_str()), "{label}: {why}");
             assert_eq!(fmi2SetFMUstate(c, saved), OK);
             assert_eq!(fmi2EnterInitializationMode(c), OK);
             let _ = fmi2ExitInitializationMode(c);
@@ -374,16 +321,10 @@ fn out_of_range_values_of_a_deserialized_state_are_refused() {
         let mut size = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(c, st, &mut size), OK);
         let mut blob = vec![0u8; size];
-        assert_eq!(
-            fmi2SerializeFMUstate(c, st, blob.as_mut_ptr() as *mut _, size),
-            OK
-        );
+        assert_eq!(fmi2SerializeFMUstate(c, st, blob.as_mut_ptr() as *mut _, size), OK);
         // Find the speed's 8 bytes in the payload and put 1000 m/s there, then re-frame.
         let speed = (100.0f64 / 3.6).to_le_bytes();
-        let at = blob
-            .windows(8)
-            .position(|w| w == speed)
-            .expect("speed in the blob");
+        let at = blob.windows(8).position(|w| w == speed).expect("speed in the blob");
         blob[at..at + 8].copy_from_slice(&1000.0f64.to_le_bytes());
         let body = blob.len() - 4;
         let crc = snapshot::crc32(&blob[..body]).to_le_bytes();

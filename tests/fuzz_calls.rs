@@ -159,9 +159,7 @@ impl<'a> Fuzzer<'a> {
             6 => own.and_then(|l| pick(&mut self.rng, &l.freed)),
             7 => {
                 let j = self.rng.below(self.live.len().max(1) as u64) as usize;
-                self.live
-                    .get(j)
-                    .and_then(|l| pick(&mut self.rng, &l.states))
+                self.live.get(j).and_then(|l| pick(&mut self.rng, &l.states))
             }
             8 => Some((self.rng.next() & !7) as usize as FmuState),
             _ => None,
@@ -199,12 +197,7 @@ impl<'a> Fuzzer<'a> {
             self.n.failed_instantiations += 1;
         } else {
             unsafe { fuzz_case(c) };
-            self.live.push(Live {
-                c,
-                states: Vec::new(),
-                freed: Vec::new(),
-                blobs: Vec::new(),
-            });
+            self.live.push(Live { c, states: Vec::new(), freed: Vec::new(), blobs: Vec::new() });
         }
     }
 
@@ -281,12 +274,7 @@ impl<'a> Fuzzer<'a> {
             }
             11 => {
                 let vals: Vec<f64> = (0..n).map(|_| self.real()).collect();
-                fmi2SetReal(
-                    c,
-                    vr_ptr,
-                    n,
-                    if null_array { null() } else { vals.as_ptr() },
-                )
+                fmi2SetReal(c, vr_ptr, n, if null_array { null() } else { vals.as_ptr() })
             }
             12 => {
                 let vals: Vec<c_int> = (0..n).map(|_| self.rng.next() as c_int).collect();
@@ -298,12 +286,7 @@ impl<'a> Fuzzer<'a> {
             }
             14 => {
                 let vals: Vec<*const c_char> = (0..n).map(|_| self.string()).collect();
-                fmi2SetString(
-                    c,
-                    vr_ptr,
-                    n,
-                    if null_array { null() } else { vals.as_ptr() },
-                )
+                fmi2SetString(c, vr_ptr, n, if null_array { null() } else { vals.as_ptr() })
             }
             15 => {
                 let mut st = self.new_or_reused_state(i, 70);
@@ -319,11 +302,7 @@ impl<'a> Fuzzer<'a> {
             17 => {
                 let mut st = self.fmu_state(i);
                 let before = st;
-                let p: *mut FmuState = if self.rng.chance(5) {
-                    null_mut()
-                } else {
-                    &mut st
-                };
+                let p: *mut FmuState = if self.rng.chance(5) { null_mut() } else { &mut st };
                 let s = fmi2FreeFMUstate(c, p);
                 if let (OK, Some(i)) = (s, i) {
                     if !p.is_null() && !before.is_null() {
@@ -338,11 +317,7 @@ impl<'a> Fuzzer<'a> {
             18 => {
                 let st = self.fmu_state(i);
                 let mut size = 0usize;
-                let p: *mut usize = if self.rng.chance(5) {
-                    null_mut()
-                } else {
-                    &mut size
-                };
+                let p: *mut usize = if self.rng.chance(5) { null_mut() } else { &mut size };
                 fmi2SerializedFMUstateSize(c, st, p)
             }
             19 => {
@@ -355,11 +330,8 @@ impl<'a> Fuzzer<'a> {
                     _ => size,
                 };
                 let mut buf = vec![0u8; cap];
-                let p = if self.rng.chance(5) {
-                    null_mut()
-                } else {
-                    buf.as_mut_ptr() as *mut c_char
-                };
+                let p =
+                    if self.rng.chance(5) { null_mut() } else { buf.as_mut_ptr() as *mut c_char };
                 let s = fmi2SerializeFMUstate(c, st, p, cap);
                 if let (OK, Some(i)) = (s, i) {
                     buf.truncate(size);
@@ -371,11 +343,7 @@ impl<'a> Fuzzer<'a> {
                 let blob = self.blob(i);
                 let mut st = self.new_or_reused_state(i, 80);
                 let p: *mut FmuState = self.sometimes_null(&mut st);
-                let bp = if self.rng.chance(5) {
-                    null()
-                } else {
-                    blob.as_ptr() as *const c_char
-                };
+                let bp = if self.rng.chance(5) { null() } else { blob.as_ptr() as *const c_char };
                 let s = fmi2DeSerializeFMUstate(c, bp, blob.len(), p);
                 self.register(s, i, st);
                 s
@@ -397,24 +365,13 @@ impl<'a> Fuzzer<'a> {
             }
             24..=27 => {
                 // Mostly at the FMU's own time (legal), sometimes elsewhere.
-                let now = if c.is_null() {
-                    0.0
-                } else {
-                    (*(c as *const Instance)).snap.model.time
-                };
-                let t = if self.rng.chance(85) {
-                    now
-                } else {
-                    self.real()
-                };
+                let now = if c.is_null() { 0.0 } else { (*(c as *const Instance)).snap.model.time };
+                let t = if self.rng.chance(85) { now } else { self.real() };
                 let h = self.step_size();
                 let s = fmi2DoStep(c, t, h, self.rng.below(2) as c_int);
                 if s == OK {
                     let pos = (*(c as *const Instance)).snap.model.position;
-                    assert!(
-                        pos.is_finite(),
-                        "fmi2DoStep OK with position {pos} (t {t}, h {h})"
-                    );
+                    assert!(pos.is_finite(), "fmi2DoStep OK with position {pos} (t {t}, h {h})");
                 }
                 s
             }
@@ -479,9 +436,7 @@ impl<'a> Fuzzer<'a> {
         });
         let mut b = match real {
             Some(b) => b,
-            None => (0..self.rng.below(200))
-                .map(|_| self.rng.next() as u8)
-                .collect(),
+            None => (0..self.rng.below(200)).map(|_| self.rng.next() as u8).collect(),
         };
         match self.rng.below(5) {
             0 if !b.is_empty() => {
@@ -560,10 +515,7 @@ fn random_call_sequences_never_crash() {
             std::panic::resume_unwind(e);
         }
     });
-    if finished
-        .recv_timeout(std::time::Duration::from_secs(timeout))
-        .is_err()
-    {
+    if finished.recv_timeout(std::time::Duration::from_secs(timeout)).is_err() {
         let seq = progress.load(Ordering::SeqCst);
         assert_ne!(seq, u64::MAX, "fuzz: not started after {timeout} s");
         panic!("fuzz: not finished after {timeout} s, stuck in sequence {seq}: replay with RAILWEAR_FUZZ_FIRST={seq} RAILWEAR_FUZZ_SEQUENCES=1");
@@ -612,7 +564,11 @@ fn fuzz(progress: &AtomicU64) {
         // Progress on stderr for long runs (the full count takes about an hour): a run that is
         // stopped still says how far it got.
         if seq > first && (seq - first) % 500 == 0 {
-            eprintln!("fuzz: {} of {sequences} sequences done, {:.0} s", seq - first, started.elapsed().as_secs_f64());
+            eprintln!(
+                "fuzz: {} of {sequences} sequences done, {:.0} s",
+                seq - first,
+                started.elapsed().as_secs_f64()
+            );
         }
         let mut f = Fuzzer {
             rng: XorShift::new(seq),
@@ -625,10 +581,7 @@ fn fuzz(progress: &AtomicU64) {
                 component_environment: null_mut::<c_void>(),
             },
             guid: guid(),
-            vrs: railwear::model::variables::table()
-                .iter()
-                .map(|v| v.vr)
-                .collect(),
+            vrs: railwear::model::variables::table().iter().map(|v| v.vr).collect(),
             strings: strings.clone(),
             live: Vec::new(),
             n: Counts::default(),
@@ -667,19 +620,11 @@ fn fuzz(progress: &AtomicU64) {
         "fuzz: {sequences} sequences, {} calls ({} refused with fmi2Error), {} instantiations ({} refused), {sequences_with_illegal} sequences with an illegal call",
         total.calls, total.refused, total.instantiations, total.failed_instantiations
     );
-    assert!(
-        total.refused > 0 && total.calls > total.refused,
-        "both legal and illegal calls"
-    );
+    assert!(total.refused > 0 && total.calls > total.refused, "both legal and illegal calls");
     if sequences >= 100 {
         use MachineState as S;
-        for st in [
-            S::Instantiated,
-            S::InitializationMode,
-            S::StepComplete,
-            S::Terminated,
-            S::Error,
-        ] {
+        for st in [S::Instantiated, S::InitializationMode, S::StepComplete, S::Terminated, S::Error]
+        {
             assert!(seen & st.bit() != 0, "no sequence reached {st:?}");
         }
     }

@@ -15,7 +15,10 @@ fn expected() -> Vec<(VarType, u32, f64)> {
         QUICK_CASE
             .iter()
             .map(|&(name, value)| {
-                let v = vars.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name} is not in the variable table"));
+                let v = vars
+                    .iter()
+                    .find(|v| v.name == name)
+                    .unwrap_or_else(|| panic!("{name} is not in the variable table"));
                 (v.ty, v.vr, value)
             })
             .collect(),
@@ -29,7 +32,8 @@ fn sorted(mut v: Vec<(VarType, u32, f64)>) -> Vec<(VarType, u32, f64)> {
 }
 
 fn read(rel: &str) -> String {
-    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)).unwrap_or_else(|e| panic!("{rel}: {e}"))
+    std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel))
+        .unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
 /// The variable type a copy names: Python's type name or the C driver's letter.
@@ -62,7 +66,11 @@ fn conftest_quick_case_is_the_rust_one() {
             let (ty, vr) = key.split_once(',').unwrap_or_else(|| panic!("key {key:?}"));
             let ty = var_type(ty.trim().trim_matches('"'));
             let value = value.trim().trim_end_matches(',').trim();
-            (ty, vr.trim().parse().unwrap(), value.parse().unwrap_or_else(|e| panic!("value {value:?}: {e}")))
+            (
+                ty,
+                vr.trim().parse().unwrap(),
+                value.parse().unwrap_or_else(|e| panic!("value {value:?}: {e}")),
+            )
         })
         .collect();
     assert_eq!(sorted(items), expected());
@@ -77,7 +85,14 @@ fn valgrind_driver_quick_case_is_the_rust_one() {
         .split('}')
         .filter(|s| s.contains('{'))
         .map(|item| {
-            let fields: Vec<&str> = item.trim().trim_start_matches(',').trim().trim_start_matches('{').split(',').map(str::trim).collect();
+            let fields: Vec<&str> = item
+                .trim()
+                .trim_start_matches(',')
+                .trim()
+                .trim_start_matches('{')
+                .split(',')
+                .map(str::trim)
+                .collect();
             assert_eq!(fields.len(), 3, "item {item:?}");
             let ty = var_type(fields[0].trim_matches('\''));
             (ty, fields[1].parse().unwrap(), fields[2].parse().unwrap())

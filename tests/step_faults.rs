@@ -18,31 +18,21 @@ fn a_diverging_step_is_refused_and_a_smaller_retry_succeeds() {
         assert_eq!(fmi2DoStep(c, 0.0, 0.5, 1), OK);
         let good = save(c);
         imp.take_messages();
-        assert_eq!(
-            fmi2DoStep(c, 0.5, 1e307, 1),
-            ERR,
-            "a step of 1e307 s cannot be taken"
-        );
+        assert_eq!(fmi2DoStep(c, 0.5, 1e307, 1), ERR, "a step of 1e307 s cannot be taken");
         let why = imp.errors();
         assert!(
-            why.contains("internal steps") && why.contains("split it into smaller communication steps"),
+            why.contains("internal steps")
+                && why.contains("split it into smaller communication steps"),
             "{why}"
         );
-        assert!(
-            why.contains("fmi2SetFMUstate"),
-            "the reason says how to recover: {why}"
-        );
+        assert!(why.contains("fmi2SetFMUstate"), "the reason says how to recover: {why}");
         // The error state: no further step until the master recovers.
         assert_eq!(fmi2DoStep(c, 0.5, 1.0, 1), ERR);
         // The outputs of the failed step are not reported and the bad model is not saved;
         // parameters still are readable.
         let mut x = 0.0;
         imp.take_messages();
-        assert_eq!(
-            fmi2GetReal(c, &position, 1, &mut x),
-            ERR,
-            "no infinite position"
-        );
+        assert_eq!(fmi2GetReal(c, &position, 1, &mut x), ERR, "no infinite position");
         assert!(imp.errors().contains("not valid after the failed step"));
         let mut bad: FmuState = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c, &mut bad), ERR);
@@ -59,10 +49,7 @@ fn a_diverging_step_is_refused_and_a_smaller_retry_succeeds() {
         assert!(close(x, 75.0), "{x}");
         let mut t = f64::NAN;
         assert_eq!(fmi2GetRealStatus(c, 2, &mut t), OK);
-        assert_eq!(
-            t, 0.75,
-            "fmi2LastSuccessfulTime is the end of the good step"
-        );
+        assert_eq!(t, 0.75, "fmi2LastSuccessfulTime is the end of the good step");
         let mut st = good;
         assert_eq!(fmi2FreeFMUstate(c, &mut st), OK);
         fmi2FreeInstance(c);
@@ -136,11 +123,7 @@ fn bad_step_arguments_are_refused_and_change_nothing() {
             imp.take_messages();
             assert_eq!(fmi2DoStep(c, t, h, 1), ERR, "t {t} h {h}");
             assert!(imp.errors().contains("fmi2DoStep"));
-            assert_eq!(
-                get_real(c, vr("position")),
-                0.0,
-                "nothing moved: t {t} h {h}"
-            );
+            assert_eq!(get_real(c, vr("position")), 0.0, "nothing moved: t {t} h {h}");
             assert_eq!(fmi2SetFMUstate(c, saved), OK);
             assert_eq!(fmi2DoStep(c, 0.0, 0.1, 1), OK);
             fmi2FreeInstance(c);

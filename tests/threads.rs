@@ -31,10 +31,7 @@ fn run(imp: &Importer, seed: u64, steps: usize) -> (Vec<u64>, Vec<Vec<u8>>) {
                 let mut size = 0;
                 assert_eq!(fmi2SerializedFMUstateSize(c, st, &mut size), OK);
                 let mut blob = vec![0u8; size];
-                assert_eq!(
-                    fmi2SerializeFMUstate(c, st, blob.as_mut_ptr() as *mut _, size),
-                    OK
-                );
+                assert_eq!(fmi2SerializeFMUstate(c, st, blob.as_mut_ptr() as *mut _, size), OK);
                 blobs.push(blob);
                 // Step on, then go back and step again: the second path is the one kept.
                 assert_eq!(fmi2DoStep(c, t, 0.1, 1), OK);
@@ -42,10 +39,7 @@ fn run(imp: &Importer, seed: u64, steps: usize) -> (Vec<u64>, Vec<Vec<u8>>) {
                 let mut st = st;
                 assert_eq!(fmi2FreeFMUstate(c, &mut st), OK);
             }
-            assert_eq!(
-                fmi2GetReal(c, outputs.as_ptr(), outputs.len(), vals.as_mut_ptr()),
-                OK
-            );
+            assert_eq!(fmi2GetReal(c, outputs.as_ptr(), outputs.len(), vals.as_mut_ptr()), OK);
             bits.extend(vals.iter().map(|x| x.to_bits()));
         }
         fmi2FreeInstance(c);
@@ -60,10 +54,7 @@ fn four_threads_equal_four_sequential_runs_bit_for_bit() {
     let imp = Importer::new();
     let sequential: Vec<_> = seeds.iter().map(|&s| run(&imp, s, steps)).collect();
     let again: Vec<_> = seeds.iter().map(|&s| run(&imp, s, steps)).collect();
-    assert!(
-        sequential == again,
-        "two sequential runs differ: not deterministic"
-    );
+    assert!(sequential == again, "two sequential runs differ: not deterministic");
     let threaded: Vec<_> = std::thread::scope(|scope| {
         let handles: Vec<_> = seeds
             .iter()
@@ -80,10 +71,7 @@ fn four_threads_equal_four_sequential_runs_bit_for_bit() {
     for (i, (a, b)) in sequential.iter().zip(&threaded).enumerate() {
         assert_eq!(a.0.len(), b.0.len());
         let first = a.0.iter().zip(&b.0).position(|(x, y)| x != y);
-        assert_eq!(
-            first, None,
-            "run {i}: threaded output differs at value {first:?}"
-        );
+        assert_eq!(first, None, "run {i}: threaded output differs at value {first:?}");
         assert_eq!(a.1, b.1, "run {i}: serialized states differ");
     }
     // The runs differ from each other (their speeds differ): the comparison is not vacuous.

@@ -176,10 +176,8 @@ fn grid_and_gap(case: &CaseIn) -> Result<GridGap, String> {
             Err("geometry: missing \"hertz\" {a1, b1} or \"gap\" {dx, dy, nx, ny, h}".to_string())
         }
         (Some(hz), None) => {
-            let gi = case
-                .grid
-                .as_ref()
-                .ok_or("grid: required with geometry.hertz (nx, ny, scale)")?;
+            let gi =
+                case.grid.as_ref().ok_or("grid: required with geometry.hertz (nx, ny, scale)")?;
             if !(gi.scale.is_finite() && gi.scale > 1.0 && gi.scale <= 10.0) {
                 return Err(format!(
                     "grid.scale = {}: accepted range is 1 < scale <= 10",
@@ -198,12 +196,8 @@ fn grid_and_gap(case: &CaseIn) -> Result<GridGap, String> {
                     case.normal_force
                 ));
             }
-            let h = Hertz::solve(
-                hz.a1,
-                hz.b1,
-                case.normal_force,
-                case.material.combined_modulus(),
-            )?;
+            let h =
+                Hertz::solve(hz.a1, hz.b1, case.normal_force, case.material.combined_modulus())?;
             let grid = Grid {
                 nx: gi.nx,
                 ny: gi.ny,
@@ -214,12 +208,7 @@ fn grid_and_gap(case: &CaseIn) -> Result<GridGap, String> {
             Ok((grid, grid.quadratic_gap(hz.a1, hz.b1), None))
         }
         (None, Some(g)) => {
-            let grid = Grid {
-                nx: g.nx,
-                ny: g.ny,
-                dx: g.dx,
-                dy: g.dy,
-            };
+            let grid = Grid { nx: g.nx, ny: g.ny, dx: g.dx, dy: g.dy };
             grid.validate().map_err(|e| format!("geometry.gap: {e}"))?;
             if let Some(gi) = &case.grid {
                 if gi.nx != g.nx || gi.ny != g.ny {
@@ -257,20 +246,14 @@ fn solve_case(case: &CaseIn, fields: bool) -> Result<CaseOut, String> {
     let mode = match case.rolling.mode {
         ModeIn::Steady => RollingMode::Steady,
         ModeIn::Transient => RollingMode::Transient {
-            steps: case
-                .rolling
-                .steps
-                .ok_or("rolling.steps: required with mode \"transient\"")?,
+            steps: case.rolling.steps.ok_or("rolling.steps: required with mode \"transient\"")?,
             step_length: case
                 .rolling
                 .step_length
                 .ok_or("rolling.step_length: required with mode \"transient\" (m)")?,
         },
     };
-    let rolling = Rolling {
-        speed: case.rolling.speed,
-        mode,
-    };
+    let rolling = Rolling { speed: case.rolling.speed, mode };
     let law = case.wear.unwrap_or_default();
     law.validate()?;
     let mut solver = ContactSolver::new(grid, case.material)?;
@@ -374,9 +357,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "--fields" => fields = true,
             p if path.is_none() && (p == "-" || !p.starts_with('-')) => path = Some(p),
             other => {
-                return Err(format!(
-                    "railwear contact: unexpected argument '{other}'\n\n{HELP}"
-                ))
+                return Err(format!("railwear contact: unexpected argument '{other}'\n\n{HELP}"))
             }
         }
     }
@@ -448,12 +429,7 @@ mod tests {
         // rolling over 126 steps of dx (6 patch lengths); the two must agree (steady state reached, 1e-3) and
         // --fields must give nx*ny values.
         let hz = Hertz::solve(1.087, 1.6667, 7e4, 8.0769e10 / 0.7).unwrap();
-        let grid = Grid {
-            nx: 21,
-            ny: 21,
-            dx: 2.2 * hz.a / 21.0,
-            dy: 2.2 * hz.b / 21.0,
-        };
+        let grid = Grid { nx: 21, ny: 21, dx: 2.2 * hz.a / 21.0, dy: 2.2 * hz.b / 21.0 };
         let h = grid.quadratic_gap(1.087, 1.6667);
         let gap_case = format!(
             r#"{{"normal_force": 70000.0, "creepage": {{"longitudinal": 0.001, "lateral": 0.0, "spin": 0.0}},
@@ -464,10 +440,7 @@ mod tests {
         );
         let text = format!("[{CASE}, {gap_case}]");
         let out: serde_json::Value = serde_json::from_str(&run_text(&text, true).unwrap()).unwrap();
-        let (a, b) = (
-            out[0]["fx"].as_f64().unwrap(),
-            out[1]["fx"].as_f64().unwrap(),
-        );
+        let (a, b) = (out[0]["fx"].as_f64().unwrap(), out[1]["fx"].as_f64().unwrap());
         assert!((a - b).abs() < 1e-3 * a.abs(), "{a} vs {b}");
         assert_eq!(out[1]["fields"]["pressure"].as_array().unwrap().len(), 441);
         assert_eq!(out[1]["iterations"]["steps"].as_u64().unwrap(), 126);
@@ -483,9 +456,7 @@ mod tests {
         assert!(bad("\"steady\"", "\"sliding\"").contains("sliding"));
         assert!(bad("\"scale\": 1.1", "\"scale\": 0.8").contains("grid.scale"));
         assert!(bad("\"steady\"}", "\"transient\"}").contains("rolling.steps"));
-        assert!(run_text("{\"normal_force\": NaN}", false)
-            .unwrap_err()
-            .contains("invalid JSON"));
+        assert!(run_text("{\"normal_force\": NaN}", false).unwrap_err().contains("invalid JSON"));
         // A gap whose contact patch does not fit: a flat gap puts pressure on the grid's edge.
         let flat = format!(
             r#"{{"normal_force": 1000.0, "creepage": {{"longitudinal": 0.0, "lateral": 0.0, "spin": 0.0}},
@@ -494,8 +465,6 @@ mod tests {
             "rolling": {{"speed": 10.0, "mode": "steady"}}}}"#,
             vec![0.0; 25]
         );
-        assert!(run_text(&flat, false)
-            .unwrap_err()
-            .contains("does not fit the grid"));
+        assert!(run_text(&flat, false).unwrap_err().contains("does not fit the grid"));
     }
 }

@@ -7,7 +7,8 @@ use crate::profile::readers::read_profile_with;
 use crate::profile::{resolve, standard, Profile, ProfileKind};
 
 /// Help text: every option.
-pub const HELP: &str = "railwear geometry: wheelset-track contact geometry (CSV) and equivalent conicity
+pub const HELP: &str =
+    "railwear geometry: wheelset-track contact geometry (CSV) and equivalent conicity
 
 Usage: railwear geometry [OPTIONS]
 
@@ -134,7 +135,9 @@ fn parse(args: &[String]) -> Result<Options, String> {
             "--cant" => {
                 let n = number(opt, v)?;
                 if n != 0.0 && n.abs() < 5.0 {
-                    return Err(format!("--cant: 1:{n} is steeper than 1:5; accepted N >= 5 or 0 (upright)"));
+                    return Err(format!(
+                        "--cant: 1:{n} is steeper than 1:5; accepted N >= 5 or 0 (upright)"
+                    ));
                 }
                 *p = p.with_cant_ratio(n);
             }
@@ -175,7 +178,8 @@ fn write_standard(dir: &str) -> Result<String, String> {
     let mut report = String::new();
     for (name, text) in standard::shipped() {
         let path = std::path::Path::new(dir).join(name);
-        std::fs::write(&path, text).map_err(|e| format!("--write-standard: cannot write {}: {e}", path.display()))?;
+        std::fs::write(&path, text)
+            .map_err(|e| format!("--write-standard: cannot write {}: {e}", path.display()))?;
         report.push_str(&format!("wrote {}\n", path.display()));
     }
     Ok(report)
@@ -188,9 +192,13 @@ fn load(name: &str, kind: ProfileKind, repair: bool) -> Result<Profile, String> 
     if !repair || builtin {
         return resolve(name, kind).map_err(|e| e.to_string());
     }
-    let (p, dropped) = read_profile_with(std::path::Path::new(name), kind, true).map_err(|e| e.to_string())?;
+    let (p, dropped) =
+        read_profile_with(std::path::Path::new(name), kind, true).map_err(|e| e.to_string())?;
     if !dropped.is_empty() {
-        eprintln!("{name}: dropped {} duplicate or folded point(s) at line(s) {dropped:?}", dropped.len());
+        eprintln!(
+            "{name}: dropped {} duplicate or folded point(s) at line(s) {dropped:?}",
+            dropped.len()
+        );
     }
     Ok(p)
 }
@@ -198,11 +206,19 @@ fn load(name: &str, kind: ProfileKind, repair: bool) -> Result<Profile, String> 
 fn render(o: &Options) -> Result<String, String> {
     let wheel = load(&o.wheel, ProfileKind::Wheel, o.repair)?;
     let wheel = wheel.shifted(o.wheel_shift.0, o.wheel_shift.1);
-    let mut rails = [load(&o.rails[LEFT], ProfileKind::Rail, o.repair)?, load(&o.rails[RIGHT], ProfileKind::Rail, o.repair)?];
+    let mut rails = [
+        load(&o.rails[LEFT], ProfileKind::Rail, o.repair)?,
+        load(&o.rails[RIGHT], ProfileKind::Rail, o.repair)?,
+    ];
     if o.rail_mirror {
         rails = [rails[LEFT].flipped(true, false), rails[RIGHT].flipped(true, false)];
     }
-    let model = WheelsetGeometryModel::with_sides([wheel.clone(), wheel], rails, o.placement, Default::default())?;
+    let model = WheelsetGeometryModel::with_sides(
+        [wheel.clone(), wheel],
+        rails,
+        o.placement,
+        Default::default(),
+    )?;
     let mut out = String::from(
         "y_mm,delta_r_mm,roll_mrad,height_mm,\
          left_n,left_contact_angle_rad,left_rolling_radius_mm,left_wheel_y_mm,left_rail_y_mm,\
@@ -219,7 +235,12 @@ fn render(o: &Options) -> Result<String, String> {
                 let dr = r.rolling_radius - l.rolling_radius;
                 ys.push(y * 1e-3);
                 drs.push(dr);
-                out.push_str(&format!("{y:.4},{:.6},{:.6},{:.6}", dr * 1e3, g.roll * 1e3, g.height * 1e3));
+                out.push_str(&format!(
+                    "{y:.4},{:.6},{:.6},{:.6}",
+                    dr * 1e3,
+                    g.roll * 1e3,
+                    g.height * 1e3
+                ));
                 for (side, c) in [(LEFT, l), (RIGHT, r)] {
                     out.push_str(&format!(
                         ",{},{:.6},{:.6},{:.4},{:.4}",
@@ -236,11 +257,16 @@ fn render(o: &Options) -> Result<String, String> {
         }
     }
     for &a in &o.amplitudes {
-        match (equivalent_conicity_klingel(&ys, &drs, a * 1e-3), equivalent_conicity(&ys, &drs, a * 1e-3)) {
+        match (
+            equivalent_conicity_klingel(&ys, &drs, a * 1e-3),
+            equivalent_conicity(&ys, &drs, a * 1e-3),
+        ) {
             (Ok(k), Ok(r)) => out.push_str(&format!(
                 "# equivalent_conicity amplitude_mm={a} lambda_e={k:.5} regression={r:.5}\n"
             )),
-            (Err(e), _) | (_, Err(e)) => out.push_str(&format!("# equivalent_conicity amplitude_mm={a}: {e}\n")),
+            (Err(e), _) | (_, Err(e)) => {
+                out.push_str(&format!("# equivalent_conicity amplitude_mm={a}: {e}\n"))
+            }
         }
     }
     Ok(out)
@@ -294,9 +320,26 @@ mod tests {
     #[test]
     fn help_documents_every_option() {
         for opt in [
-            "--wheel ", "--rail ", "--rail-left", "--rail-right", "--wheel-shift", "--gauge ", "--gauge-depth", "--cant",
-            "--back-to-back", "--datum", "--radius", "--y-min", "--y-max", "--y-step", "--yaw", "--amplitudes",
-            "--write-standard", "--help", "--repair", "--rail-mirror",
+            "--wheel ",
+            "--rail ",
+            "--rail-left",
+            "--rail-right",
+            "--wheel-shift",
+            "--gauge ",
+            "--gauge-depth",
+            "--cant",
+            "--back-to-back",
+            "--datum",
+            "--radius",
+            "--y-min",
+            "--y-max",
+            "--y-step",
+            "--yaw",
+            "--amplitudes",
+            "--write-standard",
+            "--help",
+            "--repair",
+            "--rail-mirror",
         ] {
             assert!(HELP.contains(opt), "{opt} missing from --help");
         }
@@ -311,7 +354,8 @@ mod tests {
         let out = render(&o).unwrap();
         let rows: Vec<&str> = out.lines().filter(|l| !l.starts_with('#')).collect();
         assert_eq!(rows.len(), 6);
-        let dr: Vec<f64> = rows[1..].iter().map(|r| r.split(',').nth(1).unwrap().parse().unwrap()).collect();
+        let dr: Vec<f64> =
+            rows[1..].iter().map(|r| r.split(',').nth(1).unwrap().parse().unwrap()).collect();
         assert!(dr[2].abs() < 1e-9);
         assert!((dr[0] + dr[4]).abs() < 1e-6 && (dr[1] + dr[3]).abs() < 1e-6);
         assert!(out.contains("amplitude_mm=1 lambda_e="));

@@ -169,7 +169,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
     } else {
         println!("{}", table(&p, r.outputs()));
         let sim_time = r.simulation().state().time;
-        println!("wall time {wall:.1} s for {sim_time:.2} s simulated ({} contact samples)", r.outputs().samples);
+        println!(
+            "wall time {wall:.1} s for {sim_time:.2} s simulated ({} contact samples)",
+            r.outputs().samples
+        );
     }
     Ok(())
 }
@@ -189,7 +192,10 @@ pub fn table(p: &CurvingParams, o: &CurvingOutputs) -> String {
         o.passes,
         o.real_passes
     );
-    s.push_str(&format!("{:<44}{:>12}{:>12}{:>12}{:>12}\n", "", "wheel 1", "wheel 2", "wheel 3", "wheel 4"));
+    s.push_str(&format!(
+        "{:<44}{:>12}{:>12}{:>12}{:>12}\n",
+        "", "wheel 1", "wheel 2", "wheel 3", "wheel 4"
+    ));
     let row = |name: &str, f: &dyn Fn(usize) -> f64, fmt: &dyn Fn(f64) -> String| {
         let mut r = format!("{name:<44}");
         for k in 0..4 {
@@ -216,7 +222,12 @@ pub fn table(p: &CurvingParams, o: &CurvingOutputs) -> String {
     s += &row("Wear volume, last pass (mm3/mm)", &|k| o.wear_volume_at_analysis[k] * 1e6, &e);
     s.push_str(&format!("{:<44}{:>12}{:>12}\n", "", "wheelset 1", "wheelset 2"));
     let ws = &o.wheelsets_at_analysis;
-    s.push_str(&format!("{:<44}{:>12.3}{:>12.3}\n", "Wheelset lateral displacement (mm)", ws[0].lateral * 1e3, ws[1].lateral * 1e3));
+    s.push_str(&format!(
+        "{:<44}{:>12.3}{:>12.3}\n",
+        "Wheelset lateral displacement (mm)",
+        ws[0].lateral * 1e3,
+        ws[1].lateral * 1e3
+    ));
     s.push_str(&format!(
         "{:<44}{:>12.3}{:>12.3}\n",
         "Wheelset attack angle (deg)",
@@ -225,8 +236,18 @@ pub fn table(p: &CurvingParams, o: &CurvingOutputs) -> String {
     ));
     s.push_str(&format!("{:<44}{:>12}{:>12}\n", "", "left/high", "right/low"));
     let r = &o.rails;
-    s.push_str(&format!("{:<44}{:>12.3e}{:>12.3e}\n", "Worn area, analysis section (mm2)", r[0].worn_area * 1e6, r[1].worn_area * 1e6));
-    s.push_str(&format!("{:<44}{:>12.3e}{:>12.3e}\n", "Largest wear depth (mm)", r[0].max_depth * 1e3, r[1].max_depth * 1e3));
+    s.push_str(&format!(
+        "{:<44}{:>12.3e}{:>12.3e}\n",
+        "Worn area, analysis section (mm2)",
+        r[0].worn_area * 1e6,
+        r[1].worn_area * 1e6
+    ));
+    s.push_str(&format!(
+        "{:<44}{:>12.3e}{:>12.3e}\n",
+        "Largest wear depth (mm)",
+        r[0].max_depth * 1e3,
+        r[1].max_depth * 1e3
+    ));
     s.push_str(&format!(
         "{:<44}{:>12.3e}{:>12.3e}",
         "Cumulative wear volume (mm3)",

@@ -41,11 +41,7 @@ pub struct Convolver {
 
 impl std::fmt::Debug for Convolver {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "Convolver({}x{} padded {}x{})",
-            self.nx, self.ny, self.px, self.py
-        )
+        write!(f, "Convolver({}x{} padded {}x{})", self.nx, self.ny, self.px, self.py)
     }
 }
 
@@ -62,11 +58,7 @@ impl Convolver {
         let fy = planner.plan_fft_forward(py);
         let ix = planner.plan_fft_inverse(px);
         let iy = planner.plan_fft_inverse(py);
-        let s = [&fx, &fy, &ix, &iy]
-            .iter()
-            .map(|f| f.get_inplace_scratch_len())
-            .max()
-            .unwrap_or(0);
+        let s = [&fx, &fy, &ix, &iy].iter().map(|f| f.get_inplace_scratch_len()).max().unwrap_or(0);
         Convolver {
             nx,
             ny,
@@ -94,9 +86,7 @@ impl Convolver {
     pub fn spectrum(&mut self, kernel: &[f64]) -> Spectrum {
         let (nx, ny, px, py) = (self.nx as isize, self.ny as isize, self.px, self.py);
         let width = (2 * nx - 1) as usize;
-        self.buf
-            .iter_mut()
-            .for_each(|c| *c = Complex::new(0.0, 0.0));
+        self.buf.iter_mut().for_each(|c| *c = Complex::new(0.0, 0.0));
         for dj in -(ny - 1)..ny {
             for di in -(nx - 1)..nx {
                 let k = kernel[((dj + ny - 1) as usize) * width + (di + nx - 1) as usize];
@@ -105,11 +95,9 @@ impl Convolver {
                 self.buf[r * px + c] = Complex::new(k, 0.0);
             }
         }
-        self.fx
-            .process_with_scratch(&mut self.buf, &mut self.scratch);
+        self.fx.process_with_scratch(&mut self.buf, &mut self.scratch);
         transpose(&self.buf, &mut self.tbuf, px, py, py);
-        self.fy
-            .process_with_scratch(&mut self.tbuf, &mut self.scratch);
+        self.fy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
         let scale = 1.0 / (px * py) as f64;
         Spectrum(self.tbuf.iter().map(|c| c * scale).collect())
     }
@@ -119,43 +107,33 @@ impl Convolver {
     /// transformed in x.
     fn forward(&mut self, value: impl Fn(usize, usize) -> Complex<f64>) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
-        self.buf[..ny * px]
-            .iter_mut()
-            .for_each(|c| *c = Complex::new(0.0, 0.0));
+        self.buf[..ny * px].iter_mut().for_each(|c| *c = Complex::new(0.0, 0.0));
         for j in 0..ny {
             for i in 0..nx {
                 self.buf[j * px + i] = value(i, j);
             }
         }
-        self.fx
-            .process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
+        self.fx.process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
         // Transposed: column c of the x-spectrum becomes row c (length py); zero-padded in y.
         for c in 0..px {
             let row = &mut self.tbuf[c * py..(c + 1) * py];
             for (j, v) in row.iter_mut().enumerate() {
-                *v = if j < ny {
-                    self.buf[j * px + c]
-                } else {
-                    Complex::new(0.0, 0.0)
-                };
+                *v = if j < ny { self.buf[j * px + c] } else { Complex::new(0.0, 0.0) };
             }
         }
-        self.fy
-            .process_with_scratch(&mut self.tbuf, &mut self.scratch);
+        self.fy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
     }
 
     /// Inverse of `forward` for the spectrum in `tbuf`: the ny wanted rows end in `buf`.
     fn inverse(&mut self) {
         let (ny, px, py) = (self.ny, self.px, self.py);
-        self.iy
-            .process_with_scratch(&mut self.tbuf, &mut self.scratch);
+        self.iy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
         for j in 0..ny {
             for c in 0..px {
                 self.buf[j * px + c] = self.tbuf[c * py + j];
             }
         }
-        self.ix
-            .process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
+        self.ix.process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
     }
 
     /// out = kernel * input (linear convolution on the grid), fields nx x ny, x fastest.
@@ -168,11 +146,7 @@ impl Convolver {
     /// so after the inverse y transform G(-c, j) = conj G(c, j)); the inverse x transform again
     /// takes two real output rows as one complex row.
     pub fn convolve(&mut self, spec: &Spectrum, input: &[f64], out: &mut [f64]) {
-        let at = Placement {
-            stride: self.nx,
-            i0: 0,
-            j0: 0,
-        };
+        let at = Placement { stride: self.nx, i0: 0, j0: 0 };
         self.convolve_placed(spec, input, out, at);
     }
 
@@ -200,15 +174,10 @@ impl Convolver {
         for m in 0..pairs {
             let b = &mut self.buf[m * px..(m + 1) * px];
             for (i, v) in b.iter_mut().enumerate() {
-                *v = if i < nx {
-                    Complex::new(row(2 * m, i), row(2 * m + 1, i))
-                } else {
-                    zero
-                };
+                *v = if i < nx { Complex::new(row(2 * m, i), row(2 * m + 1, i)) } else { zero };
             }
         }
-        self.fx
-            .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
+        self.fx.process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
         for c in 0..cols {
             let cm = (px - c) % px;
             let t = &mut self.tbuf[c * py..(c + 1) * py];
@@ -246,8 +215,7 @@ impl Convolver {
                 *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
             }
         }
-        self.ix
-            .process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
+        self.ix.process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
         for j in 0..ny {
             let b = &self.buf[(j / 2) * px..(j / 2) * px + nx];
             let o = &mut out[base + j * at.stride..base + j * at.stride + nx];
@@ -290,10 +258,7 @@ fn combine(z: &[Complex<f64>], spec: &Spectrum2, out: &mut [Complex<f64>], px: u
     for c in 0..px {
         let cm = if c == 0 { 0 } else { px - c };
         let (zr, zm) = (&z[c * py..(c + 1) * py], &z[cm * py..(cm + 1) * py]);
-        let (al, be) = (
-            &spec.alpha[c * py..(c + 1) * py],
-            &spec.beta[c * py..(c + 1) * py],
-        );
+        let (al, be) = (&spec.alpha[c * py..(c + 1) * py], &spec.beta[c * py..(c + 1) * py]);
         let o = &mut out[c * py..(c + 1) * py];
         // r = 0 pairs with 0, r > 0 with py - r.
         let mul = |a: Complex<f64>, b: Complex<f64>, x: Complex<f64>, y: Complex<f64>| {
@@ -304,11 +269,8 @@ fn combine(z: &[Complex<f64>], spec: &Spectrum2, out: &mut [Complex<f64>], px: u
             )
         };
         o[0] = mul(al[0], be[0], zr[0], zm[0]);
-        for (r, ((ov, (a, b)), x)) in o[1..]
-            .iter_mut()
-            .zip(al[1..].iter().zip(&be[1..]))
-            .zip(&zr[1..])
-            .enumerate()
+        for (r, ((ov, (a, b)), x)) in
+            o[1..].iter_mut().zip(al[1..].iter().zip(&be[1..])).zip(&zr[1..]).enumerate()
         {
             *ov = mul(*a, *b, *x, zm[py - 1 - r]);
         }
@@ -332,11 +294,7 @@ impl Convolver {
         out1: &mut [f64],
         out2: &mut [f64],
     ) {
-        let at = Placement {
-            stride: self.nx,
-            i0: 0,
-            j0: 0,
-        };
+        let at = Placement { stride: self.nx, i0: 0, j0: 0 };
         self.convolve2_placed(spec, [in1, in2], [out1, out2], at);
     }
 
@@ -364,10 +322,7 @@ impl Convolver {
         for j in 0..self.ny {
             let o = base + j * at.stride;
             let (o1, o2) = (&mut out1[o..o + nx], &mut out2[o..o + nx]);
-            for ((a, b), v) in o1
-                .iter_mut()
-                .zip(o2.iter_mut())
-                .zip(&self.buf[j * px..j * px + nx])
+            for ((a, b), v) in o1.iter_mut().zip(o2.iter_mut()).zip(&self.buf[j * px..j * px + nx])
             {
                 *a = v.re;
                 *b = v.im;
@@ -413,12 +368,9 @@ mod tests {
     fn check_against_direct_sum(nx: usize, ny: usize) {
         // Reference: the direct double sum; tolerance 1e-12 relative (round-off only).
         let width = 2 * nx - 1;
-        let kernel: Vec<f64> = (0..width * (2 * ny - 1))
-            .map(|k| ((k * 37 % 11) as f64) - 4.3)
-            .collect();
-        let input: Vec<f64> = (0..nx * ny)
-            .map(|k| ((k * 13 % 7) as f64) * 0.5 - 1.0)
-            .collect();
+        let kernel: Vec<f64> =
+            (0..width * (2 * ny - 1)).map(|k| ((k * 37 % 11) as f64) - 4.3).collect();
+        let input: Vec<f64> = (0..nx * ny).map(|k| ((k * 13 % 7) as f64) * 0.5 - 1.0).collect();
         let mut conv = Convolver::new(nx, ny);
         let spec = conv.spectrum(&kernel);
         let mut out = vec![0.0; nx * ny];
@@ -450,19 +402,9 @@ mod tests {
         let k2: Vec<f64> = kernel.iter().map(|v| v * 0.3 + 1.0).collect();
         let k3: Vec<f64> = kernel.iter().rev().cloned().collect();
         let in2: Vec<f64> = input.iter().map(|v| v * v - 0.2).collect();
-        let (s1, s2, s3) = (
-            conv.spectrum(&kernel),
-            conv.spectrum(&k2),
-            conv.spectrum(&k3),
-        );
+        let (s1, s2, s3) = (conv.spectrum(&kernel), conv.spectrum(&k2), conv.spectrum(&k3));
         let (mut o1, mut o2) = (vec![0.0; nx * ny], vec![0.0; nx * ny]);
-        conv.convolve2(
-            &Spectrum2::new([&s1, &s2, &s3]),
-            &input,
-            &in2,
-            &mut o1,
-            &mut o2,
-        );
+        conv.convolve2(&Spectrum2::new([&s1, &s2, &s3]), &input, &in2, &mut o1, &mut o2);
         let mut t = vec![0.0; nx * ny];
         let mut r1 = vec![0.0; nx * ny];
         let mut r2 = vec![0.0; nx * ny];
@@ -475,18 +417,8 @@ mod tests {
         conv.convolve(&s3, &in2, &mut t);
         r2.iter_mut().zip(&t).for_each(|(a, b)| *a += b);
         for k in 0..nx * ny {
-            assert!(
-                (o1[k] - r1[k]).abs() < 1e-12 * (1.0 + r1[k].abs()),
-                "{} vs {}",
-                o1[k],
-                r1[k]
-            );
-            assert!(
-                (o2[k] - r2[k]).abs() < 1e-12 * (1.0 + r2[k].abs()),
-                "{} vs {}",
-                o2[k],
-                r2[k]
-            );
+            assert!((o1[k] - r1[k]).abs() < 1e-12 * (1.0 + r1[k].abs()), "{} vs {}", o1[k], r1[k]);
+            assert!((o2[k] - r2[k]).abs() < 1e-12 * (1.0 + r2[k].abs()), "{} vs {}", o2[k], r2[k]);
         }
     }
 }

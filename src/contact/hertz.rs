@@ -65,12 +65,7 @@ impl Hertz {
     /// Solve for gap h = ax2 x^2 + by2 y^2 (1/m), load `load` (N), combined modulus `e_star`
     /// = G / (1 - nu) (Pa).
     pub fn solve(ax2: f64, by2: f64, load: f64, e_star: f64) -> Result<Hertz, String> {
-        for (name, v) in [
-            ("a1", ax2),
-            ("b1", by2),
-            ("normal_force", load),
-            ("E*", e_star),
-        ] {
+        for (name, v) in [("a1", ax2), ("b1", by2), ("normal_force", load), ("E*", e_star)] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("Hertz: {name} = {v} must be finite and > 0"));
             }
@@ -105,11 +100,7 @@ impl Hertz {
         };
         let p0 = 3.0 * load / (2.0 * std::f64::consts::PI * long * short);
         let approach = p0 * short * k / e_star;
-        let (a, b) = if ax2 <= by2 {
-            (long, short)
-        } else {
-            (short, long)
-        };
+        let (a, b) = if ax2 <= by2 { (long, short) } else { (short, long) };
         Ok(Hertz { a, b, p0, approach })
     }
 }
@@ -122,10 +113,7 @@ mod tests {
     fn elliptic_integrals_match_tables() {
         // A&S table 17.1/17.2: K(sin 30 deg) = 1.685750355, E(sin 30 deg) = 1.467462209; 1e-9.
         let (k, e) = elliptic_ke(0.5);
-        assert!(
-            (k - 1.685_750_355).abs() < 1e-9 && (e - 1.467_462_209).abs() < 1e-9,
-            "{k} {e}"
-        );
+        assert!((k - 1.685_750_355).abs() < 1e-9 && (e - 1.467_462_209).abs() < 1e-9, "{k} {e}");
         let (k0, e0) = elliptic_ke(0.0);
         assert!((k0 - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && (e0 - k0).abs() < 1e-15);
     }
@@ -139,10 +127,7 @@ mod tests {
         let h = Hertz::solve(1.0 / 0.92, 1.0 / 0.6, 70e3, e_star).unwrap();
         let close = |x: f64, r: f64| (x - r).abs() < 1e-3 * r;
         assert!(close(h.a * 1e3, 6.359) && close(h.b * 1e3, 4.783), "{h:?}");
-        assert!(
-            close(h.p0 / 1e6, 1098.8) && close(h.area() * 1e6, 95.56),
-            "{h:?}"
-        );
+        assert!(close(h.p0 / 1e6, 1098.8) && close(h.area() * 1e6, 95.56), "{h:?}");
         assert!(close(h.approach * 1e6, 82.1), "{h:?}");
         let h = Hertz::solve(1.0 / 0.92, 1.0 / 0.6, 10e3, e_star).unwrap();
         assert!(

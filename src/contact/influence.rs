@@ -171,10 +171,7 @@ impl Kernels {
 mod tests {
     use super::*;
 
-    const M: Material = Material {
-        shear_modulus: 8.0769e10,
-        poisson: 0.3,
-    };
+    const M: Material = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
 
     /// Gauss-Legendre 2D quadrature of the point-load kernels over the element (only for field
     /// points outside the element, where the integrand is smooth).
@@ -193,12 +190,7 @@ mod tests {
         ];
         let nu = M.poisson;
         let s = 1.0 / (std::f64::consts::PI * M.shear_modulus);
-        let mut c = Coefficients {
-            a33: 0.0,
-            a11: 0.0,
-            a22: 0.0,
-            a12: 0.0,
-        };
+        let mut c = Coefficients { a33: 0.0, a11: 0.0, a22: 0.0, a12: 0.0 };
         for &(u, wu) in &nodes {
             for &(v, wv) in &nodes {
                 let w = wu * wv * hx * hy;
@@ -218,12 +210,7 @@ mod tests {
         // Independent reference: numerical integration of Boussinesq/Cerruti over the element.
         // Field points two or more element sizes away: Gauss error < 1e-6 relative there.
         let (hx, hy) = (0.4e-3, 0.3e-3);
-        for &(x, y) in &[
-            (2.0e-3, 0.0),
-            (0.0, 1.9e-3),
-            (1.6e-3, -2.2e-3),
-            (-3.0e-3, 1.1e-3),
-        ] {
+        for &(x, y) in &[(2.0e-3, 0.0), (0.0, 1.9e-3), (1.6e-3, -2.2e-3), (-3.0e-3, 1.1e-3)] {
             let a = coefficients(x, y, hx, hy, &M);
             let b = quad(x, y, hx, hy);
             let tol = 1e-6 * b.a33.abs();

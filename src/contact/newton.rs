@@ -201,10 +201,7 @@ impl Inverse {
                         .iter_mut()
                         .zip(&pa[c..])
                         .for_each(|(v, p)| *v -= l * p);
-                    inv[r * n..(r + 1) * n]
-                        .iter_mut()
-                        .zip(&pi)
-                        .for_each(|(v, p)| *v -= l * p);
+                    inv[r * n..(r + 1) * n].iter_mut().zip(&pi).for_each(|(v, p)| *v -= l * p);
                 }
             }
         }
@@ -264,10 +261,7 @@ impl StickInverses {
             }
             m
         };
-        let inv = Arc::new([
-            Inverse::new(dense(&k.a11), h)?,
-            Inverse::new(dense(&k.a22), h)?,
-        ]);
+        let inv = Arc::new([Inverse::new(dense(&k.a11), h)?, Inverse::new(dense(&k.a22), h)?]);
         let size = |entry: &(Vec<usize>, Arc<[Inverse; 2]>)| 2 * entry.0.len() * entry.0.len();
         let mut held: usize = self.0.iter().map(size).sum::<usize>() + 2 * h * h;
         while !self.0.is_empty() && (self.0.len() >= MAX_CACHED || held > MAX_CACHED_VALUES) {
@@ -301,11 +295,7 @@ impl LineFactor {
             }
             m
         };
-        let stick_inverses = if h > 0 {
-            Some(cache.get(k, un, &ix)?)
-        } else {
-            None
-        };
+        let stick_inverses = if h > 0 { Some(cache.get(k, un, &ix)?) } else { None };
         let (mut dex, mut dey) = (vec![0.0; h * ns], vec![0.0; h * ns]);
         let (mut fx, mut fy) = (vec![0.0; ns * h], vec![0.0; ns * h]);
         let mut g = dense(&is, &|a, b| {
@@ -319,17 +309,12 @@ impl LineFactor {
             let [l11, l22] = &**inv;
             let (mut col, mut tmp) = (vec![0.0; h], Vec::with_capacity(h));
             for (y, &b) in is.iter().enumerate() {
-                for (comp, (lu, idx, de)) in [(l11, &ix, &mut dex), (l22, &iy, &mut dey)]
-                    .into_iter()
-                    .enumerate()
+                for (comp, (lu, idx, de)) in
+                    [(l11, &ix, &mut dex), (l22, &iy, &mut dey)].into_iter().enumerate()
                 {
                     for (x, &a) in idx.iter().enumerate() {
                         let (k11, _, k22) = coef(&un[a], &un[b]);
-                        col[x] = if comp == 0 {
-                            k11 * un[b].q[0]
-                        } else {
-                            k22 * un[b].q[1]
-                        };
+                        col[x] = if comp == 0 { k11 * un[b].q[0] } else { k22 * un[b].q[1] };
                     }
                     lu.apply_in_place(&mut col, &mut tmp);
                     for x in 0..h {
@@ -358,17 +343,7 @@ impl LineFactor {
             1..=LU_ABOVE => Some(Schur::Inverse(Inverse::new(g, ns)?)),
             _ => Some(Schur::Lu(Lu::factor(g, ns)?)),
         };
-        Ok(LineFactor {
-            ix,
-            iy,
-            is,
-            stick_inverses,
-            dex,
-            dey,
-            fx,
-            fy,
-            schur,
-        })
+        Ok(LineFactor { ix, iy, is, stick_inverses, dex, dey, fx, fy, schur })
     }
 
     /// v <- (line block)^-1 v; `scratch` is work space.
@@ -416,12 +391,7 @@ impl LineFactor {
 /// Contact elements by line: (row j, grid indices in x order).
 fn lines(g: &Grid, contact: &[bool]) -> Vec<Vec<usize>> {
     (0..g.ny)
-        .map(|j| {
-            (0..g.nx)
-                .map(|i| j * g.nx + i)
-                .filter(|&e| contact[e])
-                .collect()
-        })
+        .map(|j| (0..g.nx).map(|i| j * g.nx + i).filter(|&e| contact[e]).collect())
         .filter(|l: &Vec<usize>| !l.is_empty())
         .collect()
 }
@@ -445,20 +415,8 @@ impl Work {
             for &e in line {
                 let i = e % g.nx;
                 if stick[e] {
-                    self.unknowns.push(Unknown {
-                        e,
-                        i,
-                        q: [1.0, 0.0],
-                        c: 0.0,
-                        slip: false,
-                    });
-                    self.unknowns.push(Unknown {
-                        e,
-                        i,
-                        q: [0.0, 1.0],
-                        c: 0.0,
-                        slip: false,
-                    });
+                    self.unknowns.push(Unknown { e, i, q: [1.0, 0.0], c: 0.0, slip: false });
+                    self.unknowns.push(Unknown { e, i, q: [0.0, 1.0], c: 0.0, slip: false });
                 } else {
                     let norm = norm2(p[0][e], p[1][e]);
                     let t = [p[0][e] / norm, p[1][e] / norm];
@@ -611,11 +569,7 @@ fn gmres(
                 col[i + 1] = -sn[i] * a + cs[i] * b;
             }
             let rho = col[j].hypot(col[j + 1]);
-            let (c, s) = if rho > 0.0 {
-                (col[j] / rho, col[j + 1] / rho)
-            } else {
-                (1.0, 0.0)
-            };
+            let (c, s) = if rho > 0.0 { (col[j] / rho, col[j + 1] / rho) } else { (1.0, 0.0) };
             col[j] = rho;
             col[j + 1] = 0.0;
             cs[j] = c;
@@ -637,20 +591,12 @@ fn gmres(
                     for (hl, yl) in gm.h[i + 1..m].iter().zip(&y[i + 1..m]) {
                         t -= hl[i] * yl;
                     }
-                    y[i] = if gm.h[i][i] != 0.0 {
-                        t / gm.h[i][i]
-                    } else {
-                        0.0
-                    };
+                    y[i] = if gm.h[i][i] != 0.0 { t / gm.h[i][i] } else { 0.0 };
                 }
                 for (l, &yi) in y[..m].iter().enumerate() {
                     x.iter_mut().zip(&gm.z[l]).for_each(|(a, b)| *a += yi * b);
-                    ks1.iter_mut()
-                        .zip(&gm.k1[l])
-                        .for_each(|(a, b)| *a += yi * b);
-                    ks2.iter_mut()
-                        .zip(&gm.k2[l])
-                        .for_each(|(a, b)| *a += yi * b);
+                    ks1.iter_mut().zip(&gm.k1[l]).for_each(|(a, b)| *a += yi * b);
+                    ks2.iter_mut().zip(&gm.k2[l]).for_each(|(a, b)| *a += yi * b);
                 }
                 if done {
                     break 'outer total;
@@ -853,10 +799,7 @@ pub(super) fn solve(
         products += 1;
     }
     loop {
-        let pmax = (0..n)
-            .map(|e| norm2(p1[e], p2[e]))
-            .fold(0.0, f64::max)
-            .max(1e-12 * gmax);
+        let pmax = (0..n).map(|e| norm2(p1[e], p2[e])).fold(0.0, f64::max).max(1e-12 * gmax);
         let tol = tolerance * pmax;
         if !changed && (last_step <= tol || small) {
             if !exact {
@@ -879,13 +822,7 @@ pub(super) fn solve(
                     s2[e] = 0.0;
                 }
             }
-            return Ok(Solved {
-                converged: true,
-                iterations: steps,
-                products,
-                s1,
-                s2,
-            });
+            return Ok(Solved { converged: true, iterations: steps, products, s1, s2 });
         }
         if steps == MAX_NEWTON {
             break;
@@ -894,11 +831,7 @@ pub(super) fn solve(
         work.factor(tk, &lines, stick, inverses)?;
         let m = work.unknowns.len();
         rhs.clear();
-        rhs.extend(
-            work.unknowns
-                .iter()
-                .map(|un| -(un.q[0] * s1[un.e] + un.q[1] * s2[un.e])),
-        );
+        rhs.extend(work.unknowns.iter().map(|un| -(un.q[0] * s1[un.e] + un.q[1] * s2[un.e])));
         est.clear();
         if !changed && last_step.is_finite() {
             // The line-preconditioned residual M^-1 F estimates the next Newton step (traction
@@ -979,13 +912,7 @@ pub(super) fn solve(
             exact = true;
         }
     }
-    Ok(Solved {
-        converged: false,
-        iterations: steps,
-        products,
-        s1: Vec::new(),
-        s2: Vec::new(),
-    })
+    Ok(Solved { converged: false, iterations: steps, products, s1: Vec::new(), s2: Vec::new() })
 }
 
 #[cfg(test)]
@@ -1000,12 +927,7 @@ mod tests {
         // own model) the fit recovers 1/L1, 1/L2 and the stick traction k |W| / L at the k-th
         // element from the leading edge; where that exceeds g the traction is g times its
         // direction (slip). Tolerance 1e-12 relative (round-off).
-        let g = Grid {
-            nx: 6,
-            ny: 3,
-            dx: 1e-3,
-            dy: 1e-3,
-        };
+        let g = Grid { nx: 6, ny: 3, dx: 1e-3, dy: 1e-3 };
         let contact: Vec<bool> = (0..g.len())
             .map(|e| {
                 let (i, j) = (e % g.nx, e / g.nx);
@@ -1037,44 +959,24 @@ mod tests {
         let mut p1: Vec<f64> = (0..g.len()).map(|e| -rank(e) * w1 * inv1).collect();
         let mut p2: Vec<f64> = (0..g.len()).map(|e| -rank(e) * w2 * inv2).collect();
         let mut stick = contact.clone();
-        assert!(strip_start(
-            &st,
-            &lines(&g, &contact),
-            [&mut p1, &mut p2],
-            &mut stick
-        ));
+        assert!(strip_start(&st, &lines(&g, &contact), [&mut p1, &mut p2], &mut stick));
         for e in (0..g.len()).filter(|&e| contact[e]) {
             let q = [-rank(e) * w1 * inv1, -rank(e) * w2 * inv2];
             let t = q[0].hypot(q[1]);
-            let (want, sticks) = if t <= bound {
-                (q, true)
-            } else {
-                ([q[0] * bound / t, q[1] * bound / t], false)
-            };
+            let (want, sticks) =
+                if t <= bound { (q, true) } else { ([q[0] * bound / t, q[1] * bound / t], false) };
             assert_eq!(stick[e], sticks, "element {e}");
             for (got, w) in [(p1[e], want[0]), (p2[e], want[1])] {
-                assert!(
-                    (got - w).abs() <= 1e-12 * bound,
-                    "element {e}: {got} vs {w}"
-                );
+                assert!((got - w).abs() <= 1e-12 * bound, "element {e}: {got} vs {w}");
             }
         }
         // Two slipping elements per full line (ranks 3 and 4), none in the short segments.
         assert_eq!(stick.iter().filter(|s| !**s).count() - (g.len() - 11), 4);
         // No rigid slip: degenerate fit, nothing changed.
         let zero = vec![0.0; g.len()];
-        let st0 = Step {
-            b1: &zero,
-            b2: &zero,
-            ..st
-        };
+        let st0 = Step { b1: &zero, b2: &zero, ..st };
         let before = p1.clone();
-        assert!(!strip_start(
-            &st0,
-            &lines(&g, &contact),
-            [&mut p1, &mut p2],
-            &mut stick
-        ));
+        assert!(!strip_start(&st0, &lines(&g, &contact), [&mut p1, &mut p2], &mut stick));
         assert_eq!(p1, before);
     }
 
@@ -1083,26 +985,15 @@ mod tests {
         // Reference: the cache's contract. A pattern asked for again is served from the cache
         // (the same shared inverse, equal to a fresh one to the bit); 70 distinct patterns
         // leave at most MAX_CACHED; the inverse times its matrix is the identity (1e-12).
-        let m = super::super::Material {
-            shear_modulus: 8.0769e10,
-            poisson: 0.3,
-        };
+        let m = super::super::Material { shear_modulus: 8.0769e10, poisson: 0.3 };
         let k = Kernels::new(72, 2, 1e-3, 1e-3, 0.0, &m);
-        let unknown = |i: usize| Unknown {
-            e: i,
-            i,
-            q: [1.0, 0.0],
-            c: 0.0,
-            slip: false,
-        };
+        let unknown = |i: usize| Unknown { e: i, i, q: [1.0, 0.0], c: 0.0, slip: false };
         let mut cache = StickInverses::default();
         let pair = |d: usize| [unknown(3), unknown(3 + d)];
         let first = cache.get(&k, &pair(2), &[0, 1]).expect("regular");
         let again = cache.get(&k, &pair(2), &[0, 1]).expect("regular");
         assert!(Arc::ptr_eq(&first, &again));
-        let fresh = StickInverses::default()
-            .get(&k, &pair(2), &[0, 1])
-            .expect("regular");
+        let fresh = StickInverses::default().get(&k, &pair(2), &[0, 1]).expect("regular");
         assert_eq!(first[0].inv, fresh[0].inv);
         // [A11(0) A11(-2); A11(2) A11(0)] times its inverse.
         let a = [
@@ -1151,9 +1042,6 @@ mod tests {
                 assert!((v - e).abs() < 1e-12, "({r}, {c}): {v}");
             }
         }
-        assert!(
-            Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(),
-            "singular"
-        );
+        assert!(Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(), "singular");
     }
 }

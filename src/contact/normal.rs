@@ -24,10 +24,7 @@ pub struct NormalOptions {
 
 impl Default for NormalOptions {
     fn default() -> Self {
-        NormalOptions {
-            tolerance: 1e-8,
-            max_iterations: 1000,
-        }
+        NormalOptions { tolerance: 1e-8, max_iterations: 1000 }
     }
 }
 
@@ -66,10 +63,7 @@ impl NormalSolution {
 
 fn check_field(name: &str, f: &[f64], n: usize) -> Result<(), String> {
     if f.len() != n {
-        return Err(format!(
-            "{name}: {} values given, the grid has {n} elements",
-            f.len()
-        ));
+        return Err(format!("{name}: {} values given, the grid has {n} elements", f.len()));
     }
     if let Some(k) = f.iter().position(|v| !v.is_finite()) {
         return Err(format!("{name}[{k}] = {}: must be finite", f[k]));
@@ -123,11 +117,7 @@ impl ContactSolver {
                 self.normal_spectra.len() - 1
             }
         };
-        let at = Placement {
-            stride: g.nx,
-            i0: win.i0,
-            j0: win.j0,
-        };
+        let at = Placement { stride: g.nx, i0: win.i0, j0: win.j0 };
         conv.convolve_placed(&self.normal_spectra[idx].1, input, out, at);
     }
 
@@ -212,9 +202,7 @@ impl ContactSolver {
                 let s: f64 = w.pressure.iter().sum::<f64>() * a0;
                 w.pressure.iter().map(|v| v * load / s).collect()
             }
-            _ => self
-                .hertz_like_start(&h, load)
-                .unwrap_or_else(|| vec![load / (a0 * n as f64); n]),
+            _ => self.hertz_like_start(&h, load).unwrap_or_else(|| vec![load / (a0 * n as f64); n]),
         };
         let mut u = vec![0.0; n];
         let mut r = vec![0.0; n];
@@ -258,17 +246,10 @@ impl ContactSolver {
             }
             let gbar = sum / nc as f64;
             gres.iter_mut().for_each(|v| *v -= gbar);
-            let gg: f64 = (0..n)
-                .filter(|&k| p[k] > 0.0)
-                .map(|k| gres[k] * gres[k])
-                .sum();
+            let gg: f64 = (0..n).filter(|&k| p[k] > 0.0).map(|k| gres[k] * gres[k]).sum();
             let beta = if it == 0 { 0.0 } else { delta * gg / g_old };
             for k in 0..n {
-                t[k] = if p[k] > 0.0 {
-                    gres[k] + beta * t[k]
-                } else {
-                    0.0
-                };
+                t[k] = if p[k] > 0.0 { gres[k] + beta * t[k] } else { 0.0 };
             }
             g_old = gg;
             self.normal_product(win, &t, &mut r);
@@ -342,10 +323,7 @@ impl ContactSolver {
             let want = Window::around(&g, |k| p[k] > 0.0, MARGIN);
             if !win.contains(&want) || 5 * want.w * want.h <= 4 * win.w * win.h {
                 win = want;
-                inside
-                    .iter_mut()
-                    .enumerate()
-                    .for_each(|(k, v)| *v = win.has(k, g.nx));
+                inside.iter_mut().enumerate().for_each(|(k, v)| *v = win.has(k, g.nx));
                 u_valid = false;
             }
             // Polonsky-Keer measure: A0 sum |p - p_old| / P.
@@ -387,12 +365,6 @@ impl ContactSolver {
                 }
             }
         }
-        Ok(NormalSolution {
-            grid: g,
-            pressure: p,
-            approach,
-            load,
-            iterations,
-        })
+        Ok(NormalSolution { grid: g, pressure: p, approach, load, iterations })
     }
 }

@@ -24,10 +24,7 @@ pub struct WearLaw {
 
 impl Default for WearLaw {
     fn default() -> Self {
-        WearLaw {
-            coefficient: 1e-6,
-            density: 7800.0,
-        }
+        WearLaw { coefficient: 1e-6, density: 7800.0 }
     }
 }
 
@@ -40,10 +37,7 @@ impl WearLaw {
             ));
         }
         if !(self.density.is_finite() && self.density > 0.0) {
-            return Err(format!(
-                "wear.density = {} kg/m3: must be finite and > 0",
-                self.density
-            ));
+            return Err(format!("wear.density = {} kg/m3: must be finite and > 0", self.density));
         }
         Ok(())
     }
@@ -88,9 +82,7 @@ impl TangentialSolution {
     /// Slip velocity magnitude per element |S| V / dq (m/s).
     pub fn slip_speed(&self) -> Vec<f64> {
         let f = self.speed / self.step_length;
-        (0..self.px.len())
-            .map(|e| self.sx[e].hypot(self.sy[e]) * f)
-            .collect()
+        (0..self.px.len()).map(|e| self.sx[e].hypot(self.sy[e]) * f).collect()
     }
     /// Frictional power density per element, eq. 10 over the step time dq / V (W/m^2).
     pub fn power_density(&self) -> Vec<f64> {
@@ -103,11 +95,7 @@ impl TangentialSolution {
     }
     /// Largest |p_t| (Pa).
     pub fn max_tangential_traction(&self) -> f64 {
-        self.px
-            .iter()
-            .zip(&self.py)
-            .map(|(a, b)| a.hypot(*b))
-            .fold(0.0, f64::max)
+        self.px.iter().zip(&self.py).map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max)
     }
     /// Elements in contact.
     pub fn elements_in_contact(&self) -> usize {
@@ -128,9 +116,8 @@ impl TangentialSolution {
         let wd = self.work_density();
         let factor = law.coefficient / law.density * g.dx / self.step_length;
         let y = (0..g.ny).map(|j| g.y(j)).collect();
-        let depth = (0..g.ny)
-            .map(|j| wd[j * g.nx..(j + 1) * g.nx].iter().sum::<f64>() * factor)
-            .collect();
+        let depth =
+            (0..g.ny).map(|j| wd[j * g.nx..(j + 1) * g.nx].iter().sum::<f64>() * factor).collect();
         StripWear { y, depth }
     }
 }

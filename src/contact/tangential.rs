@@ -90,16 +90,11 @@ pub struct Rolling {
 impl Rolling {
     pub fn validate(&self) -> Result<(), String> {
         if !(self.speed.is_finite() && self.speed > 0.0) {
-            return Err(format!(
-                "rolling.speed = {} m/s: must be finite and > 0",
-                self.speed
-            ));
+            return Err(format!("rolling.speed = {} m/s: must be finite and > 0", self.speed));
         }
         if let RollingMode::Transient { steps, step_length } = self.mode {
             if !(1..=100_000).contains(&steps) {
-                return Err(format!(
-                    "rolling.steps = {steps}: accepted range is 1..=100000"
-                ));
+                return Err(format!("rolling.steps = {steps}: accepted range is 1..=100000"));
             }
             if !(step_length.is_finite() && step_length > 0.0) {
                 return Err(format!(
@@ -243,11 +238,8 @@ fn add_column(
     for &(jj, lo, hi) in rows {
         let len = hi - lo + 1;
         let base = (jj + ny - 1 - j) * k.width + (lo + nx - 1 - i);
-        let (k11, k12, k22) = (
-            &k.a11[base..base + len],
-            &k.a12[base..base + len],
-            &k.a22[base..base + len],
-        );
+        let (k11, k12, k22) =
+            (&k.a11[base..base + len], &k.a12[base..base + len], &k.a22[base..base + len]);
         let start = jj * nx + lo;
         let (r1, r2) = (&mut s1[start..start + len], &mut s2[start..start + len]);
         for ((((u, v), a), b), c) in r1.iter_mut().zip(r2.iter_mut()).zip(k11).zip(k12).zip(k22) {
@@ -293,11 +285,7 @@ pub(super) fn local_solve(
         }
     }
     let sigma = sigma.max(0.0);
-    (
-        -g * sr[0] / (sigma + g * d[0]),
-        -g * sr[1] / (sigma + g * d[1]),
-        false,
-    )
+    (-g * sr[0] / (sigma + g * d[0]), -g * sr[1] / (sigma + g * d[1]), false)
 }
 
 /// Dot product with four independent partial sums (the compiler may then use SIMD lanes and
@@ -367,12 +355,7 @@ impl Lu {
             }
         }
         let inv_diag = (0..n).map(|c| 1.0 / a[c * n + c]).collect();
-        Ok(Lu {
-            n,
-            a,
-            piv,
-            inv_diag,
-        })
+        Ok(Lu { n, a, piv, inv_diag })
     }
 
     #[allow(clippy::needless_range_loop)]
@@ -550,22 +533,12 @@ impl Window {
         }
         let (i0, j0) = (i0.saturating_sub(margin), j0.saturating_sub(margin));
         let (i1, j1) = ((i1 + margin).min(g.nx - 1), (j1 + margin).min(g.ny - 1));
-        Window {
-            i0,
-            j0,
-            w: i1 - i0 + 1,
-            h: j1 - j0 + 1,
-        }
+        Window { i0, j0, w: i1 - i0 + 1, h: j1 - j0 + 1 }
     }
 
     /// The whole grid.
     pub(crate) fn full(g: &Grid) -> Window {
-        Window {
-            i0: 0,
-            j0: 0,
-            w: g.nx,
-            h: g.ny,
-        }
+        Window { i0: 0, j0: 0, w: g.nx, h: g.ny }
     }
 
     /// Whether `other` lies inside this window.
@@ -603,10 +576,7 @@ pub(crate) struct KernelSet {
 
 impl KernelSet {
     pub(crate) fn new(k: Kernels) -> Self {
-        KernelSet {
-            k,
-            spectra: Vec::new(),
-        }
+        KernelSet { k, spectra: Vec::new() }
     }
 
     /// The kernel on window `win`, with the spectrum of the window's size computed once on
@@ -634,16 +604,11 @@ impl KernelSet {
                 if self.spectra.len() >= 8 {
                     self.spectra.remove(0);
                 }
-                self.spectra
-                    .push(((w, h), Spectrum2::new([&s[0], &s[1], &s[2]])));
+                self.spectra.push(((w, h), Spectrum2::new([&s[0], &s[1], &s[2]])));
                 self.spectra.len() - 1
             }
         };
-        Ok(TangKernel {
-            k: &self.k,
-            spec: &self.spectra[i].1,
-            win,
-        })
+        Ok(TangKernel { k: &self.k, spec: &self.spectra[i].1, win })
     }
 }
 
@@ -668,11 +633,7 @@ impl TangKernel<'_> {
     ) {
         out1.iter_mut().for_each(|v| *v = 0.0);
         out2.iter_mut().for_each(|v| *v = 0.0);
-        let at = Placement {
-            stride: self.k.nx,
-            i0: self.win.i0,
-            j0: self.win.j0,
-        };
+        let at = Placement { stride: self.k.nx, i0: self.win.i0, j0: self.win.j0 };
         conv.convolve2_placed(self.spec, [p1, p2], [out1, out2], at);
     }
 
@@ -703,12 +664,7 @@ struct Anderson {
 
 impl Anderson {
     fn new(depth: usize) -> Self {
-        Anderson {
-            depth,
-            df: Vec::new(),
-            dg: Vec::new(),
-            last: None,
-        }
+        Anderson { depth, df: Vec::new(), dg: Vec::new(), last: None }
     }
 
     fn reset(&mut self) {
@@ -721,10 +677,8 @@ impl Anderson {
     fn step(&mut self, x: &[f64], g: &[f64]) -> Vec<f64> {
         let f: Vec<f64> = g.iter().zip(x).map(|(a, b)| a - b).collect();
         if let Some((lf, lg)) = self.last.take() {
-            self.df
-                .push(f.iter().zip(&lf).map(|(a, b)| a - b).collect());
-            self.dg
-                .push(g.iter().zip(&lg).map(|(a, b)| a - b).collect());
+            self.df.push(f.iter().zip(&lf).map(|(a, b)| a - b).collect());
+            self.dg.push(g.iter().zip(&lg).map(|(a, b)| a - b).collect());
             if self.df.len() > self.depth {
                 self.df.remove(0);
                 self.dg.remove(0);
@@ -856,35 +810,18 @@ fn gauss_seidel(
                 q2: vec![0.0; m],
                 st: vec![false; m],
             };
-            RowData {
-                j,
-                cols,
-                b11,
-                b22,
-                gs,
-                gk,
-                idx,
-                cache: RowCache::default(),
-                scratch,
-            }
+            RowData { j, cols, b11, b22, gs, gk, idx, cache: RowCache::default(), scratch }
         })
         .collect();
     // The contact elements in row order: the unknowns of the acceleration.
-    let elems: Vec<usize> = rd
-        .iter()
-        .flat_map(|r| r.cols.iter().map(move |&i| r.j * g.nx + i))
-        .collect();
+    let elems: Vec<usize> =
+        rd.iter().flat_map(|r| r.cols.iter().map(move |&i| r.j * g.nx + i)).collect();
     let gather = |p1: &[f64], p2: &[f64]| -> Vec<f64> {
         elems.iter().flat_map(|&e| [p1[e], p2[e]]).collect()
     };
     let gmax = bound_static.iter().cloned().fold(0.0, f64::max);
     let traction_scale = |p1: &[f64], p2: &[f64]| {
-        let m = p1
-            .iter()
-            .zip(p2)
-            .map(|(a, b)| a * a + b * b)
-            .fold(0.0, f64::max)
-            .sqrt();
+        let m = p1.iter().zip(p2).map(|(a, b)| a * a + b * b).fold(0.0, f64::max).sqrt();
         m.max(1e-12 * gmax)
     };
     let mut tol = opts.tolerance * traction_scale(p1, p2);
@@ -983,11 +920,7 @@ fn gauss_seidel(
         let xn = accel.step(&x, &gx);
         for (a, &e) in elems.iter().enumerate() {
             let (mut v1, mut v2) = (xn[2 * a], xn[2 * a + 1]);
-            let bound = if stick[e] {
-                bound_static[e]
-            } else {
-                bound_kinetic[e]
-            };
+            let bound = if stick[e] { bound_static[e] } else { bound_kinetic[e] };
             let t = (v1 * v1 + v2 * v2).sqrt();
             if t > bound {
                 v1 *= bound / t;
@@ -1100,7 +1033,7 @@ impl ContactSolver {
         let g = self.grid;
         if normal.grid != g {
             return Err(
-                "tangential problem: the normal solution is on a different grid".to_string(),
+                "tangential problem: the normal solution is on a different grid".to_string()
             );
         }
         for (name, v) in [
@@ -1115,16 +1048,9 @@ impl ContactSolver {
         let n = g.len();
         let contact: Vec<bool> = normal.pressure.iter().map(|p| *p > 0.0).collect();
         let win = Window::of(&g, &contact);
-        let bs: Vec<f64> = normal
-            .pressure
-            .iter()
-            .map(|p| friction.static_coefficient * p)
-            .collect();
-        let bk: Vec<f64> = normal
-            .pressure
-            .iter()
-            .map(|p| friction.kinetic * p)
-            .collect();
+        let bs: Vec<f64> =
+            normal.pressure.iter().map(|p| friction.static_coefficient * p).collect();
+        let bk: Vec<f64> = normal.pressure.iter().map(|p| friction.kinetic * p).collect();
         let rigid = |dq: f64| {
             let (mut w1, mut w2) = (vec![0.0; n], vec![0.0; n]);
             for j in 0..g.ny {
@@ -1161,12 +1087,7 @@ impl ContactSolver {
                 let conv = window_convolver(&mut self.window_convs, win);
                 let k = &self.steady.as_mut().expect("built above").on(conv, win)?;
                 let (w1, w2) = rigid(g.dx);
-                let step = newton::Step {
-                    b1: &w1,
-                    b2: &w2,
-                    steady: true,
-                    ..base
-                };
+                let step = newton::Step { b1: &w1, b2: &w2, steady: true, ..base };
                 let (p, inv) = ([&mut p1[..], &mut p2[..]], &mut self.steady_inverses);
                 let (sweeps, products, s1, s2) =
                     solve_step(k, conv, &step, p, &mut stick, opts, inv)?;
@@ -1200,11 +1121,7 @@ impl ContactSolver {
                         b1[e] = w1[e] - b1[e];
                         b2[e] = w2[e] - b2[e];
                     }
-                    let step = newton::Step {
-                        b1: &b1,
-                        b2: &b2,
-                        ..base
-                    };
+                    let step = newton::Step { b1: &b1, b2: &b2, ..base };
                     let (p, inv) = ([&mut p1[..], &mut p2[..]], &mut self.plain_inverses);
                     let (sw, pr, t1, t2) =
                         solve_step(plain, conv, &step, p, &mut stick, opts, inv)?;
@@ -1242,16 +1159,8 @@ mod tests {
     fn window_product_equals_the_direct_sum() {
         // Reference: the direct double sum of the full-grid kernel over a field that vanishes
         // outside the window; tolerance 1e-12 relative to the largest value (round-off only).
-        let g = Grid {
-            nx: 9,
-            ny: 7,
-            dx: 1.0e-3,
-            dy: 0.8e-3,
-        };
-        let m = super::super::Material {
-            shear_modulus: 8.0769e10,
-            poisson: 0.3,
-        };
+        let g = Grid { nx: 9, ny: 7, dx: 1.0e-3, dy: 0.8e-3 };
+        let m = super::super::Material { shear_modulus: 8.0769e10, poisson: 0.3 };
         let full = Kernels::new(g.nx, g.ny, g.dx, g.dy, 0.0, &m);
         let shifted = Kernels::new(g.nx, g.ny, g.dx, g.dy, g.dx, &m);
         let mut set = KernelSet::new(full.minus(&shifted));
@@ -1263,22 +1172,10 @@ mod tests {
         let mut conv = Convolver::new(win.w, win.h);
         let tk = set.on(&mut conv, win).expect("the window's convolver");
         let p1: Vec<f64> = (0..g.len())
-            .map(|e| {
-                if contact[e] {
-                    ((e * 7 % 5) as f64) - 1.5
-                } else {
-                    0.0
-                }
-            })
+            .map(|e| if contact[e] { ((e * 7 % 5) as f64) - 1.5 } else { 0.0 })
             .collect();
         let p2: Vec<f64> = (0..g.len())
-            .map(|e| {
-                if contact[e] {
-                    ((e * 3 % 4) as f64) * 0.7
-                } else {
-                    0.0
-                }
-            })
+            .map(|e| if contact[e] { ((e * 3 % 4) as f64) * 0.7 } else { 0.0 })
             .collect();
         let (mut o1, mut o2) = (vec![1.0; g.len()], vec![1.0; g.len()]);
         tk.product(&mut conv, &p1, &p2, &mut o1, &mut o2);
@@ -1297,16 +1194,8 @@ mod tests {
                 // Outside the window (here the contact rectangle) the product is zero.
                 (r1, r2) = (0.0, 0.0);
             }
-            assert!(
-                (o1[e] - r1).abs() <= 1e-12 * scale,
-                "{e}: {} vs {r1}",
-                o1[e]
-            );
-            assert!(
-                (o2[e] - r2).abs() <= 1e-12 * scale,
-                "{e}: {} vs {r2}",
-                o2[e]
-            );
+            assert!((o1[e] - r1).abs() <= 1e-12 * scale, "{e}: {} vs {r1}", o1[e]);
+            assert!((o2[e] - r2).abs() <= 1e-12 * scale, "{e}: {} vs {r2}", o2[e]);
         }
     }
 
@@ -1316,12 +1205,7 @@ mod tests {
         // have |p| = g and p = -g s / |s| (tolerance 1e-12 relative); the stick solution s = 0.
         let d = [2.0e-12, 2.6e-12];
         let g = 1.0e8;
-        for &sr in &[
-            [3.0e-4, 1.0e-4],
-            [-2.0e-4, 5.0e-4],
-            [1.0e-3, 0.0],
-            [0.0, -7.0e-4],
-        ] {
+        for &sr in &[[3.0e-4, 1.0e-4], [-2.0e-4, 5.0e-4], [1.0e-3, 0.0], [0.0, -7.0e-4]] {
             let (p1, p2, st) = local_solve(sr, d, g, g);
             assert!(!st);
             let s = [sr[0] + d[0] * p1, sr[1] + d[1] * p2];

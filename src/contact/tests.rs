@@ -3,10 +3,7 @@
 
 use super::*;
 
-const STEEL: Material = Material {
-    shear_modulus: 8.0769e10,
-    poisson: 0.3,
-};
+const STEEL: Material = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
 
 /// Solve the normal problem for gap a1 x^2 + b1 y^2 on an odd n x n grid of `scale` times the
 /// Hertz semi-axes.
@@ -19,17 +16,11 @@ fn hertz_case(
     scale: f64,
 ) -> (ContactSolver, NormalSolution, Hertz) {
     let hz = Hertz::solve(a1, b1, load, m.combined_modulus()).unwrap();
-    let grid = Grid {
-        nx: n,
-        ny: n,
-        dx: 2.0 * scale * hz.a / n as f64,
-        dy: 2.0 * scale * hz.b / n as f64,
-    };
+    let grid =
+        Grid { nx: n, ny: n, dx: 2.0 * scale * hz.a / n as f64, dy: 2.0 * scale * hz.b / n as f64 };
     let mut s = ContactSolver::new(grid, m).unwrap();
     let h = grid.quadratic_gap(a1, b1);
-    let sol = s
-        .solve_normal(&h, None, load, None, &NormalOptions::default())
-        .unwrap();
+    let sol = s.solve_normal(&h, None, load, None, &NormalOptions::default()).unwrap();
     (s, sol, hz)
 }
 
@@ -39,22 +30,18 @@ fn fitted_semi_axis(sol: &NormalSolution, along_x: bool) -> f64 {
     let g = &sol.grid;
     let pts: Vec<(f64, f64)> = if along_x {
         let j = g.ny / 2;
-        (0..g.nx)
-            .map(|i| (g.x(i).powi(2), sol.pressure[j * g.nx + i].powi(2)))
-            .collect()
+        (0..g.nx).map(|i| (g.x(i).powi(2), sol.pressure[j * g.nx + i].powi(2))).collect()
     } else {
         let i = g.nx / 2;
-        (0..g.ny)
-            .map(|j| (g.y(j).powi(2), sol.pressure[j * g.nx + i].powi(2)))
-            .collect()
+        (0..g.ny).map(|j| (g.y(j).powi(2), sol.pressure[j * g.nx + i].powi(2))).collect()
     };
     let pts: Vec<_> = pts.into_iter().filter(|p| p.1 > 0.0).collect();
     let n = pts.len() as f64;
     let (sx, sy) = pts.iter().fold((0.0, 0.0), |a, p| (a.0 + p.0, a.1 + p.1));
     let (mx, my) = (sx / n, sy / n);
-    let (sxy, sxx) = pts.iter().fold((0.0, 0.0), |a, p| {
-        (a.0 + (p.0 - mx) * (p.1 - my), a.1 + (p.0 - mx).powi(2))
-    });
+    let (sxy, sxx) = pts
+        .iter()
+        .fold((0.0, 0.0), |a, p| (a.0 + (p.0 - mx) * (p.1 - my), a.1 + (p.0 - mx).powi(2)));
     let slope = sxy / sxx;
     let icpt = my - slope * mx;
     (-icpt / slope).sqrt()
@@ -104,10 +91,7 @@ fn normal_elliptic_hertz_reference_readme_case() {
     // The worked case of ../shared/reference/README.md (R460 wheel on R300 crown, 70 kN,
     // E = 210 GPa, nu = 0.3): its figures are checked in hertz.rs; here the solver must approach
     // them (tolerances in check_hertz_convergence).
-    let m = Material {
-        shear_modulus: 210e9 / 2.6,
-        poisson: 0.3,
-    };
+    let m = Material { shear_modulus: 210e9 / 2.6, poisson: 0.3 };
     check_hertz_convergence(1.0 / 0.92, 1.0 / 0.6, m, "elliptic");
 }
 
@@ -118,10 +102,7 @@ const C22_025: f64 = 3.67;
 const C23_025: f64 = 1.47;
 
 fn rolling_steady() -> Rolling {
-    Rolling {
-        speed: 30.0,
-        mode: RollingMode::Steady,
-    }
+    Rolling { speed: 30.0, mode: RollingMode::Steady }
 }
 
 #[test]
@@ -130,18 +111,14 @@ fn linear_theory_gives_kalkers_coefficients() {
     // Fx = -G c^2 C11 xi, Fy = -G c^2 (C22 eta + c C23 phi), c = sqrt(a b), at creepages so small
     // that the contact sticks. Tolerance 3 % on a 41 x 41 grid (steady-state discretisation
     // error is O(dx)).
-    let m = Material {
-        shear_modulus: 8.0e10,
-        poisson: 0.25,
-    };
+    let m = Material { shear_modulus: 8.0e10, poisson: 0.25 };
     let a1 = 1.0 / (2.0 * 0.46);
     let (mut s, normal, hz) = hertz_case(a1, a1, 20e3, m, 41, 1.1);
     let c = (hz.a * hz.b).sqrt();
     let tiny = 1e-7;
     let mut solve = |cr: Creepage| {
         let opts = TangentialOptions::default();
-        s.solve_tangential(&normal, &cr, &friction(0.3), &rolling_steady(), None, &opts)
-            .unwrap()
+        s.solve_tangential(&normal, &cr, &friction(0.3), &rolling_steady(), None, &opts).unwrap()
     };
     let g = m.shear_modulus;
     let c11 = -solve(creep(tiny, 0.0, 0.0)).fx() / (g * c * c * tiny);
@@ -156,18 +133,11 @@ fn linear_theory_gives_kalkers_coefficients() {
 }
 
 fn friction(f: f64) -> Friction {
-    Friction {
-        static_coefficient: f,
-        kinetic: f,
-    }
+    Friction { static_coefficient: f, kinetic: f }
 }
 
 fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
-    Creepage {
-        longitudinal: xi,
-        lateral: eta,
-        spin: phi,
-    }
+    Creepage { longitudinal: xi, lateral: eta, spin: phi }
 }
 
 #[test]
@@ -229,21 +199,11 @@ fn carter_law_on_the_centre_line_of_a_long_narrow_contact() {
     let hz = Hertz::solve(a1, b1, load, m.combined_modulus()).unwrap();
     let (nx, ny) = (41, 21);
     let scale = 1.1;
-    let grid = Grid {
-        nx,
-        ny,
-        dx: 2.0 * scale * hz.a / nx as f64,
-        dy: 2.0 * scale * hz.b / ny as f64,
-    };
+    let grid =
+        Grid { nx, ny, dx: 2.0 * scale * hz.a / nx as f64, dy: 2.0 * scale * hz.b / ny as f64 };
     let mut s = ContactSolver::new(grid, m).unwrap();
     let normal = s
-        .solve_normal(
-            &grid.quadratic_gap(a1, b1),
-            None,
-            load,
-            None,
-            &NormalOptions::default(),
-        )
+        .solve_normal(&grid.quadratic_gap(a1, b1), None, load, None, &NormalOptions::default())
         .unwrap();
     let j = ny / 2;
     let row = |f: &[f64]| f[j * nx..(j + 1) * nx].iter().sum::<f64>() * grid.dx;
@@ -267,10 +227,7 @@ fn carter_law_on_the_centre_line_of_a_long_narrow_contact() {
         let ratio = row(&t.px) / (f * n_line);
         let carter = -(2.0 * k - k * k);
         println!("Carter k {k}: T/fN = {ratio:.4}, Carter {carter:.4}");
-        assert!(
-            (ratio - carter).abs() < 0.02 * carter.abs(),
-            "k {k}: {ratio} vs {carter}"
-        );
+        assert!((ratio - carter).abs() < 0.02 * carter.abs(), "k {k}: {ratio} vs {carter}");
     }
 }
 
@@ -302,18 +259,13 @@ fn frictional_power_balances() {
         let a0 = t.grid.element_area();
         let pw = t.frictional_power();
         let v = t.slip_speed();
-        let alt: f64 = (0..t.px.len())
-            .map(|e| t.px[e].hypot(t.py[e]) * v[e] * a0)
-            .sum();
+        let alt: f64 = (0..t.px.len()).map(|e| t.px[e].hypot(t.py[e]) * v[e] * a0).sum();
         assert!((pw - alt).abs() < 1e-9 * pw, "{pw} vs {alt}");
         let global = -(t.fx() * c.longitudinal + t.fy() * c.lateral + t.mz() * c.spin) * t.speed;
         println!("{n}x{n}: frictional power {pw:.3} W, rigid-slip power {global:.3} W");
         mismatch.push((global - pw).abs() / global);
     }
-    println!(
-        "relative mismatch 21x21 {:.4}, 41x41 {:.4}",
-        mismatch[0], mismatch[1]
-    );
+    println!("relative mismatch 21x21 {:.4}, 41x41 {:.4}", mismatch[0], mismatch[1]);
     assert!(mismatch[1] < mismatch[0]);
 }
 
@@ -324,19 +276,12 @@ fn transient_rolling_from_rest_converges_to_steady_state() {
     // Fx, Fy and Mz within 1e-5 relative; the error after 168 steps below that after 42.
     let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
     let c = creep(1e-3, -5e-4, 0.3);
-    let opts = TangentialOptions {
-        tolerance: 1e-10,
-        ..Default::default()
-    };
-    let st = s
-        .solve_tangential(&normal, &c, &friction(0.3), &rolling_steady(), None, &opts)
-        .unwrap();
+    let opts = TangentialOptions { tolerance: 1e-10, ..Default::default() };
+    let st =
+        s.solve_tangential(&normal, &c, &friction(0.3), &rolling_steady(), None, &opts).unwrap();
     let mut errs = Vec::new();
     for steps in [42, 168] {
-        let mode = RollingMode::Transient {
-            steps,
-            step_length: st.grid.dx,
-        };
+        let mode = RollingMode::Transient { steps, step_length: st.grid.dx };
         let tr = s
             .solve_tangential(
                 &normal,
@@ -368,21 +313,13 @@ fn rail_wear_depth_enters_the_gap_as_in_eq_5() {
     let (mut s, _, _) = hertz_case(a1, b1, 70e3, STEEL, 41, 1.2);
     let g = *s.grid();
     let h = g.quadratic_gap(a1, b1);
-    let w: Vec<f64> = (0..g.len())
-        .map(|k| c * g.x(k % g.nx).powi(2) + 3e-6)
-        .collect();
+    let w: Vec<f64> = (0..g.len()).map(|k| c * g.x(k % g.nx).powi(2) + 3e-6).collect();
     let opts = NormalOptions::default();
     let worn = s.solve_normal(&h, Some(&w), 70e3, None, &opts).unwrap();
-    let direct = s
-        .solve_normal(&g.quadratic_gap(a1 + c, b1), None, 70e3, None, &opts)
-        .unwrap();
+    let direct = s.solve_normal(&g.quadratic_gap(a1 + c, b1), None, 70e3, None, &opts).unwrap();
     let pmax = direct.max_pressure();
-    let dp = worn
-        .pressure
-        .iter()
-        .zip(&direct.pressure)
-        .map(|(a, b)| (a - b).abs())
-        .fold(0.0, f64::max);
+    let dp =
+        worn.pressure.iter().zip(&direct.pressure).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     assert!(dp < 1e-6 * pmax, "pressure differs by {dp}");
     assert!((worn.approach - direct.approach).abs() < 1e-6 * direct.approach);
     let hz = Hertz::solve(a1 + c, b1, 70e3, STEEL.combined_modulus()).unwrap();
@@ -394,20 +331,10 @@ fn static_and_kinetic_friction_bounds_of_eq_7() {
     // Eq. 7: |p_t| <= f p3 in the stick area, |p_t| = f' p3 in the slip area (1e-9 relative),
     // with f = 0.4, f' = 0.3, at partial slip; and |F| <= f P.
     let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
-    let fr = Friction {
-        static_coefficient: 0.4,
-        kinetic: 0.3,
-    };
+    let fr = Friction { static_coefficient: 0.4, kinetic: 0.3 };
     let opts = TangentialOptions::default();
     let t = s
-        .solve_tangential(
-            &normal,
-            &creep(1.5e-3, 5e-4, 0.5),
-            &fr,
-            &rolling_steady(),
-            None,
-            &opts,
-        )
+        .solve_tangential(&normal, &creep(1.5e-3, 5e-4, 0.5), &fr, &rolling_steady(), None, &opts)
         .unwrap();
     let mut nslip = 0;
     for e in 0..t.px.len() {
@@ -417,16 +344,10 @@ fn static_and_kinetic_friction_bounds_of_eq_7() {
         }
         let pt = t.px[e].hypot(t.py[e]);
         if t.stick[e] {
-            assert!(
-                pt <= 0.4 * p3 * (1.0 + 1e-9),
-                "stick element {e}: {pt} > f p3"
-            );
+            assert!(pt <= 0.4 * p3 * (1.0 + 1e-9), "stick element {e}: {pt} > f p3");
         } else {
             nslip += 1;
-            assert!(
-                (pt - 0.3 * p3).abs() <= 1e-9 * p3,
-                "slip element {e}: {pt} vs f' p3"
-            );
+            assert!((pt - 0.3 * p3).abs() <= 1e-9 * p3, "slip element {e}: {pt} vs f' p3");
         }
     }
     assert!(nslip > 0 && t.stick_area() > 0.0, "expected partial slip");
@@ -435,13 +356,7 @@ fn static_and_kinetic_friction_bounds_of_eq_7() {
 
 /// Transient rolling: 20 steps of half an element.
 fn twenty_half_steps(g: &Grid) -> Rolling {
-    Rolling {
-        speed: 30.0,
-        mode: RollingMode::Transient {
-            steps: 20,
-            step_length: 0.5 * g.dx,
-        },
-    }
+    Rolling { speed: 30.0, mode: RollingMode::Transient { steps: 20, step_length: 0.5 * g.dx } }
 }
 
 #[test]
@@ -465,26 +380,18 @@ fn blocked_line_gauss_seidel_reproduces_the_sequential_iterates() {
                 method: TangentialMethod::LineGaussSeidel,
                 ..Default::default()
             };
-            s.solve_tangential(&normal, &c, &friction(0.3), &roll, None, &opts)
-                .unwrap()
+            s.solve_tangential(&normal, &c, &friction(0.3), &roll, None, &opts).unwrap()
         };
         let reference = solve(&mut s, 1000);
-        let pmax = reference
-            .px
-            .iter()
-            .zip(&reference.py)
-            .map(|(a, b)| a.hypot(*b))
-            .fold(0.0, f64::max);
+        let pmax =
+            reference.px.iter().zip(&reference.py).map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
         for block in [1, 3, 0] {
             let t = solve(&mut s, block);
             assert_eq!(t.sweeps, reference.sweeps, "block {block}, {c:?}");
             assert_eq!(t.stick, reference.stick, "block {block}, {c:?}");
             for e in 0..t.px.len() {
                 let d = (t.px[e] - reference.px[e]).hypot(t.py[e] - reference.py[e]);
-                assert!(
-                    d <= 1e-9 * pmax,
-                    "block {block}, element {e}: {d} vs {pmax}"
-                );
+                assert!(d <= 1e-9 * pmax, "block {block}, element {e}: {d} vs {pmax}");
             }
         }
     }
@@ -497,25 +404,13 @@ fn warm_start_from_the_solution_exits_after_one_sweep() {
     let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
     let c = creep(1e-3, -5e-4, 0.3);
     let opts = TangentialOptions::default();
-    let cold = s
-        .solve_tangential(&normal, &c, &friction(0.3), &rolling_steady(), None, &opts)
-        .unwrap();
+    let cold =
+        s.solve_tangential(&normal, &c, &friction(0.3), &rolling_steady(), None, &opts).unwrap();
     let warm = s
-        .solve_tangential(
-            &normal,
-            &c,
-            &friction(0.3),
-            &rolling_steady(),
-            Some(&cold),
-            &opts,
-        )
+        .solve_tangential(&normal, &c, &friction(0.3), &rolling_steady(), Some(&cold), &opts)
         .unwrap();
     assert_eq!(warm.sweeps, 1, "cold took {} sweeps", cold.sweeps);
-    for (a, b) in [
-        (warm.fx(), cold.fx()),
-        (warm.fy(), cold.fy()),
-        (warm.mz(), cold.mz()),
-    ] {
+    for (a, b) in [(warm.fx(), cold.fx()), (warm.fy(), cold.fy()), (warm.mz(), cold.mz())] {
         assert!((a - b).abs() <= 1e-5 * b.abs(), "{a} vs {b}");
     }
 }
@@ -531,10 +426,7 @@ fn newton_agrees_with_line_gauss_seidel() {
     // transient steps, on 21 x 21 elements.
     let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
     let transient = twenty_half_steps(s.grid());
-    let kinetic = Friction {
-        static_coefficient: 0.4,
-        kinetic: 0.3,
-    };
+    let kinetic = Friction { static_coefficient: 0.4, kinetic: 0.3 };
     let cases = [
         (creep(1e-3, -5e-4, 0.3), friction(0.3), rolling_steady()),
         (creep(3e-3, 1e-3, 1.0), friction(0.3), rolling_steady()),
@@ -545,13 +437,8 @@ fn newton_agrees_with_line_gauss_seidel() {
     ];
     for (c, fr, roll) in cases {
         let solve = |s: &mut ContactSolver, method| {
-            let opts = TangentialOptions {
-                tolerance: 1e-9,
-                method,
-                ..Default::default()
-            };
-            s.solve_tangential(&normal, &c, &fr, &roll, None, &opts)
-                .unwrap()
+            let opts = TangentialOptions { tolerance: 1e-9, method, ..Default::default() };
+            s.solve_tangential(&normal, &c, &fr, &roll, None, &opts).unwrap()
         };
         let gs = solve(&mut s, TangentialMethod::LineGaussSeidel);
         let nw = solve(&mut s, TangentialMethod::Newton);
@@ -560,21 +447,13 @@ fn newton_agrees_with_line_gauss_seidel() {
             gs.sweeps, gs.products, nw.sweeps, nw.products
         );
         let pmax = gs.max_tangential_traction();
-        let smax = gs
-            .sx
-            .iter()
-            .zip(&gs.sy)
-            .map(|(a, b)| a.hypot(*b))
-            .fold(0.0, f64::max);
+        let smax = gs.sx.iter().zip(&gs.sy).map(|(a, b)| a.hypot(*b)).fold(0.0, f64::max);
         assert_eq!(nw.stick, gs.stick, "{c:?}");
         for e in 0..gs.px.len() {
             let d = (nw.px[e] - gs.px[e]).hypot(nw.py[e] - gs.py[e]);
             assert!(d <= 1e-6 * pmax, "{c:?} element {e}: {d} vs {pmax}");
             let ds = (nw.sx[e] - gs.sx[e]).hypot(nw.sy[e] - gs.sy[e]);
-            assert!(
-                ds <= 1e-5 * smax.max(1e-30),
-                "{c:?} slip at {e}: {ds} vs {smax}"
-            );
+            assert!(ds <= 1e-5 * smax.max(1e-30), "{c:?} slip at {e}: {ds} vs {smax}");
         }
         let f = gs.fx().hypot(gs.fy());
         for (a, b) in [(nw.fx(), gs.fx()), (nw.fy(), gs.fy())] {
@@ -594,12 +473,7 @@ fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
     // Reference: the cold solve, whose window is the whole grid at the start; the solutions of
     // the same discrete problem agree to the solver tolerance (1e-6 of the peak pressure, 1e-6
     // of the approach).
-    let grid = Grid {
-        nx: 31,
-        ny: 17,
-        dx: 0.5e-3,
-        dy: 0.5e-3,
-    };
+    let grid = Grid { nx: 31, ny: 17, dx: 0.5e-3, dy: 0.5e-3 };
     let mut s = ContactSolver::new(grid, STEEL).unwrap();
     // Two bumps (radius 0.25 m) 8 mm apart in x, the right one 15 um higher (Hertz approach
     // of one bump: 9 um at 2 kN, so only the left bump touches; 26 um at 10 kN).
@@ -612,16 +486,10 @@ fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
         .collect();
     let opts = NormalOptions::default();
     let right = |sol: &NormalSolution| {
-        (0..grid.len())
-            .filter(|&k| sol.pressure[k] > 0.0 && grid.x(k % grid.nx) > 0.0)
-            .count()
+        (0..grid.len()).filter(|&k| sol.pressure[k] > 0.0 && grid.x(k % grid.nx) > 0.0).count()
     };
     let small = s.solve_normal(&h, None, 2e3, None, &opts).unwrap();
-    assert_eq!(
-        right(&small),
-        0,
-        "the small load must touch the left bump only"
-    );
+    assert_eq!(right(&small), 0, "the small load must touch the left bump only");
     let cold = s.solve_normal(&h, None, 10e3, None, &opts).unwrap();
     assert!(right(&cold) > 0, "the large load must touch both bumps");
     let warm = s.solve_normal(&h, None, 10e3, Some(&small), &opts).unwrap();
@@ -641,18 +509,13 @@ fn cached_line_inverses_leave_the_solution_bit_identical() {
     let opts = TangentialOptions::default();
     let (fr, roll) = (friction(0.3), rolling_steady());
     for c in [creep(3e-3, 1e-3, 1.0), creep(1e-3, 0.0, 0.0)] {
-        used.solve_tangential(&normal, &c, &fr, &roll, None, &opts)
-            .unwrap();
+        used.solve_tangential(&normal, &c, &fr, &roll, None, &opts).unwrap();
     }
     let c = creep(1e-3, -5e-4, 0.3);
-    let again = used
-        .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
-        .unwrap();
+    let again = used.solve_tangential(&normal, &c, &fr, &roll, None, &opts).unwrap();
     let (mut fresh, normal2, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
     assert_eq!(normal2, normal);
-    let first = fresh
-        .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
-        .unwrap();
+    let first = fresh.solve_tangential(&normal, &c, &fr, &roll, None, &opts).unwrap();
     assert_eq!(again, first);
 }
 
@@ -666,25 +529,14 @@ fn newton_stops_within_its_tolerance() {
     let (mut s, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
     let (fr, roll) = (friction(0.3), rolling_steady());
     let opts = TangentialOptions::default();
-    let tight = TangentialOptions {
-        tolerance: 1e-12,
-        ..opts
-    };
+    let tight = TangentialOptions { tolerance: 1e-12, ..opts };
     for (xi, eta, phi) in [(1e-3, 0.0, 0.0), (1e-3, -5e-4, 0.3), (3e-3, 1e-3, 1.0)] {
         let c = creep(xi, eta, phi);
         let before = creep(xi / 1.01, eta / 1.01, phi / 1.01);
-        let reference = s
-            .solve_tangential(&normal, &c, &fr, &roll, None, &tight)
-            .unwrap();
-        let prev = s
-            .solve_tangential(&normal, &before, &fr, &roll, None, &opts)
-            .unwrap();
-        let cold = s
-            .solve_tangential(&normal, &c, &fr, &roll, None, &opts)
-            .unwrap();
-        let warm = s
-            .solve_tangential(&normal, &c, &fr, &roll, Some(&prev), &opts)
-            .unwrap();
+        let reference = s.solve_tangential(&normal, &c, &fr, &roll, None, &tight).unwrap();
+        let prev = s.solve_tangential(&normal, &before, &fr, &roll, None, &opts).unwrap();
+        let cold = s.solve_tangential(&normal, &c, &fr, &roll, None, &opts).unwrap();
+        let warm = s.solve_tangential(&normal, &c, &fr, &roll, Some(&prev), &opts).unwrap();
         let pmax = reference.max_tangential_traction();
         for (label, sol) in [("cold", &cold), ("warm", &warm)] {
             assert_eq!(sol.stick, reference.stick, "{c:?} {label}");
@@ -725,11 +577,7 @@ fn hertz_like_cold_start_of_the_normal_problem_is_near_hertz() {
             area / hz.area()
         );
         assert!((pmax / hz.p0 - 1.0).abs() <= 0.02, "{pmax} vs {}", hz.p0);
-        assert!(
-            (area / hz.area() - 1.0).abs() <= 0.05,
-            "{area} vs {}",
-            hz.area()
-        );
+        assert!((area / hz.area() - 1.0).abs() <= 0.05, "{area} vs {}", hz.area());
     }
 }
 
@@ -752,10 +600,17 @@ fn a_warm_start_at_the_solution_is_not_a_breakdown() {
         h: Vec<f64>,
         warm_pressure: Vec<f64>,
     }
-    let c: Case = serde_json::from_str(include_str!("testdata/warm_start_at_the_solution.json")).unwrap();
+    let c: Case =
+        serde_json::from_str(include_str!("testdata/warm_start_at_the_solution.json")).unwrap();
     let grid = Grid { nx: c.nx, ny: c.ny, dx: c.dx, dy: c.dy };
     let mut s = ContactSolver::new(grid, STEEL).unwrap();
-    let warm = NormalSolution { grid, pressure: c.warm_pressure.clone(), approach: 0.0, load: c.load, iterations: 0 };
+    let warm = NormalSolution {
+        grid,
+        pressure: c.warm_pressure.clone(),
+        approach: 0.0,
+        load: c.load,
+        iterations: 0,
+    };
     let opts = NormalOptions { tolerance: c.tolerance, max_iterations: 2000 };
     let wear = vec![0.0; grid.len()];
     let sol = s.solve_normal(&c.h, Some(&wear), c.load, Some(&warm), &opts).unwrap();

@@ -70,7 +70,10 @@ pub use sample::{ContactFields, SampleInput, WheelSample};
 use crate::contact::{ContactSolver, Grid, Material};
 use crate::dynamics::standins::RigidTrack;
 use crate::dynamics::{SimState, Simulation};
-use crate::geometry::{ContactTable, SearchSettings, TableWithSearch, TrackPlacement, WheelsetGeometryModel, WheelsetPose};
+use crate::geometry::{
+    ContactTable, SearchSettings, TableWithSearch, TrackPlacement, WheelsetGeometryModel,
+    WheelsetPose,
+};
 use crate::profile::{self, Profile, ProfileKind, SampledWear, WearDepth};
 use crate::track::route::Section;
 use crate::track::{FlexibleTrack, TrackModel};
@@ -283,7 +286,12 @@ fn resolve_profile(name: &str, kind: ProfileKind, dir: Option<&Path>) -> Result<
 
 /// The contact samples over the map: each section gets n equal parts (n from the spacing that
 /// applies there), one sample at each part's centre.
-fn sample_points(map: &RailWearMap, analysis_section: usize, spacing: f64, analysis_spacing: f64) -> Result<Vec<SamplePoint>, String> {
+fn sample_points(
+    map: &RailWearMap,
+    analysis_section: usize,
+    spacing: f64,
+    analysis_spacing: f64,
+) -> Result<Vec<SamplePoint>, String> {
     let mut out = Vec::new();
     for i in 0..map.section_count() {
         let (a, b) = map.section_bounds(i).map_err(wear_err)?;
@@ -312,10 +320,16 @@ impl CurvingRun {
     /// [`Self::new`], with the contact geometry `shared` instead of a new one when it was built
     /// for the same profiles, placement and table settings (its table wear is then the run's:
     /// only for [`Self::from_state_shared`], whose state replaces the start state).
-    fn build(params: CurvingParams, resources_dir: Option<&Path>, shared: Option<&Arc<SharedGeometry>>) -> Result<Self, String> {
+    fn build(
+        params: CurvingParams,
+        resources_dir: Option<&Path>,
+        shared: Option<&Arc<SharedGeometry>>,
+    ) -> Result<Self, String> {
         params.validate()?;
-        let wheel = resolve_profile(&params.wheel_profile, ProfileKind::Wheel, resources_dir).map_err(|e| format!("wheel_profile: {e}"))?;
-        let rail = resolve_profile(&params.rail_profile, ProfileKind::Rail, resources_dir).map_err(|e| format!("rail_profile: {e}"))?;
+        let wheel = resolve_profile(&params.wheel_profile, ProfileKind::Wheel, resources_dir)
+            .map_err(|e| format!("wheel_profile: {e}"))?;
+        let rail = resolve_profile(&params.rail_profile, ProfileKind::Rail, resources_dir)
+            .map_err(|e| format!("rail_profile: {e}"))?;
         let key = GeometryKey::of(&params, resources_dir);
         let shared = match shared {
             Some(g) if g.key == key => Arc::clone(g),
@@ -327,7 +341,12 @@ impl CurvingRun {
                     SearchSettings::default(),
                 )?;
                 let table = Arc::new(Self::build_table(&params, &geometry)?);
-                Arc::new(SharedGeometry { key, table_wear: Default::default(), geometry: Arc::new(geometry), table })
+                Arc::new(SharedGeometry {
+                    key,
+                    table_wear: Default::default(),
+                    geometry: Arc::new(geometry),
+                    table,
+                })
             }
         };
         let w = &params.wear;
@@ -337,10 +356,21 @@ impl CurvingRun {
         sim.internal_step()?;
         let start = sim.state().clone();
         let base = (params.contact.nx, params.contact.ny);
-        let solvers = [vec![(base, Self::build_solver(&params.contact)?)], vec![(base, Self::build_solver(&params.contact)?)]];
+        let solvers = [
+            vec![(base, Self::build_solver(&params.contact)?)],
+            vec![(base, Self::build_solver(&params.contact)?)],
+        ];
         let analysis_section = map.section_index(params.analysis_position()).map_err(wear_err)?;
-        let samples = sample_points(&map, analysis_section, params.sampling.spacing, params.sampling.analysis_spacing)?;
-        let material = WearMaterial { wear_coefficient: w.coefficient.max(f64::MIN_POSITIVE), density: w.density };
+        let samples = sample_points(
+            &map,
+            analysis_section,
+            params.sampling.spacing,
+            params.sampling.analysis_spacing,
+        )?;
+        let material = WearMaterial {
+            wear_coefficient: w.coefficient.max(f64::MIN_POSITIVE),
+            density: w.density,
+        };
         let state = CurvingState {
             sim: start.clone(),
             start,
@@ -361,14 +391,27 @@ impl CurvingRun {
             grid_hint: vec![(params.contact.nx, params.contact.ny, 0); 4],
         };
         let resources_dir = resources_dir.map(Path::to_path_buf);
-        let mut run =
-            CurvingRun { params, resources_dir, unworn_rail: rail, shared, sim, solvers, samples, material, state, timings: Timings::default() };
+        let mut run = CurvingRun {
+            params,
+            resources_dir,
+            unworn_rail: rail,
+            shared,
+            sim,
+            solvers,
+            samples,
+            material,
+            state,
+            timings: Timings::default(),
+        };
         run.skip_samples_behind();
         run.refresh_outputs()?;
         Ok(run)
     }
 
-    fn build_table(params: &CurvingParams, geometry: &WheelsetGeometryModel) -> Result<ContactTable, String> {
+    fn build_table(
+        params: &CurvingParams,
+        geometry: &WheelsetGeometryModel,
+    ) -> Result<ContactTable, String> {
         let t = &params.table;
         ContactTable::build(geometry, (t.y_min, t.y_max), t.y_count, &t.yaw)
     }
@@ -376,7 +419,8 @@ impl CurvingRun {
     /// The dynamics on the shared geometry: its table, with the direct search at the actual
     /// roll near the flange ([`TableWithSearch`]).
     fn build_sim(params: &CurvingParams, shared: &SharedGeometry) -> Result<Simulation, String> {
-        let geometry = Arc::new(TableWithSearch::new(Arc::clone(&shared.table), Arc::clone(&shared.geometry)));
+        let geometry =
+            Arc::new(TableWithSearch::new(Arc::clone(&shared.table), Arc::clone(&shared.geometry)));
         let half = params.dynamics.vehicle.half_wheelbase;
         let track: Box<dyn TrackModel> = if params.flexible_track {
             Box::new(FlexibleTrack::centred(params.track.clone(), half).map_err(|e| e.to_string())?)
@@ -395,7 +439,11 @@ impl CurvingRun {
 
     /// Rebuild a run from its parameters and a state (a snapshot): the geometry and table from
     /// the state's table wear, the dynamics, the solver.
-    pub fn from_state(params: CurvingParams, resources_dir: Option<&Path>, state: CurvingState) -> Result<Self, String> {
+    pub fn from_state(
+        params: CurvingParams,
+        resources_dir: Option<&Path>,
+        state: CurvingState,
+    ) -> Result<Self, String> {
         Self::from_state_shared(params, resources_dir, state, None)
     }
 
@@ -412,7 +460,10 @@ impl CurvingRun {
         let reuse = shared.filter(|g| g.table_wear == state.table_wear);
         let mut run = CurvingRun::build(params, resources_dir, reuse)?;
         if state.map.params() != run.state.map.params() {
-            return Err("curving state: its wear map does not match the parameters' route and map settings".into());
+            return Err(
+                "curving state: its wear map does not match the parameters' route and map settings"
+                    .into(),
+            );
         }
         let worn = state.table_wear.iter().any(|w| w.depth.iter().any(|d| *d > 0.0));
         if run.shared.table_wear != state.table_wear && worn {
@@ -428,10 +479,14 @@ impl CurvingRun {
     /// bit-identically to [`Self::from_state`] with the same state.
     pub fn restore(&mut self, state: CurvingState) -> Result<(), String> {
         if state.map.params() != self.state.map.params() {
-            return Err("curving state: its wear map does not match the parameters' route and map settings".into());
+            return Err(
+                "curving state: its wear map does not match the parameters' route and map settings"
+                    .into(),
+            );
         }
         if state.table_wear != self.shared.table_wear {
-            let fresh = Self::from_state(self.params.clone(), self.resources_dir.as_deref(), state)?;
+            let fresh =
+                Self::from_state(self.params.clone(), self.resources_dir.as_deref(), state)?;
             *self = fresh;
             return Ok(());
         }
@@ -585,13 +640,17 @@ impl CurvingRun {
                 None => WheelSample { s: point.s, ..Default::default() },
                 Some(w) => {
                     if self.params.wear.coefficient > 0.0 {
-                        self.state.map.stage(side, point.s, &w.strips, point.length).map_err(wear_err)?;
+                        self.state
+                            .map
+                            .stage(side, point.s, &w.strips, point.length)
+                            .map_err(wear_err)?;
                     }
                     self.state.pass_work[side] += w.sample.work_per_metre * w.cosa * point.length;
                     if point.analysis {
                         let sec = self.state.map.section_index(point.s).map_err(wear_err)?;
                         let l = self.state.map.section_bounds(sec).map_err(wear_err)?;
-                        self.state.outputs.wear_volume_at_analysis[k] += w.sample.wear_area * point.length / (l.1 - l.0);
+                        self.state.outputs.wear_volume_at_analysis[k] +=
+                            w.sample.wear_area * point.length / (l.1 - l.0);
                     }
                     self.state.outputs.enlarged_samples += u64::from(w.enlarged);
                     self.state.outputs.clipped_samples += u64::from(w.clipped);
@@ -670,7 +729,8 @@ impl CurvingRun {
             let mut min: Option<Vec<f64>> = None;
             for sec in 0..m.section_count() {
                 let (a, b) = m.section_bounds(sec).map_err(wear_err)?;
-                if route.section(a) != Section::Circle || route.section(b - 1e-9) != Section::Circle {
+                if route.section(a) != Section::Circle || route.section(b - 1e-9) != Section::Circle
+                {
                     continue;
                 }
                 let row = m.section_profile(rail, sec).map_err(wear_err)?;
@@ -711,7 +771,12 @@ impl CurvingRun {
         let geometry = self.shared.geometry.with_rails(rails)?;
         let table = Arc::new(Self::build_table(&self.params, &geometry)?);
         let key = self.shared.key.clone();
-        self.shared = Arc::new(SharedGeometry { key, table_wear: wear.clone(), geometry: Arc::new(geometry), table });
+        self.shared = Arc::new(SharedGeometry {
+            key,
+            table_wear: wear.clone(),
+            geometry: Arc::new(geometry),
+            table,
+        });
         let st = self.sim.state().clone();
         self.sim = Self::build_sim(&self.params, &self.shared)?;
         self.sim.set_state(st)?;
@@ -728,20 +793,31 @@ impl CurvingRun {
         let out = self.sim.outputs();
         let o = &mut self.state.outputs;
         for i in 0..2 {
-            o.wheelsets[i] = WheelsetFigures { lateral: out.wheelsets[i].lateral, attack_angle: out.wheelsets[i].attack_angle };
+            o.wheelsets[i] = WheelsetFigures {
+                lateral: out.wheelsets[i].lateral,
+                attack_angle: out.wheelsets[i].attack_angle,
+            };
         }
         o.passes = self.state.passes;
         o.real_passes = self.state.real_passes;
         o.scale = self.state.scale;
         let a = self.params.analysis_position();
         for rail in 0..2 {
-            let f = self.state.map.section_figures_with_staged(rail, a, staged_scale).map_err(wear_err)?;
+            let f = self
+                .state
+                .map
+                .section_figures_with_staged(rail, a, staged_scale)
+                .map_err(wear_err)?;
             o.rails[rail] = RailFigures {
                 y: f.y,
                 depth: f.depth,
                 worn_area: f.worn_area,
                 max_depth: f.max_depth,
-                cumulative_volume: self.state.map.total_volume_with_staged(rail, staged_scale).map_err(wear_err)?,
+                cumulative_volume: self
+                    .state
+                    .map
+                    .total_volume_with_staged(rail, staged_scale)
+                    .map_err(wear_err)?,
             };
         }
         Ok(())
@@ -753,7 +829,9 @@ impl CurvingRun {
         let t0 = self.sim.state().time;
         while !self.state.finished {
             if self.sim.state().time - t0 > max_time {
-                return Err(format!("curving run: not finished after {max_time} s of simulated time"));
+                return Err(format!(
+                    "curving run: not finished after {max_time} s of simulated time"
+                ));
             }
             self.step(dt)?;
         }
@@ -764,7 +842,10 @@ impl CurvingRun {
     pub fn write_fields(&self, path: &Path) -> Result<(), String> {
         match &self.state.fields {
             Some(f) => f.write(path),
-            None => Err("curving run: no contact fields yet (the analysis section has not been reached)".into()),
+            None => Err(
+                "curving run: no contact fields yet (the analysis section has not been reached)"
+                    .into(),
+            ),
         }
     }
 }

@@ -147,7 +147,12 @@ pub struct TableParams {
 
 impl Default for TableParams {
     fn default() -> Self {
-        TableParams { y_min: -0.012, y_max: 0.012, y_count: 241, yaw: vec![-12e-3, -8e-3, -4e-3, 0.0, 4e-3, 8e-3, 12e-3] }
+        TableParams {
+            y_min: -0.012,
+            y_max: 0.012,
+            y_count: 241,
+            yaw: vec![-12e-3, -8e-3, -4e-3, 0.0, 4e-3, 8e-3, 12e-3],
+        }
     }
 }
 
@@ -211,7 +216,11 @@ impl CurvingParams {
     /// A reduced case for tests: the short route (tangent 5 m, transitions 30 m, circle 40 m),
     /// rigid track, a coarse contact table; the wear loop only over the 4 m around the
     /// analysis section, samples every 0.5 m (0.1 m in the analysis section).
-    pub fn reduced(speed_kmh: f64, superelevation: f64, cant_ratio: f64) -> Result<CurvingParams, String> {
+    pub fn reduced(
+        speed_kmh: f64,
+        superelevation: f64,
+        cant_ratio: f64,
+    ) -> Result<CurvingParams, String> {
         let mut p = CurvingParams::paper_default()?;
         p.dynamics.route = Route::short(p.dynamics.route.radius, superelevation);
         p.dynamics.solver.speed = speed_kmh / 3.6;
@@ -223,7 +232,8 @@ impl CurvingParams {
         let a = p.analysis_position();
         p.wear.map.s_begin = a - 2.0;
         p.wear.map.s_end = a + 2.0;
-        p.table = TableParams { y_min: -0.010, y_max: 0.010, y_count: 81, yaw: vec![-8e-3, 0.0, 8e-3] };
+        p.table =
+            TableParams { y_min: -0.010, y_max: 0.010, y_count: 81, yaw: vec![-8e-3, 0.0, 8e-3] };
         p.validate()?;
         Ok(p)
     }
@@ -281,12 +291,18 @@ impl CurvingParams {
         check("table.y_min (m)", t.y_min, -0.05, 0.0)?;
         check("table.y_max (m)", t.y_max, 0.0, 0.05)?;
         check_count("table.y_count", t.y_count, 3, 100_000)?;
-        if t.yaw.is_empty() || t.yaw.windows(2).any(|w| w[1] <= w[0]) || t.yaw.iter().any(|v| !(v.abs() < 0.2)) {
+        if t.yaw.is_empty()
+            || t.yaw.windows(2).any(|w| w[1] <= w[0])
+            || t.yaw.iter().any(|v| !(v.abs() < 0.2))
+        {
             return Err(format!("table.yaw = {:?}: accepted: at least one value, strictly increasing, |yaw| < 0.2 rad", t.yaw));
         }
         self.check_radius_fits_table()?;
         if self.wheel_profile.trim().is_empty() || self.rail_profile.trim().is_empty() {
-            return Err("wheel_profile / rail_profile: a name (S1002, 60E1) or a file path is needed".into());
+            return Err(
+                "wheel_profile / rail_profile: a name (S1002, 60E1) or a file path is needed"
+                    .into(),
+            );
         }
         Ok(())
     }

@@ -12,7 +12,9 @@
 
 use super::params::CurvingParams;
 use super::sample::{self, SampleInput, Warm, WheelSample};
-use super::{wear_err, CurvingOutputs, HeldSample, SamplePoint, SharedGeometry, Timings, WheelsetFigures};
+use super::{
+    wear_err, CurvingOutputs, HeldSample, SamplePoint, SharedGeometry, Timings, WheelsetFigures,
+};
 use crate::contact::ContactSolver;
 use crate::dynamics::Simulation;
 use crate::geometry::search::{GapGridError, Solution};
@@ -122,7 +124,8 @@ impl Drive<'_> {
     /// wrong "yes" costs a thread start, a wrong "no" only the overlap, never a result).
     pub fn expects_samples(&self, h: f64, left: usize) -> bool {
         let (target, who) = self.next_event();
-        let reach = self.sim.state().s + 2.0 * self.sim.state().speed.abs() * h * left as f64 + 1e-3;
+        let reach =
+            self.sim.state().s + 2.0 * self.sim.state().speed.abs() * h * left as f64 + 1e-3;
         !self.finished && who.is_some() && target <= reach
     }
 
@@ -168,7 +171,11 @@ impl Drive<'_> {
         let st = self.sim.state();
         let track = &self.sim.model().track;
         let rails = track.rail_under_wheels(&st.q[vehicle::NDOF..], &st.v[vehicle::NDOF..]);
-        WheelsetPose { lateral: st.q[vehicle::yw(i)], yaw: st.q[vehicle::ww(i)], rails: [rails[i][0].offset, rails[i][1].offset] }
+        WheelsetPose {
+            lateral: st.q[vehicle::yw(i)],
+            yaw: st.q[vehicle::ww(i)],
+            rails: [rails[i][0].offset, rails[i][1].offset],
+        }
     }
 
     /// Wheelset i's next sample as the dynamics left it; its analysis figures; U_wk.
@@ -183,7 +190,8 @@ impl Drive<'_> {
         if nearer {
             self.analysis_distance[i] = distance;
             let w = &out.wheelsets[i];
-            self.outputs.wheelsets_at_analysis[i] = WheelsetFigures { lateral: w.lateral, attack_angle: w.attack_angle };
+            self.outputs.wheelsets_at_analysis[i] =
+                WheelsetFigures { lateral: w.lateral, attack_angle: w.attack_angle };
             let d = &mut self.outputs.dynamics_at_analysis;
             d.time = out.time;
             d.s = out.s;
@@ -198,17 +206,33 @@ impl Drive<'_> {
         }
         self.feed_wear_depth(i, &out, point.s)?;
         let t0 = Instant::now();
-        let sol = self.shared.geometry.solve_pose(&pose).map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
+        let sol = self
+            .shared
+            .geometry
+            .solve_pose(&pose)
+            .map_err(|e| format!("contact sample at s = {} m: {e}", point.s))?;
         self.timings.geometry += t0.elapsed().as_secs_f64();
         self.recorded += 1;
         Ok(SampleJob { seq: self.recorded, i, point, out, sol, nearer })
     }
 
     /// U_wk of eq. (1) for wheelset i: the accumulated wear residual at each wheel's contact.
-    fn feed_wear_depth(&mut self, i: usize, out: &crate::dynamics::Outputs, s: f64) -> Result<(), String> {
+    fn feed_wear_depth(
+        &mut self,
+        i: usize,
+        out: &crate::dynamics::Outputs,
+        s: f64,
+    ) -> Result<(), String> {
         let mut depth = self.sim.state().wear_depth;
         for side in 0..2 {
-            depth[i][side] = residual_depth(self.map, self.table_wear, side, s, out.wheels[2 * i + side].rail_contact_y, true)?;
+            depth[i][side] = residual_depth(
+                self.map,
+                self.table_wear,
+                side,
+                s,
+                out.wheels[2 * i + side].rail_contact_y,
+                true,
+            )?;
         }
         self.sim.set_wear_depth(depth)
     }
@@ -223,7 +247,8 @@ pub(super) fn residual_depth(
     y: f64,
     smooth: bool,
 ) -> Result<f64, String> {
-    let local = if smooth { map.depth_at_smooth_s(rail, s, y) } else { map.depth_at(rail, s, y) }.map_err(wear_err)?;
+    let local = if smooth { map.depth_at_smooth_s(rail, s, y) } else { map.depth_at(rail, s, y) }
+        .map_err(wear_err)?;
     Ok((local - table_wear[rail].depth(y)).max(0.0))
 }
 
@@ -260,7 +285,11 @@ impl Sampler<'_> {
             0
         };
         if job.i != self.wheelset {
-            return Err(format!("contact sampler of wheelset {} handed a sample of wheelset {}", self.wheelset + 1, job.i + 1));
+            return Err(format!(
+                "contact sampler of wheelset {} handed a sample of wheelset {}",
+                self.wheelset + 1,
+                job.i + 1
+            ));
         }
         let mut wheels = [None, None];
         for (side, slot) in wheels.iter_mut().enumerate() {
@@ -279,7 +308,8 @@ impl Sampler<'_> {
             let keep = job.nearer && self.params.sampling.field_wheel == k + 1;
             let mut r = self.solve_enlarging(sol, k, point.s, &input, transient, keep)?;
             if keep {
-                r.wheel.fields = Some(sample::fields_of(k + 1, point.s, &r.gap, &r.warm.tangential));
+                r.wheel.fields =
+                    Some(sample::fields_of(k + 1, point.s, &r.gap, &r.warm.tangential));
             }
             self.warm[side] = Some(r.warm);
             *slot = Some(r.wheel);
@@ -321,14 +351,21 @@ impl Sampler<'_> {
             let spec = crate::geometry::search::GridSpec { nx, ny, dx: c.dx, dy: c.dy };
             let gap = match self.shared.geometry.gap_grid_of(sol, side, index, &spec, None) {
                 Ok(g) => g,
-                Err(e @ (GapGridError::RailRay { .. } | GapGridError::WheelRay { .. })) if index + 1 < count => {
+                Err(e @ (GapGridError::RailRay { .. } | GapGridError::WheelRay { .. }))
+                    if index + 1 < count =>
+                {
                     // A ray missed a profile over it: centre the grid on the second contact instead.
                     self.timings.retried_solves += 1;
                     last = e.to_string();
                     index += 1;
                     continue;
                 }
-                Err(e) => return Err(format!("contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny})", k + 1)),
+                Err(e) => {
+                    return Err(format!(
+                        "contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny})",
+                        k + 1
+                    ))
+                }
             };
             self.timings.geometry += t1.elapsed().as_secs_f64();
             let t2 = Instant::now();
@@ -350,12 +387,23 @@ impl Sampler<'_> {
             };
             // The previous sample's solution, moved onto this grid when its size changed.
             let warm = match self.warm[side].as_ref() {
-                Some(w) if (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny) => Some(Cow::Borrowed(w)),
+                Some(w) if (w.normal.grid.nx, w.normal.grid.ny) == (nx, ny) => {
+                    Some(Cow::Borrowed(w))
+                }
                 Some(w) => sample::warm_on(w, nx, ny).map(Cow::Owned),
                 None => None,
             };
             let warm = warm.as_deref();
-            let r = sample::solve_sample(&mut self.solvers[slot].1, &c, self.material, &gap, &wear, input, transient, warm);
+            let r = sample::solve_sample(
+                &mut self.solvers[slot].1,
+                &c,
+                self.material,
+                &gap,
+                &wear,
+                input,
+                transient,
+                warm,
+            );
             self.timings.contact += t2.elapsed().as_secs_f64();
             match r {
                 Ok(solved) => {
@@ -374,7 +422,8 @@ impl Sampler<'_> {
                     // Next time: the smallest grid of the ladder (the paper's, widened in steps)
                     // whose central window holds this patch with one element to spare.
                     self.grid_hint[side] = if index == 0 {
-                        let (hx, hy) = sample::smallest_fitting(&solved.warm.normal, (base.nx, base.ny));
+                        let (hx, hy) =
+                            sample::smallest_fitting(&solved.warm.normal, (base.nx, base.ny));
                         (hx, hy, 0)
                     } else {
                         (nx, ny, index)
@@ -392,7 +441,8 @@ impl Sampler<'_> {
                 }
                 Err(e) if e.contains("does not fit the grid") => {
                     // "element (i = .., j = ..) on the grid's edge": widen the direction hit.
-                    let on_x_edge = e.contains("(i = 0,") || e.contains(&format!("(i = {},", nx - 1));
+                    let on_x_edge =
+                        e.contains("(i = 0,") || e.contains(&format!("(i = {},", nx - 1));
                     if on_x_edge {
                         nx += sample::widen_step(base.nx);
                     } else {
@@ -404,7 +454,13 @@ impl Sampler<'_> {
                     }
                     last = e;
                 }
-                Err(e) => return Err(format!("contact sample at s = {s} m, wheel {} (load {} N): {e}", k + 1, input.load)),
+                Err(e) => {
+                    return Err(format!(
+                        "contact sample at s = {s} m, wheel {} (load {} N): {e}",
+                        k + 1,
+                        input.load
+                    ))
+                }
             }
         }
         Err(format!("contact sample at s = {s} m, wheel {} (load {} N): {last}", k + 1, input.load))

@@ -11,11 +11,13 @@
 
 use super::params::ContactLoopParams;
 use crate::contact::{
-    ContactSolver, Creepage, Friction, NormalOptions, NormalSolution, Rolling, RollingMode, TangentialOptions,
-    TangentialSolution,
+    ContactSolver, Creepage, Friction, NormalOptions, NormalSolution, Rolling, RollingMode,
+    TangentialOptions, TangentialSolution,
 };
 use crate::geometry::{GapGrid, LEFT};
-use crate::wear::work::{strip_depths, strip_work_from_power, strip_work_from_step_work, work_per_metre};
+use crate::wear::work::{
+    strip_depths, strip_work_from_power, strip_work_from_step_work, work_per_metre,
+};
 use crate::wear::{ContactGridSpec, StripDepths, WearMaterial};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
@@ -106,7 +108,12 @@ impl ContactFields {
                     let e = j * self.nx + i;
                     out.push_str(&format!(
                         "{i},{j},{:e},{:e},{:e},{:e},{:e},{}\n",
-                        self.x[i], self.y_rail[j], self.pressure[e], self.traction_long[e], self.traction_lat[e], self.state[e]
+                        self.x[i],
+                        self.y_rail[j],
+                        self.pressure[e],
+                        self.traction_long[e],
+                        self.traction_lat[e],
+                        self.state[e]
                     ));
                 }
             }
@@ -139,7 +146,8 @@ pub fn grid_spec(p: &ContactLoopParams, gap: &GapGrid) -> ContactGridSpec {
     let y_offset = if n % 2 == 1 { y[n / 2] } else { 0.5 * (y[n / 2 - 1] + y[n / 2]) };
     let on = |j: &usize| !gap.off_rail.get(*j).copied().unwrap_or(false);
     let (a, b) = ((0..n).find(on).unwrap_or(0), (0..n).rev().find(on).unwrap_or(0));
-    let cos = if b > a { ((y[b] - y[a]) / ((b - a) as f64 * gap.dy)).clamp(1e-3, 1.0) } else { 1.0 };
+    let cos =
+        if b > a { ((y[b] - y[a]) / ((b - a) as f64 * gap.dy)).clamp(1e-3, 1.0) } else { 1.0 };
     ContactGridSpec { nx: p.nx, ny: p.ny, dx: p.dx, dy: p.dy, y_offset, contact_angle: cos.acos() }
 }
 
@@ -165,7 +173,8 @@ pub fn solve_sample(
 ) -> Result<Solved, String> {
     let spec = grid_spec(p, gap);
     let nopt = NormalOptions { tolerance: p.normal_tolerance, max_iterations: 2000 };
-    let normal = solver.solve_normal(&gap.h, Some(wear), input.load, warm.map(|w| &w.normal), &nopt)?;
+    let normal =
+        solver.solve_normal(&gap.h, Some(wear), input.load, warm.map(|w| &w.normal), &nopt)?;
     let creep = grid_creepage(input.side, input.creepage);
     let friction = Friction { static_coefficient: p.friction_static, kinetic: p.friction_kinetic };
     let mode = if transient_steps > 0 {
@@ -174,8 +183,19 @@ pub fn solve_sample(
         RollingMode::Steady
     };
     let rolling = Rolling { speed: input.speed, mode };
-    let topt = TangentialOptions { tolerance: p.tangential_tolerance, max_sweeps: 5000, ..Default::default() };
-    let tang = solver.solve_tangential(&normal, &creep, &friction, &rolling, warm.map(|w| &w.tangential), &topt)?;
+    let topt = TangentialOptions {
+        tolerance: p.tangential_tolerance,
+        max_sweeps: 5000,
+        ..Default::default()
+    };
+    let tang = solver.solve_tangential(
+        &normal,
+        &creep,
+        &friction,
+        &rolling,
+        warm.map(|w| &w.tangential),
+        &topt,
+    )?;
     // Eq. 10-12: work per strip. Steady: W_j = sum_i P dx / V; transient steps of dx: the
     // work density of the last step summed over the row.
     let strip_work = if transient_steps > 0 {
@@ -216,7 +236,15 @@ pub fn solve_sample(
 pub fn fields_of(wheel: usize, s: f64, gap: &GapGrid, t: &TangentialSolution) -> ContactFields {
     let g = t.grid;
     let state = (0..g.len())
-        .map(|e| if t.pressure[e] <= 0.0 { 0 } else if t.stick[e] { 1 } else { 2 })
+        .map(|e| {
+            if t.pressure[e] <= 0.0 {
+                0
+            } else if t.stick[e] {
+                1
+            } else {
+                2
+            }
+        })
         .collect();
     ContactFields {
         wheel,
@@ -285,9 +313,11 @@ pub fn warm_on(w: &Warm, nx: usize, ny: usize) -> Option<Warm> {
     // Index in the old grid of the new grid's element e, if inside.
     let old = |e: usize| {
         let (i, j) = ((e % nx) as isize - ox, (e / nx) as isize - oy);
-        (i >= 0 && j >= 0 && (i as usize) < g.nx && (j as usize) < g.ny).then(|| j as usize * g.nx + i as usize)
+        (i >= 0 && j >= 0 && (i as usize) < g.nx && (j as usize) < g.ny)
+            .then(|| j as usize * g.nx + i as usize)
     };
-    let map_f = |v: &[f64]| (0..nx * ny).map(|e| old(e).map_or(0.0, |k| v[k])).collect::<Vec<f64>>();
+    let map_f =
+        |v: &[f64]| (0..nx * ny).map(|e| old(e).map_or(0.0, |k| v[k])).collect::<Vec<f64>>();
     let stick = (0..nx * ny).map(|e| old(e).is_some_and(|k| t.stick[k])).collect();
     Some(Warm {
         normal: NormalSolution {

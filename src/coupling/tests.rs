@@ -57,10 +57,18 @@ fn scale_and_passes_are_interchangeable_for_small_wear() {
     let (oa, ob) = (ra.outputs(), rb.outputs());
     assert_eq!(oa.real_passes, 2.0);
     assert_eq!(ob.real_passes, 2.0);
-    println!("worn areas {:?} vs {:?}", oa.rails.each_ref().map(|r| r.worn_area), ob.rails.each_ref().map(|r| r.worn_area));
+    println!(
+        "worn areas {:?} vs {:?}",
+        oa.rails.each_ref().map(|r| r.worn_area),
+        ob.rails.each_ref().map(|r| r.worn_area)
+    );
     for rail in 0..2 {
         let (x, y) = (oa.rails[rail].worn_area, ob.rails[rail].worn_area);
-        assert!(oa.rails[rail].max_depth < 20e-6, "profile change not small: {}", oa.rails[rail].max_depth);
+        assert!(
+            oa.rails[rail].max_depth < 20e-6,
+            "profile change not small: {}",
+            oa.rails[rail].max_depth
+        );
         assert!((x - y).abs() < 0.01 * x, "rail {rail}: worn area {x} (1 x 40) vs {y} (2 x 20)");
         let (x, y) = (oa.rails[rail].cumulative_volume, ob.rails[rail].cumulative_volume);
         assert!((x - y).abs() < 0.01 * x, "rail {rail}: volume {x} vs {y}");
@@ -90,7 +98,10 @@ fn analysis_outputs_match_a_standalone_solve() {
     let mut c = p.contact.clone();
     c.nx = held.nx;
     c.ny = held.ny;
-    let gap = r.geometry().gap_grid(&held.pose, held.input.side, held.centre_contact, c.nx, c.ny, c.dx, c.dy, None).unwrap();
+    let gap = r
+        .geometry()
+        .gap_grid(&held.pose, held.input.side, held.centre_contact, c.nx, c.ny, c.dx, c.dy, None)
+        .unwrap();
     let spec = sample::grid_spec(&c, &gap);
     let w = r.wear_map().wear_on_contact_grid(1, got.s, &spec).unwrap();
     assert_eq!(w, held.wear, "held wear differs from the map's");
@@ -101,7 +112,17 @@ fn analysis_outputs_match_a_standalone_solve() {
     )
     .unwrap();
     let material = WearMaterial { wear_coefficient: p.wear.coefficient, density: p.wear.density };
-    let solo = sample::solve_sample(&mut solver, &c, &material, &gap, &w, &held.input, held.transient_steps, held.warm.as_ref()).unwrap();
+    let solo = sample::solve_sample(
+        &mut solver,
+        &c,
+        &material,
+        &gap,
+        &w,
+        &held.input,
+        held.transient_steps,
+        held.warm.as_ref(),
+    )
+    .unwrap();
     let mut expect = solo.sample;
     expect.s = got.s;
     assert_eq!(got, expect);
@@ -128,7 +149,10 @@ fn state_round_trip_continues_identically() {
         r2.step(DT).unwrap();
     }
     assert!(r.state().outputs.samples > 10);
-    assert_eq!(serde_json::to_string(r.state()).unwrap(), serde_json::to_string(r2.state()).unwrap());
+    assert_eq!(
+        serde_json::to_string(r.state()).unwrap(),
+        serde_json::to_string(r2.state()).unwrap()
+    );
 }
 
 /// Bad parameters are refused with the value and range named.
@@ -158,7 +182,10 @@ fn load_difference(o: &CurvingOutputs) -> f64 {
 /// a physical consequence of the unbalanced centrifugal acceleration V^2/R - g h/s.
 #[test]
 fn load_difference_grows_with_speed() {
-    let d: Vec<f64> = [80.0, 100.0, 120.0].iter().map(|&v| load_difference(run(reduced(v, 0.100, 40.0)).outputs())).collect();
+    let d: Vec<f64> = [80.0, 100.0, 120.0]
+        .iter()
+        .map(|&v| load_difference(run(reduced(v, 0.100, 40.0)).outputs()))
+        .collect();
     assert!(d[0] < d[1] && d[1] < d[2], "load differences {d:?}");
 }
 
@@ -199,7 +226,8 @@ fn superelevation_lowers_load_difference_and_total_wear() {
 #[test]
 #[ignore = "the model disagrees with the paper: see the comment and the report"]
 fn superelevation_lowers_leading_wheel_wear() {
-    let w: Vec<[f64; 4]> = superelevation_study().iter().map(|o| o.wear_volume_at_analysis).collect();
+    let w: Vec<[f64; 4]> =
+        superelevation_study().iter().map(|o| o.wear_volume_at_analysis).collect();
     println!("wear volumes per wheel for 100, 120, 140 mm: {w:?}");
     assert!(w[0][0] > w[1][0] && w[1][0] > w[2][0], "wheel 1 wear volumes {w:?}");
 }
@@ -216,7 +244,10 @@ fn superelevation_lowers_leading_wheel_wear() {
 #[test]
 #[ignore = "the model disagrees with the paper: see the comment and the report"]
 fn steeper_cant_shifts_wear_to_the_low_rail() {
-    let w: Vec<[f64; 4]> = [40.0, 30.0, 20.0].iter().map(|&n| run(reduced(120.0, 0.120, n)).outputs().wear_volume_at_analysis).collect();
+    let w: Vec<[f64; 4]> = [40.0, 30.0, 20.0]
+        .iter()
+        .map(|&n| run(reduced(120.0, 0.120, n)).outputs().wear_volume_at_analysis)
+        .collect();
     println!("wear volumes per wheel for cant 1/40, 1/30, 1/20: {w:?}");
     assert!(w[2][1] > w[0][1] && w[2][3] > w[0][3], "low rail (wheels 2, 4): {w:?}");
     assert!(w[2][0] < w[0][0] && w[2][2] < w[0][2], "high rail (wheels 1, 3): {w:?}");
@@ -232,10 +263,17 @@ fn transient_rolling_at_analysis_approaches_steady() {
     let mut p = reduced(120.0, 0.100, 40.0);
     p.sampling.transient_at_analysis = true;
     let transient = run(p);
-    let (a, b) = (steady.outputs().wear_volume_at_analysis, transient.outputs().wear_volume_at_analysis);
+    let (a, b) =
+        (steady.outputs().wear_volume_at_analysis, transient.outputs().wear_volume_at_analysis);
     println!("steady {a:?}\ntransient {b:?}");
     for k in 0..4 {
-        assert!((a[k] - b[k]).abs() < 0.01 * a[k], "wheel {}: steady {} vs transient {}", k + 1, a[k], b[k]);
+        assert!(
+            (a[k] - b[k]).abs() < 0.01 * a[k],
+            "wheel {}: steady {} vs transient {}",
+            k + 1,
+            a[k],
+            b[k]
+        );
     }
 }
 
@@ -257,7 +295,11 @@ fn kalker_creep_forces_agree_with_shen_hedrick_elkins() {
         ] {
             if b.abs() > 1e3 {
                 checked += 1;
-                assert!(a * b > 0.0 && (a - b).abs() < 0.3 * b.abs(), "wheel {} {name}: Kalker {a} N, SHE {b} N", k + 1);
+                assert!(
+                    a * b > 0.0 && (a - b).abs() < 0.3 * b.abs(),
+                    "wheel {} {name}: Kalker {a} N, SHE {b} N",
+                    k + 1
+                );
             }
         }
     }
@@ -271,7 +313,8 @@ fn samples_cover_the_map_exactly() {
     let p = reduced(120.0, 0.100, 40.0);
     let r = CurvingRun::new(p.clone(), None).unwrap();
     let map = r.wear_map();
-    let pts = sample_points(map, map.section_index(p.analysis_position()).unwrap(), 0.3, 0.07).unwrap();
+    let pts =
+        sample_points(map, map.section_index(p.analysis_position()).unwrap(), 0.3, 0.07).unwrap();
     let total: f64 = pts.iter().map(|q| q.length).sum();
     let len = p.wear.map.s_end - p.wear.map.s_begin;
     assert!((total - len).abs() < 1e-9 * len, "{total} vs {len}");
@@ -290,7 +333,8 @@ fn contact_fields_write_csv_and_json() {
     let (json, csv) = (dir.join("fields.json"), dir.join("fields.csv"));
     r.write_fields(&json).unwrap();
     r.write_fields(&csv).unwrap();
-    let back: ContactFields = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let back: ContactFields =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert_eq!(back, f);
     let text = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(text.lines().count(), 2 + f.nx * f.ny);
@@ -311,12 +355,21 @@ fn cant_1_in_20_runs_with_clipped_grids() {
     p.sampling.analysis_spacing = 0.5;
     let r = run(p.clone());
     let o = r.outputs();
-    println!("samples {}, enlarged {}, clipped {}", o.samples, o.enlarged_samples, o.clipped_samples);
-    assert!(o.clipped_samples > 0, "no sample needed a clipped grid: the test does not exercise the case");
+    println!(
+        "samples {}, enlarged {}, clipped {}",
+        o.samples, o.enlarged_samples, o.clipped_samples
+    );
+    assert!(
+        o.clipped_samples > 0,
+        "no sample needed a clipped grid: the test does not exercise the case"
+    );
     for rail in 0..2 {
         let lhs = r.state().map.total_volume(rail).unwrap() * p.wear.density;
         let rhs = p.wear.coefficient * r.state().fed_work[rail];
-        assert!(rhs > 0.0 && (lhs - rhs).abs() <= 1e-9 * rhs, "rail {rail}: rho V = {lhs} kg, C_w W = {rhs} kg");
+        assert!(
+            rhs > 0.0 && (lhs - rhs).abs() <= 1e-9 * rhs,
+            "rail {rail}: rho V = {lhs} kg, C_w W = {rhs} kg"
+        );
     }
 }
 
@@ -341,9 +394,15 @@ fn gap_grid_rows_beside_the_rail_are_clipped() {
     assert!(off > 0, "the 96 mm wide grid should overhang the {} mm head", (hi - lo) * 1e3);
     for j in 0..wide.ny {
         let y = wide.y_rail_centre[j];
-        assert_eq!(wide.off_rail[j], y < lo || y > hi, "row {j}: rail y {y} m against the head [{lo}, {hi}] m");
+        assert_eq!(
+            wide.off_rail[j],
+            y < lo || y > hi,
+            "row {j}: rail y {y} m against the head [{lo}, {hi}] m"
+        );
         if wide.off_rail[j] {
-            assert!(wide.h[j * 5..(j + 1) * 5].iter().all(|h| *h == crate::geometry::search::OFF_RAIL_GAP));
+            assert!(wide.h[j * 5..(j + 1) * 5]
+                .iter()
+                .all(|h| *h == crate::geometry::search::OFF_RAIL_GAP));
         }
     }
     // The narrower grid: the largest symmetric one without off rows (found by the wide grid).
@@ -355,7 +414,11 @@ fn gap_grid_rows_beside_the_rail_are_clipped() {
     let shift = wide.ny / 2 - half;
     for j in 0..narrow.ny {
         assert_eq!(narrow.y_rail_centre[j], wide.y_rail_centre[j + shift], "row {j}");
-        assert_eq!(narrow.h[j * 5..(j + 1) * 5], wide.h[(j + shift) * 5..(j + shift + 1) * 5], "row {j}");
+        assert_eq!(
+            narrow.h[j * 5..(j + 1) * 5],
+            wide.h[(j + shift) * 5..(j + shift + 1) * 5],
+            "row {j}"
+        );
     }
 }
 
@@ -375,20 +438,29 @@ fn wear_outputs_grow_during_the_pass() {
         let o = r.outputs().clone();
         for rail in 0..2 {
             let (a, b) = (prev.rails[rail].worn_area, o.rails[rail].worn_area);
-            assert!(b >= a, "rail {rail}: worn area fell from {a} to {b} at t = {}", r.simulation().state().time);
+            assert!(
+                b >= a,
+                "rail {rail}: worn area fell from {a} to {b} at t = {}",
+                r.simulation().state().time
+            );
             assert!(o.rails[rail].cumulative_volume >= prev.rails[rail].cumulative_volume);
         }
         if o.passes == 0 {
             seen_before_end |= o.rails.iter().all(|x| x.worn_area > 0.0);
             prev = o;
         } else {
-            assert_eq!(prev.samples, o.samples, "a sample fell into the pass-end step: choose another DT");
-            assert_eq!(prev.rails, o.rails, "the staged figures before the pass end differ from the committed ones");
+            assert_eq!(
+                prev.samples, o.samples,
+                "a sample fell into the pass-end step: choose another DT"
+            );
+            assert_eq!(
+                prev.rails, o.rails,
+                "the staged figures before the pass end differ from the committed ones"
+            );
         }
     }
     assert!(seen_before_end, "no wear shown before the pass end");
 }
-
 
 fn state_json(r: &CurvingRun) -> String {
     serde_json::to_string(r.state()).unwrap()
@@ -396,9 +468,18 @@ fn state_json(r: &CurvingRun) -> String {
 
 /// Equality of two serialized states, reporting the first difference with some context.
 fn assert_same(a: &str, b: &str, what: &str) {
-    if let Some(i) = a.bytes().zip(b.bytes()).position(|(x, y)| x != y).or((a.len() != b.len()).then(|| a.len().min(b.len()))) {
+    if let Some(i) = a
+        .bytes()
+        .zip(b.bytes())
+        .position(|(x, y)| x != y)
+        .or((a.len() != b.len()).then(|| a.len().min(b.len())))
+    {
         let lo = i.saturating_sub(150);
-        panic!("{what}: states differ at byte {i}:\n{}\n{}", &a[lo..(i + 60).min(a.len())], &b[lo..(i + 60).min(b.len())]);
+        panic!(
+            "{what}: states differ at byte {i}:\n{}\n{}",
+            &a[lo..(i + 60).min(a.len())],
+            &b[lo..(i + 60).min(b.len())]
+        );
     }
 }
 
@@ -458,7 +539,9 @@ fn restore_with_the_same_table_wear_reuses_the_table() {
     let st = r.state().clone();
     assert_eq!(st.table_wear, r.shared_geometry().table_wear);
     let mut full = CurvingRun::from_state(p.clone(), None, st.clone()).unwrap();
-    let mut shared = CurvingRun::from_state_shared(p.clone(), None, st.clone(), Some(r.shared_geometry())).unwrap();
+    let mut shared =
+        CurvingRun::from_state_shared(p.clone(), None, st.clone(), Some(r.shared_geometry()))
+            .unwrap();
     assert!(Arc::ptr_eq(r.shared_geometry(), shared.shared_geometry()), "the table was rebuilt");
     assert!(!Arc::ptr_eq(r.shared_geometry(), full.shared_geometry()));
     let geometry = Arc::clone(r.shared_geometry());
@@ -503,7 +586,10 @@ fn curves_too_sharp_for_the_contact_table_are_refused() {
     p.validate().unwrap();
     p.dynamics.route.radius = 100.0;
     let e = p.validate().unwrap_err();
-    assert!(e.contains("curve.radius = 100 m") && e.contains("12.50 mrad") && e.contains("104 m"), "{e}");
+    assert!(
+        e.contains("curve.radius = 100 m") && e.contains("12.50 mrad") && e.contains("104 m"),
+        "{e}"
+    );
     p.dynamics.route.radius = 105.0;
     p.validate().unwrap();
     p.dynamics.route.radius = 100.0;
@@ -521,7 +607,9 @@ fn quadratic_gap(c: &params::ContactLoopParams, nx: usize, ny: usize) -> crate::
         dy: c.dy,
         nx,
         ny,
-        h: (0..nx * ny).map(|e| a * at(e % nx, nx, c.dx).powi(2) + b * at(e / nx, ny, c.dy).powi(2)).collect(),
+        h: (0..nx * ny)
+            .map(|e| a * at(e % nx, nx, c.dx).powi(2) + b * at(e / nx, ny, c.dy).powi(2))
+            .collect(),
         y_rail_centre: (0..ny).map(|j| at(j, ny, c.dy)).collect(),
         off_rail: vec![false; ny],
     }
@@ -541,7 +629,13 @@ fn widened_grids_and_moved_warm_starts_give_the_same_contact() {
     assert_eq!((c.nx, c.ny), (21, 21));
     assert_eq!(sample::widen_step(21), 10);
     let material = WearMaterial { wear_coefficient: 1e-6, density: 7850.0 };
-    let input = SampleInput { side: 1, load: 60e3, creepage: [1.5e-3, -8e-4, 0.2], contact_angle: 0.03, speed: 33.3 };
+    let input = SampleInput {
+        side: 1,
+        load: 60e3,
+        creepage: [1.5e-3, -8e-4, 0.2],
+        contact_angle: 0.03,
+        speed: 33.3,
+    };
     let solve = |ny: usize, warm: Option<&sample::Warm>| {
         let mut cc = c.clone();
         cc.ny = ny;
@@ -551,16 +645,32 @@ fn widened_grids_and_moved_warm_starts_give_the_same_contact() {
         )
         .unwrap();
         let gap = quadratic_gap(&cc, cc.nx, ny);
-        sample::solve_sample(&mut solver, &cc, &material, &gap, &vec![0.0; cc.nx * ny], &input, 0, warm).unwrap()
+        sample::solve_sample(
+            &mut solver,
+            &cc,
+            &material,
+            &gap,
+            &vec![0.0; cc.nx * ny],
+            &input,
+            0,
+            warm,
+        )
+        .unwrap()
     };
     let base = solve(21, None);
     let moved = sample::warm_on(&base.warm, 21, 31).unwrap();
     assert_eq!(sample::warm_on(&moved, 21, 21).as_ref(), Some(&base.warm), "out and back");
-    assert!(sample::warm_on(&base.warm, 21, 30).is_none(), "centres of 21 and 30 rows do not align");
+    assert!(
+        sample::warm_on(&base.warm, 21, 30).is_none(),
+        "centres of 21 and 30 rows do not align"
+    );
     let fp = c.friction_kinetic * input.load;
     for (what, wide) in [("cold", solve(31, None)), ("warm", solve(31, Some(&moved)))] {
         let (a, b) = (&base.sample, &wide.sample);
-        for (name, x, y) in [("fx", a.creep_force_long, b.creep_force_long), ("fy", a.creep_force_lat, b.creep_force_lat)] {
+        for (name, x, y) in [
+            ("fx", a.creep_force_long, b.creep_force_long),
+            ("fy", a.creep_force_lat, b.creep_force_lat),
+        ] {
             assert!((x - y).abs() < 1e-5 * fp, "{what}: {name} {x} on 21 x 21 vs {y} on 21 x 31");
         }
         for (name, x, y) in [
@@ -568,17 +678,28 @@ fn widened_grids_and_moved_warm_starts_give_the_same_contact() {
             ("contact area", a.contact_area, b.contact_area),
             ("stick area", a.stick_area, b.stick_area),
         ] {
-            assert!((x - y).abs() <= 1e-5 * x.abs().max(1e-12), "{what}: {name} {x} on 21 x 21 vs {y} on 21 x 31");
+            assert!(
+                (x - y).abs() <= 1e-5 * x.abs().max(1e-12),
+                "{what}: {name} {x} on 21 x 21 vs {y} on 21 x 31"
+            );
         }
         assert_eq!(sample::smallest_fitting(&wide.warm.normal, (21, 21)), (21, 21), "{what}");
     }
     // One loaded element in row j of a 21 x 41 grid: the central 21 rows less their edges are
     // 11..=29, the central 31 less theirs 6..=34.
     let grid = Grid { nx: 21, ny: 41, dx: c.dx, dy: c.dy };
-    for (j, expect) in [(20, 21), (11, 21), (29, 21), (10, 31), (30, 31), (6, 31), (34, 31), (5, 41), (35, 41)] {
+    for (j, expect) in
+        [(20, 21), (11, 21), (29, 21), (10, 31), (30, 31), (6, 31), (34, 31), (5, 41), (35, 41)]
+    {
         let mut pressure = vec![0.0; 21 * 41];
         pressure[j * 21 + 10] = 1e9;
-        let n = crate::contact::NormalSolution { grid, pressure, approach: 0.0, load: 1.0, iterations: 0 };
+        let n = crate::contact::NormalSolution {
+            grid,
+            pressure,
+            approach: 0.0,
+            load: 1.0,
+            iterations: 0,
+        };
         assert_eq!(sample::smallest_fitting(&n, (21, 21)), (21, expect), "loaded row {j}");
     }
 }
@@ -606,6 +727,12 @@ fn contact_worker_thread_gives_the_inline_results() {
             assert!(steps < 100_000);
         }
         let st = a.state();
-        assert!(st.finished && st.passes == 2 && st.outputs.samples >= 40, "dt {dt}: finished {}, passes {}, samples {}", st.finished, st.passes, st.outputs.samples);
+        assert!(
+            st.finished && st.passes == 2 && st.outputs.samples >= 40,
+            "dt {dt}: finished {}, passes {}, samples {}",
+            st.finished,
+            st.passes,
+            st.outputs.samples
+        );
     }
 }

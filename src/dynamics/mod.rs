@@ -40,8 +40,8 @@
 pub mod params;
 pub mod quasi_static;
 pub mod standins;
-pub mod wheel_rail;
 mod system;
+pub mod wheel_rail;
 
 #[cfg(test)]
 mod tests;
@@ -134,7 +134,8 @@ impl Simulation {
                 break;
             }
             let mut a = vec![0.0; n];
-            let out = model.evaluate(0.0, state.s, state.speed, &state.q, &state.v, &wear, &mut a)?;
+            let out =
+                model.evaluate(0.0, state.s, state.speed, &state.q, &state.v, &wear, &mut a)?;
             let next = model.track.static_displacements(&out.rail_forces)?;
             if next.len() != track_q.len() {
                 return Err(format!(
@@ -148,9 +149,18 @@ impl Simulation {
             converged = change < 1e-9;
         }
         if model.track.dof() > 0 && !converged {
-            return Err("start-up: vehicle and track static equilibria did not converge in 20 rounds".into());
+            return Err(
+                "start-up: vehicle and track static equilibria did not converge in 20 rounds"
+                    .into(),
+            );
         }
-        let mut sim = Simulation { model, state, outputs: Outputs::default(), links: Vec::new(), impulse: Vec::new() };
+        let mut sim = Simulation {
+            model,
+            state,
+            outputs: Outputs::default(),
+            links: Vec::new(),
+            impulse: Vec::new(),
+        };
         sim.refresh()?;
         Ok(sim)
     }
@@ -166,7 +176,16 @@ impl Simulation {
         let mut a = vec![0.0; st.q.len()];
         let implicit = self.model.params.solver.implicit_creep > 0.5;
         let links = if implicit { Some(&mut self.links) } else { None };
-        self.outputs = self.model.evaluate_links(st.time, st.s, st.speed, &st.q, &st.v, &st.wear_depth, &mut a, links)?;
+        self.outputs = self.model.evaluate_links(
+            st.time,
+            st.s,
+            st.speed,
+            &st.q,
+            &st.v,
+            &st.wear_depth,
+            &mut a,
+            links,
+        )?;
         if implicit {
             self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut a);
         }
@@ -187,7 +206,12 @@ impl Simulation {
     /// Restore a snapshot taken from a simulation built with the same parameters and track.
     pub fn set_state(&mut self, state: SimState) -> Result<(), String> {
         let n = NDOF + self.model.track.dof();
-        for (name, len) in [("q", state.q.len()), ("v", state.v.len()), ("a", state.a.len()), ("a_prev", state.a_prev.len())] {
+        for (name, len) in [
+            ("q", state.q.len()),
+            ("v", state.v.len()),
+            ("a", state.a.len()),
+            ("a_prev", state.a_prev.len()),
+        ] {
             if len != n {
                 return Err(format!("state.{name} has {len} entries, the model has {n} DOFs"));
             }
@@ -213,7 +237,10 @@ impl Simulation {
         for (i, w) in depth.iter().enumerate() {
             for (k, d) in w.iter().enumerate() {
                 if !d.is_finite() || *d < 0.0 || *d > 0.05 {
-                    return Err(format!("wear depth of wheel {} = {d} m is outside [0, 0.05]", 2 * i + k + 1));
+                    return Err(format!(
+                        "wear depth of wheel {} = {d} m is outside [0, 0.05]",
+                        2 * i + k + 1
+                    ));
                 }
             }
         }
@@ -241,7 +268,9 @@ impl Simulation {
     /// then left at the failing sub-step (restore a snapshot to retry).
     pub fn step(&mut self, dt: f64) -> Result<(), String> {
         if !dt.is_finite() || dt <= 0.0 {
-            return Err(format!("step: communication step dt = {dt} s must be positive and finite"));
+            return Err(format!(
+                "step: communication step dt = {dt} s must be positive and finite"
+            ));
         }
         let h_max = self.internal_step()?;
         let n = (dt / h_max).ceil().max(1.0) as usize;
@@ -297,7 +326,10 @@ impl Simulation {
             let dv = &mut self.impulse;
             dv.clear();
             dv.resize(st.v.len(), 0.0);
-            m.add_links_response(self.links.iter().zip(slip.iter()).map(|(l, s_new)| (l, -h * l.c * s_new)), dv);
+            m.add_links_response(
+                self.links.iter().zip(slip.iter()).map(|(l, s_new)| (l, -h * l.c * s_new)),
+                dv,
+            );
             for ((v, q), d) in st.v.iter_mut().zip(st.q.iter_mut()).zip(dv.iter()) {
                 *v += d;
                 *q += 0.5 * h * d;
@@ -308,7 +340,16 @@ impl Simulation {
         std::mem::swap(&mut st.a_prev, &mut st.a);
         st.started = true;
         let links = if implicit_on { Some(&mut self.links) } else { None };
-        self.model.evaluate_links(st.time, st.s, st.speed, &st.q, &st.v, &st.wear_depth, &mut st.a, links)?;
+        self.model.evaluate_links(
+            st.time,
+            st.s,
+            st.speed,
+            &st.q,
+            &st.v,
+            &st.wear_depth,
+            &mut st.a,
+            links,
+        )?;
         if implicit_on {
             self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut st.a);
         }
@@ -321,7 +362,14 @@ impl Simulation {
     pub fn quasi_static_outputs(&self, s: f64) -> Result<Outputs, String> {
         let st = &self.state;
         let eq = quasi_static::solve(&self.model, s, st.speed, &st.wear_depth)?;
-        let mut out = quasi_static::outputs(&self.model, &eq, s, st.speed, &st.wear_depth, &vec![0.0; self.model.track.dof()])?;
+        let mut out = quasi_static::outputs(
+            &self.model,
+            &eq,
+            s,
+            st.speed,
+            &st.wear_depth,
+            &vec![0.0; self.model.track.dof()],
+        )?;
         out.time = st.time;
         Ok(out)
     }

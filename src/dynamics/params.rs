@@ -143,8 +143,7 @@ fn range_of(name: &str) -> Option<(f64, f64)> {
 
 /// Check one value against its range.
 pub fn check_value(name: &str, value: f64) -> Result<(), String> {
-    let (lo, hi) =
-        range_of(name).ok_or_else(|| format!("unknown parameter '{name}'"))?;
+    let (lo, hi) = range_of(name).ok_or_else(|| format!("unknown parameter '{name}'"))?;
     if !value.is_finite() || value < lo || value > hi {
         return Err(format!(
             "parameter '{name}' = {value} is outside the accepted range [{lo}, {hi}]"
@@ -164,7 +163,8 @@ fn insert_dotted(root: &mut Map<String, Value>, name: &str, value: f64) -> Resul
             return Ok(());
         }
         let e = node.entry(p.to_string()).or_insert_with(|| Value::Object(Map::new()));
-        node = e.as_object_mut().ok_or_else(|| format!("parameter '{name}': '{p}' is not a group"))?;
+        node =
+            e.as_object_mut().ok_or_else(|| format!("parameter '{name}': '{p}' is not a group"))?;
     }
     Err(format!("empty parameter name '{name}'"))
 }
@@ -178,10 +178,13 @@ impl Params {
     /// Read a parameter file's text (`origin` names it in messages) and apply overrides.
     /// Format: `{"parameters": [{"name": "vehicle.carbody_mass", "value": 14954.0,
     /// "unit": "kg", "source": "..."}, ...]}`.
-    pub fn from_json(text: &str, origin: &str, overrides: &[(&str, f64)]) -> Result<Params, String> {
-        let doc: Value = serde_json::from_str(text).map_err(|e| {
-            format!("{origin}: line {}, column {}: {e}", e.line(), e.column())
-        })?;
+    pub fn from_json(
+        text: &str,
+        origin: &str,
+        overrides: &[(&str, f64)],
+    ) -> Result<Params, String> {
+        let doc: Value = serde_json::from_str(text)
+            .map_err(|e| format!("{origin}: line {}, column {}: {e}", e.line(), e.column()))?;
         let list = doc
             .get("parameters")
             .and_then(Value::as_array)
@@ -215,8 +218,8 @@ impl Params {
             check_value(name, *value).map_err(|e| format!("override: {e}"))?;
             insert_dotted(&mut root, name, *value)?;
         }
-        let p: Params = serde_json::from_value(Value::Object(root))
-            .map_err(|e| format!("{origin}: {e}"))?;
+        let p: Params =
+            serde_json::from_value(Value::Object(root)).map_err(|e| format!("{origin}: {e}"))?;
         p.validate()?;
         Ok(p)
     }
@@ -253,7 +256,9 @@ impl Params {
             ));
         }
         let veh = &self.vehicle;
-        if veh.secondary_height <= veh.bogie_cg_height - 0.5 || veh.secondary_height >= veh.carbody_cg_height {
+        if veh.secondary_height <= veh.bogie_cg_height - 0.5
+            || veh.secondary_height >= veh.carbody_cg_height
+        {
             return Err(format!(
                 "vehicle.secondary_height = {} must lie below the carbody centre ({}) and not far below the bogie centre ({})",
                 veh.secondary_height, veh.carbody_cg_height, veh.bogie_cg_height

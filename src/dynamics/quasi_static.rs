@@ -55,7 +55,12 @@ fn residual(
 }
 
 /// Solve the quasi-static equilibrium at bogie position s and speed V (track held undeformed).
-pub fn solve(model: &Model, s: f64, speed: f64, wear: &[[f64; 2]; 2]) -> Result<Equilibrium, String> {
+pub fn solve(
+    model: &Model,
+    s: f64,
+    speed: f64,
+    wear: &[[f64; 2]; 2],
+) -> Result<Equilibrium, String> {
     solve_on_track(model, s, speed, wear, &vec![0.0; model.track.dof()])
 }
 
@@ -83,7 +88,11 @@ pub fn solve_on_track(
     let rails = model.track.rail_under_wheels(track_q, &vec![0.0; track_q.len()]);
     let mut mean = 0.0;
     for (i, r) in rails.iter().enumerate() {
-        let pose = crate::geometry::WheelsetPose { lateral: 0.0, yaw: 0.0, rails: [r[0].offset, r[1].offset] };
+        let pose = crate::geometry::WheelsetPose {
+            lateral: 0.0,
+            yaw: 0.0,
+            rails: [r[0].offset, r[1].offset],
+        };
         let g = model.geometry.evaluate(&pose);
         x[crate::vehicle::zw(i)] = g.height + delta0;
         x[crate::vehicle::rw(i)] = g.roll;
@@ -100,7 +109,9 @@ pub fn solve_on_track(
     let smooth = |x: &DVector<f64>| smoothed_residual(model, s, speed, x, wear, track_q);
     let start = pseudo_transient(&smooth, x.clone(), 1e-9)?;
     match newton(&smooth, s, start, 1e-9) {
-        Ok((x, norm, it)) => Ok(Equilibrium { averaged_over: AVERAGING_WIDTH, ..finish(x, norm, it, track_q) }),
+        Ok((x, norm, it)) => {
+            Ok(Equilibrium { averaged_over: AVERAGING_WIDTH, ..finish(x, norm, it, track_q) })
+        }
         Err(e) => Err(format!("{newton_err}; with the averaged contact geometry: {e}")),
     }
 }
@@ -128,7 +139,12 @@ where
 
 /// Newton's method with a backtracking line search on the largest residual; returns the
 /// solution, its residual and the iterations used.
-fn newton<F>(res: &F, s: f64, mut x: DVector<f64>, tol: f64) -> Result<(DVector<f64>, f64, usize), String>
+fn newton<F>(
+    res: &F,
+    s: f64,
+    mut x: DVector<f64>,
+    tol: f64,
+) -> Result<(DVector<f64>, f64, usize), String>
 where
     F: Fn(&DVector<f64>) -> Result<DVector<f64>, String>,
 {
@@ -139,10 +155,9 @@ where
             return Ok((x, norm, it));
         }
         let jac = jacobian(res, &x, &r)?;
-        let dx = jac
-            .lu()
-            .solve(&(-&r))
-            .ok_or_else(|| format!("quasi-static solver: singular Jacobian at s = {s} m, iteration {it}"))?;
+        let dx = jac.lu().solve(&(-&r)).ok_or_else(|| {
+            format!("quasi-static solver: singular Jacobian at s = {s} m, iteration {it}")
+        })?;
         let mut t = 1.0;
         loop {
             let xt = &x + &dx * t;
@@ -155,7 +170,9 @@ where
             }
             t *= 0.5;
             if t < 1e-4 {
-                return Err(format!("quasi-static solver: line search failed at s = {s} m (residual {norm})"));
+                return Err(format!(
+                    "quasi-static solver: line search failed at s = {s} m (residual {norm})"
+                ));
             }
         }
     }
@@ -217,15 +234,21 @@ fn jumps_in(model: &Model, yaw: f64, lo: f64, hi: f64) -> Vec<f64> {
         let pose = crate::geometry::WheelsetPose { lateral: y, yaw, ..Default::default() };
         model.geometry.evaluate(&pose).wheels
     };
-    let differs = |a: &[crate::geometry::WheelContacts; 2], b: &[crate::geometry::WheelContacts; 2]| {
+    let differs = |a: &[crate::geometry::WheelContacts; 2],
+                   b: &[crate::geometry::WheelContacts; 2]| {
         a.iter().zip(b).any(|(p, q)| {
-            p.count != q.count || p.valid().iter().zip(q.valid()).any(|(u, v)| (u.wheel_y - v.wheel_y).abs() > 2e-3)
+            p.count != q.count
+                || p.valid()
+                    .iter()
+                    .zip(q.valid())
+                    .any(|(u, v)| (u.wheel_y - v.wheel_y).abs() > 2e-3)
         })
     };
     let n = 4;
     let mut out = Vec::new();
     for k in 0..n {
-        let (mut a, mut b) = (lo + (hi - lo) * k as f64 / n as f64, lo + (hi - lo) * (k + 1) as f64 / n as f64);
+        let (mut a, mut b) =
+            (lo + (hi - lo) * k as f64 / n as f64, lo + (hi - lo) * (k + 1) as f64 / n as f64);
         let ka = key(a);
         if !differs(&ka, &key(b)) {
             continue;
@@ -325,7 +348,8 @@ pub fn outputs(
 
 fn finish(x: DVector<f64>, residual: f64, iterations: usize, track_q: &[f64]) -> Equilibrium {
     let (q, v) = unpack(&x, track_q);
-    let mut e = Equilibrium { q: [0.0; NDOF], v: [0.0; NDOF], residual, iterations, averaged_over: 0.0 };
+    let mut e =
+        Equilibrium { q: [0.0; NDOF], v: [0.0; NDOF], residual, iterations, averaged_over: 0.0 };
     e.q.copy_from_slice(&q[..NDOF]);
     e.v.copy_from_slice(&v[..NDOF]);
     e

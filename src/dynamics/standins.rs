@@ -87,7 +87,14 @@ impl ConeOnCrown {
         [centre[0] + p[0] * c - p[1] * s, centre[1] + p[0] * s + p[1] * c]
     }
 
-    fn tread(&self, side: usize, lateral: f64, height: f64, roll: f64, rail: &RailOffset) -> TreadContact {
+    fn tread(
+        &self,
+        side: usize,
+        lateral: f64,
+        height: f64,
+        roll: f64,
+        rail: &RailOffset,
+    ) -> TreadContact {
         let sgn = if side == 0 { -1.0 } else { 1.0 };
         let b = self.half_contact_distance;
         let r0 = self.wheel_radius;
@@ -197,7 +204,8 @@ impl ContactGeometry for ConeOnCrown {
             let mut w = WheelContacts { count: 1, ..Default::default() };
             w.points[0] = ContactPoint {
                 wheel_y: sgn * t.wheel_point[0] - self.half_contact_distance,
-                rail_y: sgn * (t.rail_point[0] - pose.rails[side].lateral) - self.half_contact_distance,
+                rail_y: sgn * (t.rail_point[0] - pose.rails[side].lateral)
+                    - self.half_contact_distance,
                 contact_angle: delta,
                 rolling_radius: r,
                 curvature_a: 1.0 / (2.0 * r),
@@ -215,7 +223,13 @@ mod tests {
     use super::*;
 
     fn geo() -> ConeOnCrown {
-        ConeOnCrown { conicity: 0.05, tread_radius: 0.0, wheel_radius: 0.4575, crown_radius: 0.3, half_contact_distance: 0.75 }
+        ConeOnCrown {
+            conicity: 0.05,
+            tread_radius: 0.0,
+            wheel_radius: 0.4575,
+            crown_radius: 0.3,
+            half_contact_distance: 0.75,
+        }
     }
 
     fn arc() -> ConeOnCrown {
@@ -246,13 +260,16 @@ mod tests {
         let c = geo();
         let g = c.evaluate(&WheelsetPose { lateral: y, ..Default::default() });
         let (lam, b) = (c.conicity, c.half_contact_distance);
-        let lam_e = lam / (1.0 - lam * (c.crown_radius + c.wheel_radius) / (b + lam * c.crown_radius));
+        let lam_e =
+            lam / (1.0 - lam * (c.crown_radius + c.wheel_radius) / (b + lam * c.crown_radius));
         let dr = g.wheels[1].points[0].rolling_radius - g.wheels[0].points[0].rolling_radius;
         assert!((dr - 2.0 * lam_e * y).abs() < 0.002 * 2.0 * lam_e * y, "dr {dr}");
         let roll = -dr / (2.0 * (b + lam * c.crown_radius));
         assert!((g.roll - roll).abs() < 0.002 * roll.abs(), "roll {} vs {roll}", g.roll);
         // Both gaps closed.
-        assert!(g.wheels[0].points[0].separation < 1e-12 && g.wheels[1].points[0].separation < 1e-12);
+        assert!(
+            g.wheels[0].points[0].separation < 1e-12 && g.wheels[1].points[0].separation < 1e-12
+        );
     }
 
     /// Envelope relation of the rigid contact (first-order variation of the closed gap under
@@ -262,21 +279,24 @@ mod tests {
     #[test]
     fn envelope_relation() {
         for c in [geo(), arc()] {
-        let (y, h) = (-0.0027, 1e-7);
-        let e = |y: f64| c.evaluate(&WheelsetPose { lateral: y, ..Default::default() });
-        let (a, b, d) = (e(y - h), e(y), e(y + h));
-        let dz = (d.height - a.height) / (2.0 * h);
-        let dp = (d.roll - a.roll) / (2.0 * h);
-        for side in 0..2 {
-            let sg = if side == 0 { -1.0 } else { 1.0 };
-            let cp = b.wheels[side].points[0];
-            let lever = sg * (c.half_contact_distance + cp.wheel_y);
-            let r = cp.rolling_radius;
-            let (sd, cd) = cp.contact_angle.sin_cos();
-            let (yy, zz) = (lever * b.roll.cos() - r * b.roll.sin(), lever * b.roll.sin() + r * b.roll.cos());
-            let res = cd * (dz + yy * dp) + sg * sd * (1.0 - zz * dp);
-            assert!(res.abs() < 1e-6 * sd, "side {side}: {res}");
-        }
+            let (y, h) = (-0.0027, 1e-7);
+            let e = |y: f64| c.evaluate(&WheelsetPose { lateral: y, ..Default::default() });
+            let (a, b, d) = (e(y - h), e(y), e(y + h));
+            let dz = (d.height - a.height) / (2.0 * h);
+            let dp = (d.roll - a.roll) / (2.0 * h);
+            for side in 0..2 {
+                let sg = if side == 0 { -1.0 } else { 1.0 };
+                let cp = b.wheels[side].points[0];
+                let lever = sg * (c.half_contact_distance + cp.wheel_y);
+                let r = cp.rolling_radius;
+                let (sd, cd) = cp.contact_angle.sin_cos();
+                let (yy, zz) = (
+                    lever * b.roll.cos() - r * b.roll.sin(),
+                    lever * b.roll.sin() + r * b.roll.cos(),
+                );
+                let res = cd * (dz + yy * dp) + sg * sd * (1.0 - zz * dp);
+                assert!(res.abs() < 1e-6 * sd, "side {side}: {res}");
+            }
         }
     }
 

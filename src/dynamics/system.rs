@@ -5,11 +5,13 @@ use super::params::Params;
 use super::wheel_rail::{
     eq2_rail_forces, hertz_ellipse, hertz_normal_load, hunt_crossley, shen_hedrick_elkins, Creepage,
 };
-use crate::geometry::{ContactGeometry, ContactPoint, WheelsetGeometry, WheelsetPose, MAX_CONTACTS};
+use crate::geometry::{
+    ContactGeometry, ContactPoint, WheelsetGeometry, WheelsetPose, MAX_CONTACTS,
+};
 use crate::track::route::Route;
 use crate::track::{RailMotion, TrackModel, WheelForces, WheelRailForce};
 use crate::vehicle::{
-    self, frame_acceleration, generalised, rw, sw, suspension_energy, suspension_forces, ww, yw,
+    self, frame_acceleration, generalised, rw, suspension_energy, suspension_forces, sw, ww, yw,
     zw, Connection, FrameOffset, NDOF,
 };
 use serde::{Deserialize, Serialize};
@@ -115,8 +117,20 @@ impl Outputs {
         for k in 0..4 {
             let w = &mut self.wheels[k];
             let fields = |o: &WheelOutput| {
-                [o.vertical_load, o.normal_load, o.flange_normal_load, o.lateral_force, o.long_creep_force, o.lat_creep_force,
-                 o.spin_moment, o.creepage_long, o.creepage_lat, o.creepage_spin, o.derailment_quotient, o.unloading_ratio]
+                [
+                    o.vertical_load,
+                    o.normal_load,
+                    o.flange_normal_load,
+                    o.lateral_force,
+                    o.long_creep_force,
+                    o.lat_creep_force,
+                    o.spin_moment,
+                    o.creepage_long,
+                    o.creepage_lat,
+                    o.creepage_spin,
+                    o.derailment_quotient,
+                    o.unloading_ratio,
+                ]
             };
             let mut sum = [0.0; 12];
             for (wt, o) in parts {
@@ -124,16 +138,34 @@ impl Outputs {
                     *s += wt * v;
                 }
             }
-            [w.vertical_load, w.normal_load, w.flange_normal_load, w.lateral_force, w.long_creep_force, w.lat_creep_force,
-             w.spin_moment, w.creepage_long, w.creepage_lat, w.creepage_spin, w.derailment_quotient, w.unloading_ratio] = sum;
+            [
+                w.vertical_load,
+                w.normal_load,
+                w.flange_normal_load,
+                w.lateral_force,
+                w.long_creep_force,
+                w.lat_creep_force,
+                w.spin_moment,
+                w.creepage_long,
+                w.creepage_lat,
+                w.creepage_spin,
+                w.derailment_quotient,
+                w.unloading_ratio,
+            ] = sum;
         }
         for i in 0..2 {
-            self.wheelsets[i].track_lateral_force = parts.iter().map(|(wt, o)| wt * o.wheelsets[i].track_lateral_force).sum();
+            self.wheelsets[i].track_lateral_force =
+                parts.iter().map(|(wt, o)| wt * o.wheelsets[i].track_lateral_force).sum();
             for side in 0..2 {
                 let f = &mut self.rail_forces[i][side];
                 f.vertical = parts.iter().map(|(wt, o)| wt * o.rail_forces[i][side].vertical).sum();
                 f.lateral = parts.iter().map(|(wt, o)| wt * o.rail_forces[i][side].lateral).sum();
-                let moment: f64 = parts.iter().map(|(wt, o)| wt * o.rail_forces[i][side].vertical * o.rail_forces[i][side].contact_offset).sum();
+                let moment: f64 = parts
+                    .iter()
+                    .map(|(wt, o)| {
+                        wt * o.rail_forces[i][side].vertical * o.rail_forces[i][side].contact_offset
+                    })
+                    .sum();
                 f.contact_offset = if f.vertical != 0.0 { moment / f.vertical } else { 0.0 };
             }
         }
@@ -312,8 +344,19 @@ impl Model {
     /// In a curve too sharp for a table the leading wheelset's attack angle leaves the
     /// table's yaw range; past its lateral range the wheel climbs the flange. (The table with
     /// search the FMU runs on covers what the direct search accepts, +-50 mm and +-0.2 rad.)
-    fn check_covered(&self, i: usize, time: f64, s: f64, q: &[f64], rails: &[RailMotion; 2]) -> Result<(), String> {
-        let pose = WheelsetPose { lateral: q[yw(i)], yaw: q[ww(i)], rails: [rails[0].offset, rails[1].offset] };
+    fn check_covered(
+        &self,
+        i: usize,
+        time: f64,
+        s: f64,
+        q: &[f64],
+        rails: &[RailMotion; 2],
+    ) -> Result<(), String> {
+        let pose = WheelsetPose {
+            lateral: q[yw(i)],
+            yaw: q[ww(i)],
+            rails: [rails[0].offset, rails[1].offset],
+        };
         match self.geometry.uncovered(&pose) {
             None => Ok(()),
             Some(why) => Err(format!(
@@ -330,7 +373,13 @@ impl Model {
     /// the argument of eq. (1). Its gradient is the normal's direction, so the Hertz springs
     /// derive from a potential (checked by the energy test). A geometry that searches at the
     /// wheelset's actual roll (near the flank) returns that roll, and the roll term vanishes.
-    fn wheelset_contact(&self, i: usize, q: &[f64], rails: &[RailMotion; 2], wear: &[f64; 2]) -> WheelsetContact {
+    fn wheelset_contact(
+        &self,
+        i: usize,
+        q: &[f64],
+        rails: &[RailMotion; 2],
+        wear: &[f64; 2],
+    ) -> WheelsetContact {
         let pose = WheelsetPose {
             lateral: q[yw(i)],
             yaw: q[ww(i)],
@@ -402,7 +451,11 @@ impl Model {
         for body in 0..4 {
             let tp = self.route.at(pos[body]);
             let (ay, az) = frame_acceleration(p.gravity, speed, tp.curvature, tp.cant);
-            vehicle::add_body_force(body, [masses[body] * ay, masses[body] * az, 0.0, 0.0, 0.0], &mut f);
+            vehicle::add_body_force(
+                body,
+                [masses[body] * ay, masses[body] * az, 0.0, 0.0, 0.0],
+                &mut f,
+            );
         }
         let yaw_acc = |s: f64| speed * speed * self.route.at(s).curvature_rate;
         f[vehicle::WT] -= veh.bogie_yaw_inertia * yaw_acc(s);
@@ -419,7 +472,13 @@ impl Model {
             curvature: here.curvature,
             cant: here.cant,
             carbody: [qv[vehicle::YC], qv[vehicle::ZC], qv[vehicle::RC]],
-            bogie: [qv[vehicle::YT], qv[vehicle::ZT], qv[vehicle::RT], qv[vehicle::PT], qv[vehicle::WT]],
+            bogie: [
+                qv[vehicle::YT],
+                qv[vehicle::ZT],
+                qv[vehicle::RT],
+                qv[vehicle::PT],
+                qv[vehicle::WT],
+            ],
             ..Default::default()
         };
         let v_ref = speed.max(p.contact.creep_speed_floor);
@@ -450,16 +509,22 @@ impl Model {
                     // Normal load, eq. (1), with Hunt and Crossley's damping where set: the rate
                     // of the approach is that velocity along -n (the approach's gradient); the
                     // material's flow through the contact does not change the approach.
-                    let elastic = hertz_normal_load(p.contact.hertz_coefficient, wc.approach[side][j]);
+                    let elastic =
+                        hertz_normal_load(p.contact.hertz_coefficient, wc.approach[side][j]);
                     let pn = if p.contact.normal_damping > 0.0 {
-                        hunt_crossley(elastic, p.contact.normal_damping, sgn * sd * v_lat + cd * v_vert)
+                        hunt_crossley(
+                            elastic,
+                            p.contact.normal_damping,
+                            sgn * sd * v_lat + cd * v_vert,
+                        )
                     } else {
                         elastic
                     };
                     // Slip velocity of the wheel's contact point relative to the rail (track
                     // frame): rolling in the turning frame V (1 - kappa y), relative yaw rate,
                     // spin, the motion above, and the yaw of the rolling direction.
-                    let slip_x = speed * (1.0 - kappa * (qv[yw(i)] + yk)) - vv[ww(i)] * yk - omega * r;
+                    let slip_x =
+                        speed * (1.0 - kappa * (qv[yw(i)] + yk)) - vv[ww(i)] * yk - omega * r;
                     let slip_y = v_lat - omega * r * qv[ww(i)];
                     let slip_z = v_vert;
                     // Normal n (rail to wheel) and lateral tangent tau of the contact plane.
@@ -478,21 +543,40 @@ impl Model {
                         spin: -(w_abs[1] * n[1] + w_abs[2] * n[2]) / v_ref,
                     };
                     let el = hertz_ellipse(cp.curvature_a, cp.curvature_b, pn, e_star);
-                    let cf = shen_hedrick_elkins(&el, pn, &creep, p.contact.shear_modulus, p.contact.poisson, p.contact.friction);
+                    let cf = shen_hedrick_elkins(
+                        &el,
+                        pn,
+                        &creep,
+                        p.contact.shear_modulus,
+                        p.contact.poisson,
+                        p.contact.friction,
+                    );
                     if let Some(l) = links.as_deref_mut() {
                         if pn > 0.0 {
                             // Tangent damping of the lateral creep force in the lateral slip
                             // velocity: forward difference of SHE in the lateral creepage.
                             let d = 1e-7;
                             let bumped = Creepage { lat: creep.lat + d, ..creep };
-                            let cb = shen_hedrick_elkins(&el, pn, &bumped, p.contact.shear_modulus, p.contact.poisson, p.contact.friction);
+                            let cb = shen_hedrick_elkins(
+                                &el,
+                                pn,
+                                &bumped,
+                                p.contact.shear_modulus,
+                                p.contact.poisson,
+                                p.contact.friction,
+                            );
                             let c = (-(cb.lat - cf.lat) / d / v_ref).max(0.0);
                             l.push(CreepLink {
                                 wheel: 2 * i + side,
-                                veh: [(yw(i), tau[1]), (zw(i), tau[2]), (rw(i), -zk * tau[1] + yk * tau[2])],
+                                veh: [
+                                    (yw(i), tau[1]),
+                                    (zw(i), tau[2]),
+                                    (rw(i), -zk * tau[1] + yk * tau[2]),
+                                ],
                                 tau: [tau[1], tau[2]],
                                 c,
-                                slip: slip_y * tau[1] + slip_z * tau[2]
+                                slip: slip_y * tau[1]
+                                    + slip_z * tau[2]
                                     + (omega * r * qv[ww(i)]) * tau[1],
                             });
                         }
@@ -541,7 +625,8 @@ impl Model {
                 in_contact += wo.contacts;
                 wo.vertical_load = fr.vertical;
                 wo.lateral_force = fr.lateral;
-                wo.derailment_quotient = if fr.vertical > 0.0 { sgn * fr.lateral / fr.vertical } else { 0.0 };
+                wo.derailment_quotient =
+                    if fr.vertical > 0.0 { sgn * fr.lateral / fr.vertical } else { 0.0 };
                 wo.unloading_ratio = (q_static - fr.vertical) / q_static;
                 wo.rail_vertical = rail.offset.vertical;
                 wo.rail_lateral = rail.offset.lateral;
@@ -550,7 +635,12 @@ impl Model {
             if in_contact == 0 {
                 // A contact at the flange root or flange (contact angle beyond any tread's): the
                 // known limit of hard two-point flange contact (README).
-                let at_flange = wc.geo.wheels.iter().flat_map(|w| w.valid()).any(|cp| cp.contact_angle > crate::geometry::hybrid::FLANGE_CONTACT_ANGLE);
+                let at_flange = wc
+                    .geo
+                    .wheels
+                    .iter()
+                    .flat_map(|w| w.valid())
+                    .any(|cp| cp.contact_angle > crate::geometry::hybrid::FLANGE_CONTACT_ANGLE);
                 let hint = if at_flange {
                     let damping = match p.contact.normal_damping {
                         a if a > 0.0 => format!("the contact damping contact.normal_damping is {a} s/m here"),
@@ -596,7 +686,9 @@ impl Model {
         self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
         out.rail_forces = forces;
         if let Some(d) = first_non_finite(acc) {
-            return Err(format!("acceleration of DOF {d} is not finite at t = {time} s, s = {s} m"));
+            return Err(format!(
+                "acceleration of DOF {d} is not finite at t = {time} s, s = {s} m"
+            ));
         }
         Ok(out)
     }
@@ -610,7 +702,11 @@ impl Model {
     /// out += sum over the (link, scale) terms of scale M^-1 g (`add_link_response` for each): the
     /// rail heads' parts are first summed per response column, then added over the column's
     /// nonzero entries only (`rail_response_runs`).
-    pub fn add_links_response<'a>(&self, terms: impl IntoIterator<Item = (&'a CreepLink, f64)>, out: &mut [f64]) {
+    pub fn add_links_response<'a>(
+        &self,
+        terms: impl IntoIterator<Item = (&'a CreepLink, f64)>,
+        out: &mut [f64],
+    ) {
         let mut column = [0.0; 8];
         for (link, sc) in terms {
             for &(d, b) in &link.veh {
@@ -620,7 +716,9 @@ impl Model {
             column[2 * link.wheel + 1] -= sc * link.tau[1];
         }
         let track = &mut out[NDOF..];
-        for ((resp, runs), &t) in self.rail_response.iter().zip(&self.rail_response_runs).zip(&column) {
+        for ((resp, runs), &t) in
+            self.rail_response.iter().zip(&self.rail_response_runs).zip(&column)
+        {
             if t == 0.0 {
                 continue;
             }
@@ -636,7 +734,9 @@ impl Model {
     /// motion `rails` read from the track at the same velocities.
     pub fn link_slip(&self, link: &CreepLink, v: &[f64], rails: &[[RailMotion; 2]; 2]) -> f64 {
         let head = rails[link.wheel / 2][link.wheel % 2].velocity;
-        link.veh.iter().map(|&(d, b)| b * v[d]).sum::<f64>() - link.tau[0] * head.lateral - link.tau[1] * head.vertical
+        link.veh.iter().map(|&(d, b)| b * v[d]).sum::<f64>()
+            - link.tau[0] * head.lateral
+            - link.tau[1] * head.vertical
     }
 
     /// b_a^T M^-1 g_b: the slip velocity of link a per unit impulse of link b's force.
@@ -660,7 +760,14 @@ impl Model {
     }
 
     /// Vehicle accelerations only (track state held), for Jacobians and the quasi-static solver.
-    pub fn vehicle_acc(&self, s: f64, speed: f64, q: &[f64], v: &[f64], wear: &[[f64; 2]; 2]) -> Result<[f64; NDOF], String> {
+    pub fn vehicle_acc(
+        &self,
+        s: f64,
+        speed: f64,
+        q: &[f64],
+        v: &[f64],
+        wear: &[[f64; 2]; 2],
+    ) -> Result<[f64; NDOF], String> {
         let mut acc = vec![0.0; q.len()];
         self.evaluate(0.0, s, speed, q, v, wear, &mut acc)?;
         let mut out = [0.0; NDOF];
@@ -681,7 +788,14 @@ impl Model {
     /// matrix's spectral radius, a test). The central difference's own damped limit
     /// 2 / (sqrt(omega^2 + c^2/4) + c/2) (used before) is not: with Zhai's velocity update it
     /// is unstable from damping ratios near 0.5 at a safety of 0.6.
-    pub fn stable_step(&self, s: f64, speed: f64, q: &[f64], v: &[f64], wear: &[[f64; 2]; 2]) -> Result<f64, String> {
+    pub fn stable_step(
+        &self,
+        s: f64,
+        speed: f64,
+        q: &[f64],
+        v: &[f64],
+        wear: &[[f64; 2]; 2],
+    ) -> Result<f64, String> {
         // The base evaluation: accelerations for the differences, loads for the contact damping.
         let mut acc0 = vec![0.0; q.len()];
         let out0 = self.evaluate(0.0, s, speed, q, v, wear, &mut acc0)?;
@@ -706,7 +820,8 @@ impl Model {
             let mut s = nalgebra::DMatrix::<f64>::zeros(NDOF, NDOF);
             for i in 0..NDOF {
                 for j in 0..NDOF {
-                    s[(i, j)] = 0.5 * (m[(i, j)] + m[(j, i)]) / (self.mass[i] * self.mass[j]).sqrt();
+                    s[(i, j)] =
+                        0.5 * (m[(i, j)] + m[(j, i)]) / (self.mass[i] * self.mass[j]).sqrt();
                 }
             }
             s.symmetric_eigenvalues().iter().cloned().fold(0.0f64, f64::max)
@@ -738,8 +853,10 @@ impl Model {
                     let [il, iv] = self.rail_inertance[i][side];
                     let w = &out0.wheels[2 * i + side];
                     let (sd, cd) = w.contact_angle.sin_cos();
-                    let primary = (w.normal_load - w.flange_normal_load) * (cd * cd * iv + sd * sd * il);
-                    c_normal_rail = c_normal_rail.max(1.5 * alpha * (primary + w.flange_normal_load * il.max(iv)));
+                    let primary =
+                        (w.normal_load - w.flange_normal_load) * (cd * cd * iv + sd * sd * il);
+                    c_normal_rail = c_normal_rail
+                        .max(1.5 * alpha * (primary + w.flange_normal_load * il.max(iv)));
                 }
             }
         }

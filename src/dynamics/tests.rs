@@ -3,8 +3,8 @@
 //! needs time to settle, said there).
 
 use super::standins::{ConeOnCrown, RigidTrack};
-use crate::geometry::placement::side_sign;
 use super::*;
+use crate::geometry::placement::side_sign;
 use crate::track::route::Route;
 use crate::vehicle;
 use std::sync::Arc;
@@ -119,7 +119,8 @@ pub(super) fn frame_moment(p: &Params, o: &Outputs) -> f64 {
 fn rigid_shift(p: &Params) -> f64 {
     let tp = p.route.at(p.route.analysis_position());
     let (ay, _) = vehicle::frame_acceleration(p.gravity, p.solver.speed, tp.curvature, tp.cant);
-    let mh: f64 = p.vehicle.body_masses().iter().zip(p.vehicle.cg_heights()).map(|(m, h)| m * h).sum();
+    let mh: f64 =
+        p.vehicle.body_masses().iter().zip(p.vehicle.cg_heights()).map(|(m, h)| m * h).sum();
     -mh * ay / (0.5 * p.route.contact_distance)
 }
 
@@ -149,7 +150,10 @@ fn balance_speed_equal_loads() {
         .sum();
     let expect = (shift_moment - frame_moment(&p, &o)) / b;
     println!("balance speed: left {l} N, right {r} N; expected difference {expect} N");
-    assert!(((l - r) - expect).abs() < 0.02 * 0.5 * (l + r), "left {l} vs right {r}, expected {expect}");
+    assert!(
+        ((l - r) - expect).abs() < 0.02 * 0.5 * (l + r),
+        "left {l} vs right {r}, expected {expect}"
+    );
     // The frame load itself has (almost) no moment: sqrt(g R h / s) is the small-angle balance.
     assert!(rigid_shift(&p).abs() < 5e-3 * p.static_wheel_load());
 }
@@ -176,12 +180,19 @@ fn balance_speed_equal_loads_with_contacts_fixed_on_the_rails() {
         // From the rails under the wheelset (no versine: the wheelset's own track centre).
         let y = o.wheelsets[k / 2].lateral + w.contact_arm_y;
         let nominal = side_sign(k % 2) * b;
-        assert!((y - nominal).abs() < 1e-3, "wheel {}: contact at {y} m, nominal {nominal} m", k + 1);
+        assert!(
+            (y - nominal).abs() < 1e-3,
+            "wheel {}: contact at {y} m, nominal {nominal} m",
+            k + 1
+        );
     }
     let q = loads(&o);
     let (l, r) = (q[0] + q[2], q[1] + q[3]);
     let mean = 0.5 * (l + r);
-    println!("balance speed, pure cone 0.2: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4}", (l - r).abs() / mean);
+    println!(
+        "balance speed, pure cone 0.2: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4}",
+        (l - r).abs() / mean
+    );
     assert!((l - r).abs() < 0.02 * mean, "left {l} vs right {r}");
 }
 
@@ -211,25 +222,28 @@ fn load_shift_matches_moment_balance() {
 #[test]
 fn dynamic_settles_to_quasi_static() {
     for kmh in [80.0, 120.0] {
-    let mut p = params(kmh);
-    p.route.circle = 700.0;
-    let (eq, oq) = qs_outputs(&p);
-    let mut s = sim(p.clone());
-    let t_end = (p.route.analysis_position() - p.solver.start_position) / p.solver.speed;
-    let n = (t_end / 0.05) as usize;
-    for _ in 0..n {
-        s.step(0.05).unwrap();
-    }
-    let o = s.outputs();
-    for i in 0..2 {
-        let (y, a) = (o.wheelsets[i].lateral, o.wheelsets[i].attack_angle);
-        let (yq, aq) = (eq.q[vehicle::yw(i)], -eq.q[vehicle::ww(i)]);
-        assert!((y - yq).abs() < 0.02 * yq.abs(), "{kmh} km/h wheelset {i}: y {y} vs {yq}");
-        assert!((a - aq).abs() < 0.02 * aq.abs(), "{kmh} km/h wheelset {i}: attack {a} vs {aq}");
-    }
-    for (l, lq) in loads(o).iter().zip(loads(&oq)) {
-        assert!((l - lq).abs() < 0.01 * p.static_wheel_load(), "{kmh} km/h: load {l} vs {lq}");
-    }
+        let mut p = params(kmh);
+        p.route.circle = 700.0;
+        let (eq, oq) = qs_outputs(&p);
+        let mut s = sim(p.clone());
+        let t_end = (p.route.analysis_position() - p.solver.start_position) / p.solver.speed;
+        let n = (t_end / 0.05) as usize;
+        for _ in 0..n {
+            s.step(0.05).unwrap();
+        }
+        let o = s.outputs();
+        for i in 0..2 {
+            let (y, a) = (o.wheelsets[i].lateral, o.wheelsets[i].attack_angle);
+            let (yq, aq) = (eq.q[vehicle::yw(i)], -eq.q[vehicle::ww(i)]);
+            assert!((y - yq).abs() < 0.02 * yq.abs(), "{kmh} km/h wheelset {i}: y {y} vs {yq}");
+            assert!(
+                (a - aq).abs() < 0.02 * aq.abs(),
+                "{kmh} km/h wheelset {i}: attack {a} vs {aq}"
+            );
+        }
+        for (l, lq) in loads(o).iter().zip(loads(&oq)) {
+            assert!((l - lq).abs() < 0.01 * p.static_wheel_load(), "{kmh} km/h: load {l} vs {lq}");
+        }
     }
 }
 
@@ -263,7 +277,9 @@ fn undamped_frictionless(kmh: f64) -> Params {
     p.route.tangent_in = 100.0;
     p.contact.friction = 0.0;
     p.contact.normal_damping = 0.0;
-    for c in ["primary_cx", "primary_cy", "primary_cz", "secondary_cx", "secondary_cy", "secondary_cz"] {
+    for c in
+        ["primary_cx", "primary_cy", "primary_cz", "secondary_cx", "secondary_cy", "secondary_cz"]
+    {
         p.set(&format!("vehicle.{c}"), 0.0).unwrap();
     }
     p
@@ -330,7 +346,11 @@ fn hunt_crossley_contact_damping_dissipates() {
     let (_, damped) = run(1.0);
     let loss = damped[0] - damped[100];
     let kick = 0.5 * p.vehicle.wheelset_mass * 0.02f64.powi(2);
-    println!("disturbance {disturbance} J, kick {kick} J: after 1 s elastic {} J, damped {} J", elastic[100] - elastic[0], damped[100] - damped[0]);
+    println!(
+        "disturbance {disturbance} J, kick {kick} J: after 1 s elastic {} J, damped {} J",
+        elastic[100] - elastic[0],
+        damped[100] - damped[0]
+    );
     assert!(damped.iter().all(|&e| e < damped[0] + 1e-3 * disturbance), "damped run gained energy");
     assert!(loss > 0.5 * kick, "loss {loss} J, kick {kick} J");
 }
@@ -405,7 +425,9 @@ fn forces_are_the_energy_gradient() {
     let mut p = params(72.0);
     p.route.tangent_in = 100.0;
     p.contact.friction = 0.0;
-    for c in ["primary_cx", "primary_cy", "primary_cz", "secondary_cx", "secondary_cy", "secondary_cz"] {
+    for c in
+        ["primary_cx", "primary_cy", "primary_cz", "secondary_cx", "secondary_cy", "secondary_cz"]
+    {
         p.set(&format!("vehicle.{c}"), 0.0).unwrap();
     }
     let mut s = sim(p);
@@ -432,7 +454,6 @@ fn forces_are_the_energy_gradient() {
         assert!((f[d] + grad).abs() < 2e-3 * fmax, "DOF {d}: force {} vs -grad {}", f[d], -grad);
     }
 }
-
 
 /// A stand-in with a second contact per wheel: a copy of the tread contact at a chosen
 /// separation (and contact angle), to check the summation over contact points.
@@ -489,7 +510,10 @@ fn second_contact_carries_its_own_load() {
         // Outwards is -Y on the left rail (k even), +Y on the right.
         let out = if k % 2 == 0 { -1.0 } else { 1.0 };
         let extra = out * (steep.wheels[k].lateral_force - one.wheels[k].lateral_force);
-        assert!(extra > 0.5 * steep.wheels[k].flange_normal_load * 1.2f64.sin(), "wheel {k}: {extra}");
+        assert!(
+            extra > 0.5 * steep.wheels[k].flange_normal_load * 1.2f64.sin(),
+            "wheel {k}: {extra}"
+        );
     }
 }
 
@@ -522,7 +546,10 @@ fn internal_step_from_highest_frequency() {
     let p = undamped_frictionless(100.0);
     let mut s = sim(p.clone());
     let w = s.outputs().wheels[0];
-    let kh = 1.5 * p.contact.hertz_coefficient.powf(2.0 / 3.0) * w.normal_load.cbrt() * w.contact_angle.cos().powi(2);
+    let kh = 1.5
+        * p.contact.hertz_coefficient.powf(2.0 / 3.0)
+        * w.normal_load.cbrt()
+        * w.contact_angle.cos().powi(2);
     let omega = (2.0 * kh * w.contact_arm_y.powi(2) / p.vehicle.wheelset_roll_inertia).sqrt();
     let dt = s.internal_step().unwrap();
     let two_safety = 2.0 * p.solver.step_safety;
@@ -533,7 +560,6 @@ fn internal_step_from_highest_frequency() {
     let expect = two_safety / (omega * omega + 1.6e9).sqrt();
     assert!((dt2 / expect - 1.0).abs() < 0.01, "dt {dt2} vs {expect}");
 }
-
 
 /// The flexible track (`crate::track::FlexibleTrack`, 40 modes per rail and direction to keep
 /// the test short) on tangent track at 60 km/h: the start-up places vehicle and track in their
@@ -556,8 +582,17 @@ fn flexible_track_static_start() {
     for _ in 0..20 {
         s.step(0.01).unwrap();
         for (k, w) in s.outputs().wheels.iter().enumerate() {
-            assert!((w.vertical_load - quarter).abs() < 0.005 * quarter, "wheel {k}: {}", w.vertical_load);
-            assert!((w.rail_vertical - start[k]).abs() < 0.01 * start[k], "wheel {k}: {} vs {}", w.rail_vertical, start[k]);
+            assert!(
+                (w.vertical_load - quarter).abs() < 0.005 * quarter,
+                "wheel {k}: {}",
+                w.vertical_load
+            );
+            assert!(
+                (w.rail_vertical - start[k]).abs() < 0.01 * start[k],
+                "wheel {k}: {} vs {}",
+                w.rail_vertical,
+                start[k]
+            );
         }
     }
 }
@@ -570,7 +605,16 @@ fn flexible_track_static_start() {
 fn flexible_track_energy_conserved() {
     use crate::track::{FlexibleTrack, TrackParams};
     let p = undamped_frictionless(60.0);
-    let tp = TrackParams { mode_count: 40, fastening_vertical_damping: 0.0, fastening_lateral_damping: 0.0, sleeper_lateral_damping: 0.0, ballast_damping: 0.0, subgrade_damping: 0.0, ballast_shear_damping: 0.0, ..TrackParams::default() };
+    let tp = TrackParams {
+        mode_count: 40,
+        fastening_vertical_damping: 0.0,
+        fastening_lateral_damping: 0.0,
+        sleeper_lateral_damping: 0.0,
+        ballast_damping: 0.0,
+        subgrade_damping: 0.0,
+        ballast_shear_damping: 0.0,
+        ..TrackParams::default()
+    };
     let track = FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
     let mut s = Simulation::new(p.clone(), Box::new(track), geometry(&p)).unwrap();
     let e_eq = s.energy();
@@ -589,9 +633,6 @@ fn flexible_track_energy_conserved() {
     assert!(worst < 1e-3 * (e0 - e_eq), "drift {worst} J of {} J", e0 - e_eq);
 }
 
-
-
-
 /// The amplification matrix of Zhai's method (psi = phi = 1/2) for the damped oscillator
 /// x'' = -omega^2 x - 2 xi omega x' at the step dt: the map of (x, v dt, a- dt^2).
 fn zhai_amplification(omega_dt: f64, xi: f64) -> nalgebra::Matrix3<f64> {
@@ -601,7 +642,11 @@ fn zhai_amplification(omega_dt: f64, xi: f64) -> nalgebra::Matrix3<f64> {
         s[j] = 1.0;
         let [x, v, am] = s;
         let a = -omega_dt * omega_dt * x - 2.0 * xi * omega_dt * v;
-        nalgebra::Vector3::new(x + v + (0.5 + psi) * a - psi * am, v + (1.0 + phi) * a - phi * am, a)
+        nalgebra::Vector3::new(
+            x + v + (0.5 + psi) * a - psi * am,
+            v + (1.0 + phi) * a - phi * am,
+            a,
+        )
     }))
 }
 

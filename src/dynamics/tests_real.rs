@@ -2,8 +2,8 @@
 //! (cant 1:40, 1:30, 1:20) through the interpolated `ContactTable`, rigid track.
 
 use super::standins::RigidTrack;
-use crate::geometry::placement::side_sign;
 use super::*;
+use crate::geometry::placement::side_sign;
 use crate::geometry::{ContactTable, TrackPlacement, WheelsetGeometryModel};
 use crate::profile::standard::{rail_60e1, s1002};
 use crate::track::route::Route;
@@ -13,8 +13,15 @@ use std::sync::Arc;
 /// The coupling's default table over y (+-12 mm, 0.1 mm step) with yaw -8 to 8 mrad (the
 /// default reaches 12 mrad, for sharper curves than these tests run).
 fn table(cant_ratio: f64) -> Arc<ContactTable> {
-    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(cant_ratio)).unwrap();
-    Arc::new(ContactTable::build(&m, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap())
+    let m = WheelsetGeometryModel::new(
+        s1002(),
+        rail_60e1(),
+        TrackPlacement::default().with_cant_ratio(cant_ratio),
+    )
+    .unwrap();
+    Arc::new(
+        ContactTable::build(&m, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap(),
+    )
 }
 
 fn params(speed_kmh: f64) -> Params {
@@ -32,7 +39,11 @@ fn loads(o: &Outputs) -> [f64; 4] {
     [0, 1, 2, 3].map(|k| o.wheels[k].vertical_load)
 }
 
-fn qs(p: &Params, g: &Arc<ContactTable>, s: f64) -> Result<(quasi_static::Equilibrium, Outputs), String> {
+fn qs(
+    p: &Params,
+    g: &Arc<ContactTable>,
+    s: f64,
+) -> Result<(quasi_static::Equilibrium, Outputs), String> {
     let m = model(p, g);
     let eq = quasi_static::solve(&m, s, p.solver.speed, &[[0.0; 2]; 2])?;
     let out = quasi_static::outputs(&m, &eq, s, p.solver.speed, &[[0.0; 2]; 2], &[])?;
@@ -51,9 +62,17 @@ fn real_static_equilibrium_on_tangent() {
         let mut p = params(60.0);
         p.route.tangent_in = 500.0;
         let quarter = 0.25 * p.vehicle.total_mass() * p.gravity;
-        let mut s = Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g.clone()).unwrap();
+        let mut s = Simulation::new(
+            p.clone(),
+            Box::new(RigidTrack::new(p.vehicle.half_wheelbase)),
+            g.clone(),
+        )
+        .unwrap();
         for l in loads(s.outputs()) {
-            assert!((l - quarter).abs() < 0.005 * quarter, "cant 1:{cant}: quasi-static {l} vs {quarter}");
+            assert!(
+                (l - quarter).abs() < 0.005 * quarter,
+                "cant 1:{cant}: quasi-static {l} vs {quarter}"
+            );
         }
         let mut st = s.state().clone();
         st.q[vehicle::ZC] += 0.003;
@@ -71,7 +90,10 @@ fn real_static_equilibrium_on_tangent() {
         }
         println!("cant 1:{cant}: mean loads {mean:?}, quarter {quarter}");
         for m in mean {
-            assert!((m - quarter).abs() < 0.005 * quarter, "cant 1:{cant}: mean load {m} vs {quarter}");
+            assert!(
+                (m - quarter).abs() < 0.005 * quarter,
+                "cant 1:{cant}: mean load {m} vs {quarter}"
+            );
         }
     }
 }
@@ -108,7 +130,8 @@ fn real_balance_speed_loads() {
             .enumerate()
             .map(|(k, w)| {
                 let nominal = side_sign(k % 2) * b;
-                (super::tests::wheelset_y(&p, &o, k / 2) + w.contact_arm_y - nominal) * w.vertical_load
+                (super::tests::wheelset_y(&p, &o, k / 2) + w.contact_arm_y - nominal)
+                    * w.vertical_load
             })
             .sum();
         let expect = (shift_moment - super::tests::frame_moment(&p, &o)) / b;
@@ -123,7 +146,10 @@ fn real_balance_speed_loads() {
             shifts.iter().map(|d| d * 1e3).collect::<Vec<_>>()
         );
         assert!(shifts.iter().sum::<f64>() > 0.0, "cant 1:{cant}: contacts' shifts {shifts:?}");
-        assert!(((l - r) - expect).abs() < 0.02 * mean, "cant 1:{cant}: left {l} vs right {r}, expected difference {expect}");
+        assert!(
+            ((l - r) - expect).abs() < 0.02 * mean,
+            "cant 1:{cant}: left {l} vs right {r}, expected difference {expect}"
+        );
     }
 }
 
@@ -137,8 +163,11 @@ fn real_balance_speed_loads() {
 #[test]
 fn quasi_static_loads_match_the_papers_table_1() {
     // Jin et al. (2009), Table 1, normal load (kN), wheels 1-4, at 80, 100, 120 km/h.
-    const PAPER: [(f64, [f64; 4]); 3] =
-        [(80.0, [55.2, 57.2, 56.9, 54.9]), (100.0, [60.4, 52.0, 63.4, 49.0]), (120.0, [66.8, 45.8, 70.7, 41.9])];
+    const PAPER: [(f64, [f64; 4]); 3] = [
+        (80.0, [55.2, 57.2, 56.9, 54.9]),
+        (100.0, [60.4, 52.0, 63.4, 49.0]),
+        (120.0, [66.8, 45.8, 70.7, 41.9]),
+    ];
     let g = table(40.0);
     for (kmh, paper) in PAPER {
         let p = params(kmh);
@@ -146,7 +175,13 @@ fn quasi_static_loads_match_the_papers_table_1() {
         let q = loads(&o);
         println!("{kmh} km/h: loads {:.2?} kN, paper {paper:?}", q.map(|x| x * 1e-3));
         for k in 0..4 {
-            assert!((q[k] - 1e3 * paper[k]).abs() < 2.5e3, "{kmh} km/h wheel {}: {} N vs the paper's {} kN", k + 1, q[k], paper[k]);
+            assert!(
+                (q[k] - 1e3 * paper[k]).abs() < 2.5e3,
+                "{kmh} km/h wheel {}: {} N vs the paper's {} kN",
+                k + 1,
+                q[k],
+                paper[k]
+            );
         }
     }
 }
@@ -158,7 +193,8 @@ fn quasi_static_loads_match_the_papers_table_1() {
 fn a_wheelset_lost_at_the_flange_names_the_limit() {
     let g = table(40.0);
     let p = params(80.0);
-    let mut s = Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g).unwrap();
+    let mut s =
+        Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g).unwrap();
     for (y, hint) in [(0.0, false), (-6.3e-3, true)] {
         let mut st = s.state().clone();
         st.q[vehicle::zw(0)] = -0.01;
@@ -175,7 +211,13 @@ fn window_moments(p: &Params, g: &Arc<ContactTable>, eq: &quasi_static::Equilibr
     let m = model(p, g);
     let s = p.route.analysis_position();
     let x = nalgebra::DVector::from_row_slice(&eq.q);
-    let pts = |i: usize| if eq.averaged_over > 0.0 { quasi_static::window_points(&m, &x, i) } else { vec![(eq.q[vehicle::yw(i)], 1.0)] };
+    let pts = |i: usize| {
+        if eq.averaged_over > 0.0 {
+            quasi_static::window_points(&m, &x, i)
+        } else {
+            vec![(eq.q[vehicle::yw(i)], 1.0)]
+        }
+    };
     let (mut mc, mut mf) = (0.0, 0.0);
     for (y0, w0) in pts(0) {
         for &(y1, w1) in &pts(1) {
@@ -183,7 +225,8 @@ fn window_moments(p: &Params, g: &Arc<ContactTable>, eq: &quasi_static::Equilibr
             q[vehicle::yw(0)] = y0;
             q[vehicle::yw(1)] = y1;
             let mut acc = vec![0.0; vehicle::NDOF];
-            let o = m.evaluate(0.0, s, p.solver.speed, &q, &eq.v, &[[0.0; 2]; 2], &mut acc).unwrap();
+            let o =
+                m.evaluate(0.0, s, p.solver.speed, &q, &eq.v, &[[0.0; 2]; 2], &mut acc).unwrap();
             mc += w0 * w1 * super::tests::contact_moment(p, &o);
             mf += w0 * w1 * super::tests::frame_moment(p, &o);
         }
@@ -205,7 +248,8 @@ fn real_quasi_static_all_cants() {
         let mut diff = Vec::new();
         for kmh in [80.0, 120.0] {
             let p = params(kmh);
-            let (eq, o) = qs(&p, &g, p.route.analysis_position()).unwrap_or_else(|e| panic!("cant 1:{cant}, {kmh} km/h: {e}"));
+            let (eq, o) = qs(&p, &g, p.route.analysis_position())
+                .unwrap_or_else(|e| panic!("cant 1:{cant}, {kmh} km/h: {e}"));
             let q = loads(&o);
             diff.push((q[0] + q[2]) - (q[1] + q[3]));
             println!(
@@ -218,7 +262,10 @@ fn real_quasi_static_all_cants() {
             );
             if kmh == 120.0 {
                 let (mc, mf) = window_moments(&p, &g, &eq);
-                assert!((mc + mf).abs() < 0.01 * mf.abs(), "cant 1:{cant}: contact {mc} vs frame {mf}");
+                assert!(
+                    (mc + mf).abs() < 0.01 * mf.abs(),
+                    "cant 1:{cant}: contact {mc} vs frame {mf}"
+                );
             }
         }
         assert!(diff[1] > diff[0], "cant 1:{cant}: load difference {diff:?}");
@@ -237,7 +284,12 @@ fn real_dynamic_settles_to_quasi_static() {
         let mut p = params(120.0);
         p.route.circle = 700.0;
         let (eq, oq) = qs(&p, &g, p.route.analysis_position()).unwrap();
-        let mut s = Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g.clone()).unwrap();
+        let mut s = Simulation::new(
+            p.clone(),
+            Box::new(RigidTrack::new(p.vehicle.half_wheelbase)),
+            g.clone(),
+        )
+        .unwrap();
         let t_end = (p.route.analysis_position() - p.solver.start_position) / p.solver.speed;
         let dt = 0.01;
         let n = (t_end / dt) as usize;
@@ -259,14 +311,26 @@ fn real_dynamic_settles_to_quasi_static() {
             }
         }
         println!("cant 1:{cant}: dynamic y {ys:?} attack {att:?} loads {mean:.0?}");
-        println!("cant 1:{cant}: quasi-static y {:?} attack {:?} loads {:.0?}", [eq.q[vehicle::yw(0)], eq.q[vehicle::yw(1)]], [-eq.q[vehicle::ww(0)], -eq.q[vehicle::ww(1)]], loads(&oq));
+        println!(
+            "cant 1:{cant}: quasi-static y {:?} attack {:?} loads {:.0?}",
+            [eq.q[vehicle::yw(0)], eq.q[vehicle::yw(1)]],
+            [-eq.q[vehicle::ww(0)], -eq.q[vehicle::ww(1)]],
+            loads(&oq)
+        );
         for i in 0..2 {
             let (yq, aq) = (eq.q[vehicle::yw(i)], -eq.q[vehicle::ww(i)]);
             assert!((ys[i] - yq).abs() < 1e-4, "cant 1:{cant} wheelset {i}: y {} vs {yq}", ys[i]);
-            assert!((att[i] - aq).abs() < 1e-4, "cant 1:{cant} wheelset {i}: attack {} vs {aq}", att[i]);
+            assert!(
+                (att[i] - aq).abs() < 1e-4,
+                "cant 1:{cant} wheelset {i}: attack {} vs {aq}",
+                att[i]
+            );
         }
         for (l, lq) in mean.iter().zip(loads(&oq)) {
-            assert!((l - lq).abs() < 0.01 * p.static_wheel_load(), "cant 1:{cant}: load {l} vs {lq}");
+            assert!(
+                (l - lq).abs() < 0.01 * p.static_wheel_load(),
+                "cant 1:{cant}: load {l} vs {lq}"
+            );
         }
     }
 }
@@ -279,7 +343,11 @@ fn disturbed_flexible_run(p: &Params, g: &Arc<ContactTable>) -> (f64, Vec<[Wheel
 }
 
 /// [`disturbed_flexible_run`] with `modes` rail modes per bending and torsion direction.
-fn disturbed_run_with_modes(p: &Params, g: &Arc<ContactTable>, modes: usize) -> (f64, Vec<[WheelOutput; 4]>) {
+fn disturbed_run_with_modes(
+    p: &Params,
+    g: &Arc<ContactTable>,
+    modes: usize,
+) -> (f64, Vec<[WheelOutput; 4]>) {
     use crate::track::{FlexibleTrack, TrackParams};
     let tp = TrackParams { mode_count: modes, ..TrackParams::default() };
     let track = FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
@@ -299,13 +367,22 @@ fn disturbed_run_with_modes(p: &Params, g: &Arc<ContactTable>, modes: usize) -> 
 
 /// The largest differences between two runs' samples: (wheel load, longitudinal or lateral
 /// creep force) in N, and the reference's largest creep force (N).
-fn largest_force_differences(reference: &[[WheelOutput; 4]], other: &[[WheelOutput; 4]]) -> (f64, f64, f64) {
-    let f_max = reference.iter().flatten().map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs())).fold(0.0, f64::max);
+fn largest_force_differences(
+    reference: &[[WheelOutput; 4]],
+    other: &[[WheelOutput; 4]],
+) -> (f64, f64, f64) {
+    let f_max = reference
+        .iter()
+        .flatten()
+        .map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs()))
+        .fold(0.0, f64::max);
     let (mut dq, mut df) = (0.0f64, 0.0f64);
     for (a, b) in reference.iter().zip(other) {
         for (x, y) in a.iter().zip(b) {
             dq = dq.max((x.vertical_load - y.vertical_load).abs());
-            df = df.max((x.lat_creep_force - y.lat_creep_force).abs()).max((x.long_creep_force - y.long_creep_force).abs());
+            df = df
+                .max((x.lat_creep_force - y.lat_creep_force).abs())
+                .max((x.long_creep_force - y.long_creep_force).abs());
         }
     }
     (dq, df, f_max)
@@ -398,7 +475,11 @@ fn attack_angles_have_the_papers_signs_and_trends() {
         let p = params(kmh);
         let (_, o) = qs(&p, &g, p.route.analysis_position()).unwrap();
         let (lead, trail) = (o.wheelsets[0].attack_angle, o.wheelsets[1].attack_angle);
-        println!("{kmh} km/h: attack angles {:.4} deg, {:.4} deg", lead.to_degrees(), trail.to_degrees());
+        println!(
+            "{kmh} km/h: attack angles {:.4} deg, {:.4} deg",
+            lead.to_degrees(),
+            trail.to_degrees()
+        );
         assert!(lead > 0.0 && trail < 0.0, "{kmh} km/h: leading {lead} rad, trailing {trail} rad");
         angles.push((lead, trail));
     }
@@ -429,9 +510,19 @@ fn poses_outside_the_contact_table_are_refused() {
     for i in 0..2 {
         eval(i, 0.0, 7.9e-3).unwrap();
         eval(i, -11.9e-3, 0.0).unwrap();
-        for (lateral, yaw, what) in [(0.0, 8.1e-3, "yaw 8.1000 mrad"), (0.0, -9e-3, "yaw -9.0000 mrad"), (12.1e-3, 0.0, "lateral displacement 12.1000 mm"), (-13e-3, 0.0, "lateral displacement -13.0000 mm")] {
+        for (lateral, yaw, what) in [
+            (0.0, 8.1e-3, "yaw 8.1000 mrad"),
+            (0.0, -9e-3, "yaw -9.0000 mrad"),
+            (12.1e-3, 0.0, "lateral displacement 12.1000 mm"),
+            (-13e-3, 0.0, "lateral displacement -13.0000 mm"),
+        ] {
             let e = eval(i, lateral, yaw).unwrap_err();
-            assert!(e.contains(&format!("wheelset {}", i + 1)) && e.contains(what) && e.contains("outside"), "{e}");
+            assert!(
+                e.contains(&format!("wheelset {}", i + 1))
+                    && e.contains(what)
+                    && e.contains("outside"),
+                "{e}"
+            );
         }
     }
 }
@@ -449,7 +540,10 @@ fn poses_outside_the_contact_table_are_refused() {
 /// Runs `p` on a rigid track with the geometry `g` in steps of 10 ms until 10 m past the
 /// circle's end; returns the outputs of the last 2 V metres before 3 m ahead of the circle's
 /// end (the circle's steady part), or the failure.
-fn sharp_curve_run(p: &Params, g: Arc<dyn crate::geometry::ContactGeometry>) -> Result<Vec<Outputs>, String> {
+fn sharp_curve_run(
+    p: &Params,
+    g: Arc<dyn crate::geometry::ContactGeometry>,
+) -> Result<Vec<Outputs>, String> {
     let mut s = Simulation::new(p.clone(), Box::new(RigidTrack::new(p.vehicle.half_wheelbase)), g)?;
     let circle_end = p.route.tangent_in + p.route.transition_in + p.route.circle;
     let mut kept = vec![];
@@ -465,9 +559,24 @@ fn sharp_curve_run(p: &Params, g: Arc<dyn crate::geometry::ContactGeometry>) -> 
 
 /// The table with the direct search at the actual roll (what the FMU runs on), for S1002 on
 /// 60E1 at the cant 1:N (N = 0: upright rails), with the yaw range of the coupling's table.
-fn table_with_search(cant_ratio: f64) -> (Arc<ContactTable>, Arc<crate::geometry::TableWithSearch>) {
-    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(cant_ratio)).unwrap();
-    let t = Arc::new(ContactTable::build(&m, (-0.012, 0.012), 241, &[-12e-3, -8e-3, -4e-3, 0.0, 4e-3, 8e-3, 12e-3]).unwrap());
+fn table_with_search(
+    cant_ratio: f64,
+) -> (Arc<ContactTable>, Arc<crate::geometry::TableWithSearch>) {
+    let m = WheelsetGeometryModel::new(
+        s1002(),
+        rail_60e1(),
+        TrackPlacement::default().with_cant_ratio(cant_ratio),
+    )
+    .unwrap();
+    let t = Arc::new(
+        ContactTable::build(
+            &m,
+            (-0.012, 0.012),
+            241,
+            &[-12e-3, -8e-3, -4e-3, 0.0, 4e-3, 8e-3, 12e-3],
+        )
+        .unwrap(),
+    );
     (t.clone(), Arc::new(crate::geometry::TableWithSearch::new(t, Arc::new(m))))
 }
 
@@ -478,7 +587,8 @@ fn assert_circle_balance(p: &Params, outs: &[Outputs]) -> f64 {
     let n = outs.len() as f64;
     let mean = |f: &dyn Fn(&Outputs) -> f64| outs.iter().map(f).sum::<f64>() / n;
     let tp = p.route.at(p.route.analysis_position());
-    let (ay, az) = crate::vehicle::frame_acceleration(p.gravity, p.solver.speed, tp.curvature, tp.cant);
+    let (ay, az) =
+        crate::vehicle::frame_acceleration(p.gravity, p.solver.speed, tp.curvature, tp.cant);
     let masses = p.vehicle.body_masses();
     let (fy, fz) = (masses.iter().sum::<f64>() * ay, masses.iter().sum::<f64>() * az);
     let lat = mean(&|o: &Outputs| o.wheels.iter().map(|w| w.lateral_force).sum());
@@ -487,7 +597,10 @@ fn assert_circle_balance(p: &Params, outs: &[Outputs]) -> f64 {
     println!("circle: rail forces lateral {lat:.0} N vertical {vert:.0} N, frame loads {fy:.0} {fz:.0} N; flank load {flank:.0} N; y {:.2} mm", mean(&|o: &Outputs| o.wheelsets[0].lateral) * 1e3);
     assert!((lat - fy).abs() < 0.01 * fy.abs(), "lateral {lat} vs {fy}");
     assert!((vert - fz).abs() < 0.005 * fz.abs(), "vertical {vert} vs {fz}");
-    let (mc, mf) = (mean(&|o: &Outputs| super::tests::contact_moment(p, o)), mean(&|o: &Outputs| super::tests::frame_moment(p, o)));
+    let (mc, mf) = (
+        mean(&|o: &Outputs| super::tests::contact_moment(p, o)),
+        mean(&|o: &Outputs| super::tests::frame_moment(p, o)),
+    );
     println!("roll moments: contact {mc:.0} frame {mf:.0} N m");
     assert!((mc + mf).abs() < 0.01 * mf.abs(), "contact {mc} vs frame {mf}");
     flank
@@ -499,7 +612,16 @@ fn assert_circle_balance(p: &Params, outs: &[Outputs]) -> f64 {
 #[allow(clippy::too_many_arguments)]
 fn sharp_case(r: f64, h: f64, l: f64, c: f64, tangents: (f64, f64), v: f64, mu: f64) -> Params {
     let mut p = Params::paper_default().unwrap();
-    p.route = Route { tangent_in: tangents.0, transition_in: l, circle: c, transition_out: l, tangent_out: tangents.1, radius: r, superelevation: h, contact_distance: 1.5 };
+    p.route = Route {
+        tangent_in: tangents.0,
+        transition_in: l,
+        circle: c,
+        transition_out: l,
+        tangent_out: tangents.1,
+        radius: r,
+        superelevation: h,
+        contact_distance: 1.5,
+    };
     p.solver.speed = v;
     p.contact.friction = mu;
     p
@@ -535,7 +657,11 @@ fn contact_damping_steadies_hard_flange_contact() {
     let q: Vec<f64> = outs.iter().map(|o| o.wheels[0].vertical_load).collect();
     let mean = q.iter().sum::<f64>() / q.len() as f64;
     let sd = (q.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / q.len() as f64).sqrt();
-    println!("leading outer wheel: load {:.1} kN, standard deviation {:.2} kN", mean / 1e3, sd / 1e3);
+    println!(
+        "leading outer wheel: load {:.1} kN, standard deviation {:.2} kN",
+        mean / 1e3,
+        sd / 1e3
+    );
     assert!(sd < 2e3, "load swings: standard deviation {sd} N about {mean} N");
     assert_circle_balance(&p, &outs);
 }

@@ -83,7 +83,8 @@ pub fn hertz_ellipse(curv_a: f64, curv_b: f64, load: f64, e_star: f64) -> HertzE
         let k = x.exp();
         let m = 1.0 - k * k;
         let (kk, ee) = elliptic_ke(m);
-        let long = (3.0 * load * (kk - ee) / (2.0 * std::f64::consts::PI * e_star * amin * m)).cbrt();
+        let long =
+            (3.0 * load * (kk - ee) / (2.0 * std::f64::consts::PI * e_star * amin * m)).cbrt();
         (long, k)
     };
     let short = k * long;

@@ -126,11 +126,7 @@ impl Instance {
         resource_location: Option<&str>,
     ) -> Instance {
         // Without loggingOn only the error and warning reasons are reported.
-        let enabled = if logging_on {
-            [true; 5]
-        } else {
-            [false, true, true, false, false]
-        };
+        let enabled = if logging_on { [true; 5] } else { [false, true, true, false, false] };
         let mut inst = Instance {
             magic: INSTANCE_MAGIC,
             name,
@@ -255,9 +251,7 @@ impl Instance {
         stop: Option<f64>,
     ) -> Result<Status, String> {
         if !start.is_finite() {
-            return Err(format!(
-                "fmi2SetupExperiment: startTime {start} is not finite"
-            ));
+            return Err(format!("fmi2SetupExperiment: startTime {start} is not finite"));
         }
         if let Some(t) = stop {
             if !t.is_finite() || t < start {
@@ -289,11 +283,7 @@ impl Instance {
     /// Moves to `state`, logging the event.
     fn enter(&mut self, state: MachineState) -> Result<Status, String> {
         self.snap.state = state;
-        self.log(
-            Status::OK,
-            Category::Events,
-            &format!("now in state {}", state.name()),
-        );
+        self.log(Status::OK, Category::Events, &format!("now in state {}", state.name()));
         Ok(Status::OK)
     }
 
@@ -302,15 +292,11 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Result<Status, String> {
-        self.snap
-            .model
-            .initialize()
-            .map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
+        self.snap.model.initialize().map_err(|e| format!("fmi2ExitInitializationMode: {e}"))?;
         let model = &self.snap.model;
-        for (what, file) in [
-            ("wheel", &model.wheel_profile_file),
-            ("rail", &model.rail_profile_file),
-        ] {
+        for (what, file) in
+            [("wheel", &model.wheel_profile_file), ("rail", &model.rail_profile_file)]
+        {
             let text = match file {
                 Some(p) => format!("{what} profile file: {}", p.display()),
                 None => format!("{what} profile: no file found for the name (kept as a name)"),
@@ -329,21 +315,14 @@ impl Instance {
         self.snap = fresh_snapshot(&self.resources_dir);
         self.failed_step = None;
         self.strings.clear();
-        self.log(
-            Status::OK,
-            Category::Events,
-            "reset to the instantiated state with start values",
-        );
+        self.log(Status::OK, Category::Events, "reset to the instantiated state with start values");
         Ok(Status::OK)
     }
 
     fn find(&self, ty: VarType, vr: u32) -> Result<&Variable, String> {
-        self.table.find(ty, vr).ok_or_else(|| {
-            format!(
-                "unknown value reference {vr} for a {} variable",
-                ty.xml_name()
-            )
-        })
+        self.table
+            .find(ty, vr)
+            .ok_or_else(|| format!("unknown value reference {vr} for a {} variable", ty.xml_name()))
     }
 
     /// Reads the values of `vrs` of type `ty`.
@@ -397,8 +376,7 @@ impl Instance {
             let v = self.find(ty, vr)?;
             self.settable_now(v)?;
             let v = v.clone();
-            v.set_value(&mut self.snap.model, &value)
-                .map_err(|e| with_accepted_range(&v, e))?;
+            v.set_value(&mut self.snap.model, &value).map_err(|e| with_accepted_range(&v, e))?;
             if self.logs(Category::All) {
                 self.log(
                     Status::OK,
@@ -418,9 +396,7 @@ impl Instance {
             return Err(format!("fmi2DoStep: currentCommunicationPoint {t} s does not match the FMU time {now} s (tolerance {tol:e} s)"));
         }
         if !h.is_finite() || h <= 0.0 {
-            return Err(format!(
-                "fmi2DoStep: communicationStepSize {h} s must be finite and > 0"
-            ));
+            return Err(format!("fmi2DoStep: communicationStepSize {h} s must be finite and > 0"));
         }
         if !(t + h).is_finite() {
             return Err(format!(
@@ -453,10 +429,7 @@ impl Instance {
             self.log(
                 Status::OK,
                 Category::Progress,
-                &format!(
-                    "t = {} s, position {} m",
-                    self.snap.model.time, self.snap.model.position
-                ),
+                &format!("t = {} s, position {} m", self.snap.model.time, self.snap.model.position),
             );
         }
         Ok(Status::OK)
@@ -506,10 +479,7 @@ impl Instance {
 
     /// Boxes a snapshot as a new FMU state owned by this instance.
     fn adopt(&mut self, snapshot: Snapshot) -> usize {
-        let ptr = Box::into_raw(Box::new(StateBox {
-            magic: STATE_MAGIC,
-            snapshot,
-        })) as usize;
+        let ptr = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot })) as usize;
         self.fmu_states.insert(ptr);
         ptr
     }
@@ -517,9 +487,7 @@ impl Instance {
     /// The snapshot of a state this instance handed out.
     pub fn state_ref(&self, ptr: usize) -> Result<&Snapshot, String> {
         if ptr == 0 || !self.fmu_states.contains(&ptr) {
-            return Err(format!(
-                "FMU state {ptr:#x} is not a live state of this instance"
-            ));
+            return Err(format!("FMU state {ptr:#x} is not a live state of this instance"));
         }
         // SAFETY: ptr is a live StateBox of this instance (checked above).
         let b = unsafe { &*(ptr as *const StateBox) };
@@ -537,11 +505,7 @@ impl Instance {
         self.log(
             Status::OK,
             Category::Events,
-            &format!(
-                "state restored: t = {} s, {}",
-                self.snap.model.time,
-                self.snap.state.name()
-            ),
+            &format!("state restored: t = {} s, {}", self.snap.model.time, self.snap.state.name()),
         );
         Ok(Status::OK)
     }
@@ -551,9 +515,7 @@ impl Instance {
             return Ok(Status::OK);
         }
         if !self.fmu_states.remove(&ptr) {
-            return Err(format!(
-                "fmi2FreeFMUstate: {ptr:#x} is not a live state of this instance"
-            ));
+            return Err(format!("fmi2FreeFMUstate: {ptr:#x} is not a live state of this instance"));
         }
         // SAFETY: ptr came from Box::into_raw in `adopt` and was still registered.
         let mut b = unsafe { Box::from_raw(ptr as *mut StateBox) };
@@ -572,18 +534,13 @@ impl Instance {
         // A state of the same table wear reuses this instance's contact table (no table build
         // at its restore).
         snap.model.run.share_geometry_from(&self.snap.model.run);
-        if matches!(
-            snap.state,
-            MachineState::Fatal | MachineState::StepInProgress
-        ) {
+        if matches!(snap.state, MachineState::Fatal | MachineState::StepInProgress) {
             return Err(format!(
                 "fmi2DeSerializeFMUstate: the state was taken in {}, which cannot be restored",
                 snap.state.name()
             ));
         }
-        snap.model
-            .validate()
-            .map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
+        snap.model.validate().map_err(|e| format!("fmi2DeSerializeFMUstate: {e}"))?;
         if reuse != 0 && self.fmu_states.contains(&reuse) {
             // SAFETY: registered live StateBox of this instance.
             let b = unsafe { &mut *(reuse as *mut StateBox) };

@@ -24,7 +24,14 @@ pub mod test_support {
 
     /// The logger: takes the "%s" format and its one argument (asserting the FMU always logs
     /// through "%s").
-    extern "C" fn collect(env: *mut c_void, _name: *const c_char, status: c_int, cat: *const c_char, fmt: *const c_char, msg: *const c_char) {
+    extern "C" fn collect(
+        env: *mut c_void,
+        _name: *const c_char,
+        status: c_int,
+        cat: *const c_char,
+        fmt: *const c_char,
+        msg: *const c_char,
+    ) {
         let text = |p: *const c_char| {
             if p.is_null() {
                 String::new()
@@ -43,8 +50,15 @@ pub mod test_support {
     pub fn collecting(sink: &Sink) -> CallbackFunctions {
         // SAFETY: on x86_64 System V a non-variadic callee with the same fixed arguments
         // receives a variadic call correctly (the one variadic argument is a pointer).
-        let logger: LoggerFn = unsafe { std::mem::transmute(collect as extern "C" fn(_, _, _, _, _, _)) };
-        CallbackFunctions { logger: Some(logger), allocate_memory: None, free_memory: None, step_finished: None, component_environment: sink as *const Sink as *mut c_void }
+        let logger: LoggerFn =
+            unsafe { std::mem::transmute(collect as extern "C" fn(_, _, _, _, _, _)) };
+        CallbackFunctions {
+            logger: Some(logger),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: sink as *const Sink as *mut c_void,
+        }
     }
 
     /// Sets `crate::model::QUICK_CASE` through the C API on an instance that takes parameters
@@ -57,7 +71,10 @@ pub mod test_support {
     pub unsafe fn apply_quick_case(c: Component) -> Result<(), String> {
         let vars = crate::model::variables::table();
         for (name, x) in crate::model::QUICK_CASE {
-            let v = vars.iter().find(|v| v.name == name).ok_or_else(|| format!("no variable {name}"))?;
+            let v = vars
+                .iter()
+                .find(|v| v.name == name)
+                .ok_or_else(|| format!("no variable {name}"))?;
             let status = match v.ty {
                 VarType::Real => fmi2SetReal(c, &v.vr, 1, &x),
                 VarType::Integer => fmi2SetInteger(c, &v.vr, 1, &(x as c_int)),
@@ -71,7 +88,6 @@ pub mod test_support {
         Ok(())
     }
 }
-
 
 use crate::model::variables::{Value, VarType};
 use crate::model::xml;
@@ -139,13 +155,7 @@ unsafe fn guard(
     }
     let state = inst.state();
     if !call.allowed_in(state) {
-        inst.fail(
-            call,
-            &format!(
-                "illegal call sequence: not allowed in state {}",
-                state.name()
-            ),
-        );
+        inst.fail(call, &format!("illegal call sequence: not allowed in state {}", state.name()));
         return Status::Error as c_int;
     }
     let result = catch_unwind(AssertUnwindSafe(|| f(&mut *inst)));
@@ -161,10 +171,7 @@ unsafe fn guard(
                 .cloned()
                 .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
                 .unwrap_or_else(|| "unknown".to_string());
-            inst.fail(
-                call,
-                &format!("internal error (panic: {what}); reset or free the instance"),
-            );
+            inst.fail(call, &format!("internal error (panic: {what}); reset or free the instance"));
             Status::Error as c_int
         }
     }
@@ -227,10 +234,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 ) -> c_int {
     guard(c, Call::SetDebugLogging, |inst| {
         let ptrs = slice_in(categories, n, "categories")?;
-        let names = ptrs
-            .iter()
-            .map(|&p| string_in(p, "category name"))
-            .collect::<Result<Vec<_>, _>>()?;
+        let names =
+            ptrs.iter().map(|&p| string_in(p, "category name")).collect::<Result<Vec<_>, _>>()?;
         inst.set_debug_logging(logging_on != 0, &names)
     })
 }
@@ -356,18 +361,14 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 /// `c` from fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Component) -> c_int {
-    guard(c, Call::EnterInitializationMode, |inst| {
-        inst.enter_initialization_mode()
-    })
+    guard(c, Call::EnterInitializationMode, |inst| inst.enter_initialization_mode())
 }
 
 /// # Safety
 /// `c` from fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Component) -> c_int {
-    guard(c, Call::ExitInitializationMode, |inst| {
-        inst.exit_initialization_mode()
-    })
+    guard(c, Call::ExitInitializationMode, |inst| inst.exit_initialization_mode())
 }
 
 /// # Safety
@@ -418,10 +419,7 @@ unsafe fn set_typed<T: Copy>(
     guard(c, call, |inst| {
         let vrs = slice_in(vr, n, "vr")?;
         let vals = slice_in(values, n, "value")?;
-        let vals = vals
-            .iter()
-            .map(|&x| take(x))
-            .collect::<Result<Vec<_>, _>>()?;
+        let vals = vals.iter().map(|&x| take(x)).collect::<Result<Vec<_>, _>>()?;
         inst.set_values(ty, vrs, vals)
     })
 }
@@ -435,18 +433,10 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut f64,
 ) -> c_int {
-    get_typed(
-        c,
-        Call::GetReal,
-        VarType::Real,
-        vr,
-        nvr,
-        value,
-        |v| match v {
-            Value::Real(x) => Some(*x),
-            _ => None,
-        },
-    )
+    get_typed(c, Call::GetReal, VarType::Real, vr, nvr, value, |v| match v {
+        Value::Real(x) => Some(*x),
+        _ => None,
+    })
 }
 
 /// # Safety
@@ -458,18 +448,10 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut c_int,
 ) -> c_int {
-    get_typed(
-        c,
-        Call::GetInteger,
-        VarType::Integer,
-        vr,
-        nvr,
-        value,
-        |v| match v {
-            Value::Integer(x) => Some(*x),
-            _ => None,
-        },
-    )
+    get_typed(c, Call::GetInteger, VarType::Integer, vr, nvr, value, |v| match v {
+        Value::Integer(x) => Some(*x),
+        _ => None,
+    })
 }
 
 /// # Safety
@@ -481,18 +463,10 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut Fmi2Boolean,
 ) -> c_int {
-    get_typed(
-        c,
-        Call::GetBoolean,
-        VarType::Boolean,
-        vr,
-        nvr,
-        value,
-        |v| match v {
-            Value::Boolean(b) => Some(*b as c_int),
-            _ => None,
-        },
-    )
+    get_typed(c, Call::GetBoolean, VarType::Boolean, vr, nvr, value, |v| match v {
+        Value::Boolean(b) => Some(*b as c_int),
+        _ => None,
+    })
 }
 
 /// # Safety
@@ -533,9 +507,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const f64,
 ) -> c_int {
-    set_typed(c, Call::SetReal, VarType::Real, vr, nvr, value, |x| {
-        Ok(Value::Real(x))
-    })
+    set_typed(c, Call::SetReal, VarType::Real, vr, nvr, value, |x| Ok(Value::Real(x)))
 }
 
 /// # Safety
@@ -547,9 +519,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const c_int,
 ) -> c_int {
-    set_typed(c, Call::SetInteger, VarType::Integer, vr, nvr, value, |x| {
-        Ok(Value::Integer(x))
-    })
+    set_typed(c, Call::SetInteger, VarType::Integer, vr, nvr, value, |x| Ok(Value::Integer(x)))
 }
 
 /// # Safety
@@ -561,9 +531,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const Fmi2Boolean,
 ) -> c_int {
-    set_typed(c, Call::SetBoolean, VarType::Boolean, vr, nvr, value, |x| {
-        Ok(Value::Boolean(x != 0))
-    })
+    set_typed(c, Call::SetBoolean, VarType::Boolean, vr, nvr, value, |x| Ok(Value::Boolean(x != 0)))
 }
 
 /// # Safety
@@ -598,9 +566,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
 /// `state` a state of this instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> c_int {
-    guard(c, Call::SetFMUstate, |inst| {
-        inst.set_fmu_state(state as usize)
-    })
+    guard(c, Call::SetFMUstate, |inst| inst.set_fmu_state(state as usize))
 }
 
 /// # Safety
@@ -690,10 +656,8 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dv_unknown: *mut f64,
 ) -> c_int {
     guard(c, Call::GetDirectionalDerivative, |_| {
-        Err(
-            "directional derivatives are not provided (providesDirectionalDerivative=false)"
-                .to_string(),
-        )
+        Err("directional derivatives are not provided (providesDirectionalDerivative=false)"
+            .to_string())
     })
 }
 
@@ -748,9 +712,7 @@ pub unsafe extern "C" fn fmi2DoStep(
 /// `c` from fmi2Instantiate. Allowed only in stepInProgress, which this synchronous FMU never enters.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> c_int {
-    guard(c, Call::CancelStep, |_| {
-        Err("no asynchronous step to cancel".to_string())
-    })
+    guard(c, Call::CancelStep, |_| Err("no asynchronous step to cancel".to_string()))
 }
 
 /// Discard with the reason logged, for a status that is not available.
@@ -816,9 +778,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     s: c_int,
     value: *mut Fmi2Boolean,
 ) -> c_int {
-    status_query(c, Call::GetBooleanStatus, s, value, |_| {
-        (s == TERMINATED).then_some(0)
-    })
+    status_query(c, Call::GetBooleanStatus, s, value, |_| (s == TERMINATED).then_some(0))
 }
 
 /// # Safety

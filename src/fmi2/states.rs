@@ -198,10 +198,7 @@ mod tests {
         // Rows of the standard's table, checked one by one.
         assert!(Call::DoStep.allowed_in(S::StepComplete));
         assert!(!Call::DoStep.allowed_in(S::InitializationMode));
-        assert!(
-            !Call::Terminate.allowed_in(S::Error),
-            "Terminate is not allowed after an error"
-        );
+        assert!(!Call::Terminate.allowed_in(S::Error), "Terminate is not allowed after an error");
         assert!(Call::Terminate.allowed_in(S::StepFailed));
         assert!(Call::Reset.allowed_in(S::Error));
         assert!(!Call::Reset.allowed_in(S::StepInProgress));

@@ -44,7 +44,6 @@ unsafe fn instantiate(resource: Option<&str>) -> Component {
     c
 }
 
-
 unsafe fn initialized() -> Component {
     let c = instantiate(None);
     assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, 10.0), OK);
@@ -87,10 +86,7 @@ fn instantiate_checks_name_type_and_guid() {
         fmi2FreeInstance(c);
         fmi2FreeInstance(null_mut());
         assert_eq!(CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
-        assert_eq!(
-            CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(),
-            "default"
-        );
+        assert_eq!(CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
     }
 }
 
@@ -136,13 +132,7 @@ fn run_steps_position_and_stop_time() {
 #[test]
 fn do_step_checks_time_and_step() {
     unsafe {
-        for (t, h) in [
-            (0.1, 0.1),
-            (0.0, 0.0),
-            (0.0, -0.1),
-            (f64::NAN, 0.1),
-            (0.0, f64::INFINITY),
-        ] {
+        for (t, h) in [(0.1, 0.1), (0.0, 0.0), (0.0, -0.1), (f64::NAN, 0.1), (0.0, f64::INFINITY)] {
             let c = initialized();
             assert_eq!(fmi2DoStep(c, t, h, 1), ERR, "t {t} h {h}");
             fmi2FreeInstance(c);
@@ -165,21 +155,13 @@ fn set_checks_range_variability_and_keeps_previous() {
     unsafe {
         let c = instantiate(None);
         let r = 500.0;
-        assert_eq!(
-            fmi2SetReal(c, &10, 1, &r),
-            OK,
-            "fixed parameter settable when instantiated"
-        );
+        assert_eq!(fmi2SetReal(c, &10, 1, &r), OK, "fixed parameter settable when instantiated");
         assert_eq!(get_real_after_init(c, 10), 500.0);
         fmi2FreeInstance(c);
 
         let c = initialized();
         let r = 600.0;
-        assert_eq!(
-            fmi2SetReal(c, &10, 1, &r),
-            ERR,
-            "fixed parameter not settable after init"
-        );
+        assert_eq!(fmi2SetReal(c, &10, 1, &r), ERR, "fixed parameter not settable after init");
         fmi2FreeInstance(c);
 
         let c = initialized();
@@ -226,26 +208,12 @@ fn strings_round_trip() {
         let c2 = instantiate(None);
         assert_eq!(fmi2EnterInitializationMode(c2), OK);
         let mut out = [null::<c_char>(); 2];
-        assert_eq!(
-            fmi2GetString(c2, [1u32, 2].as_ptr(), 2, out.as_mut_ptr()),
-            OK
-        );
-        assert_eq!(
-            CStr::from_ptr(out[0]).to_str().unwrap(),
-            "S1002",
-            "instances are independent"
-        );
+        assert_eq!(fmi2GetString(c2, [1u32, 2].as_ptr(), 2, out.as_mut_ptr()), OK);
+        assert_eq!(CStr::from_ptr(out[0]).to_str().unwrap(), "S1002", "instances are independent");
         assert_eq!(CStr::from_ptr(out[1]).to_str().unwrap(), "60E1");
         let mut one = null::<c_char>();
-        assert_eq!(
-            fmi2GetString(c, &1, 1, &mut one),
-            OK,
-            "Get allowed in error for debugging"
-        );
-        assert_eq!(
-            CStr::from_ptr(one).to_str().unwrap(),
-            "/some/where/my wheel.prw"
-        );
+        assert_eq!(fmi2GetString(c, &1, 1, &mut one), OK, "Get allowed in error for debugging");
+        assert_eq!(CStr::from_ptr(one).to_str().unwrap(), "/some/where/my wheel.prw");
         fmi2FreeInstance(c);
         fmi2FreeInstance(c2);
     }
@@ -421,11 +389,7 @@ fn fmu_state_get_set_serialize_bit_exact_across_instances() {
         for cut in [0, 1, size / 2, size - 1] {
             let mut s2: FmuState = null_mut();
             let c = instantiate(None);
-            assert_eq!(
-                fmi2DeSerializeFMUstate(c, blob.as_ptr(), cut, &mut s2),
-                ERR,
-                "cut {cut}"
-            );
+            assert_eq!(fmi2DeSerializeFMUstate(c, blob.as_ptr(), cut, &mut s2), ERR, "cut {cut}");
             fmi2FreeInstance(c);
         }
         let mut bad = blob.clone();
@@ -510,10 +474,7 @@ mod logging {
         let name = CString::new("logged").unwrap();
         unsafe {
             let c = fmi2Instantiate(name.as_ptr(), 1, guid().as_ptr(), null(), &f, 0, 0);
-            assert!(
-                sink.lock().unwrap().is_empty(),
-                "loggingOn=false: no debug messages"
-            );
+            assert!(sink.lock().unwrap().is_empty(), "loggingOn=false: no debug messages");
             assert_eq!(fmi2DoStep(c, 0.0, 1.0, 1), ERR);
             {
                 let log = sink.lock().unwrap();
@@ -578,11 +539,7 @@ mod logging {
             }
             assert_eq!(state_of(c), MachineState::Error);
             let (pos_vr, mut x) = (100u32, 0.0);
-            assert_eq!(
-                fmi2GetReal(c, &pos_vr, 1, &mut x),
-                ERR,
-                "failed step: no output"
-            );
+            assert_eq!(fmi2GetReal(c, &pos_vr, 1, &mut x), ERR, "failed step: no output");
             assert_eq!(fmi2SetFMUstate(c, good), OK);
             assert_eq!(state_of(c), MachineState::StepComplete);
             // Retried with half the step; position = v (0.5 + 0.25), summed over the coupled

@@ -57,16 +57,12 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<PathBuf, String> {
         } else if rest.starts_with('/') {
             rest
         } else {
-            return Err(format!(
-                "resource location '{uri}' is not an absolute file URI"
-            ));
+            return Err(format!("resource location '{uri}' is not an absolute file URI"));
         }
     } else if uri.starts_with('/') {
         uri
     } else {
-        return Err(format!(
-            "resource location '{uri}' is not a file URI (file:///...)"
-        ));
+        return Err(format!("resource location '{uri}' is not a file URI (file:///...)"));
     };
     let mut bytes = percent_decode(path);
     // Collapse the extra leading slashes of the four-slash form, and drop trailing slashes.
@@ -107,34 +103,17 @@ mod tests {
             resource_dir_from_uri("file:///a/%C3%A9t%C3%A9/%25x").unwrap(),
             PathBuf::from("/a/été/%x")
         );
-        assert_eq!(
-            resource_dir_from_uri("file:///a/100%/b").unwrap(),
-            PathBuf::from("/a/100%/b")
-        );
-        assert_eq!(
-            resource_dir_from_uri("file:///a/%2").unwrap(),
-            PathBuf::from("/a/%2")
-        );
-        assert_eq!(
-            resource_dir_from_uri("file:///").unwrap(),
-            PathBuf::from("/")
-        );
+        assert_eq!(resource_dir_from_uri("file:///a/100%/b").unwrap(), PathBuf::from("/a/100%/b"));
+        assert_eq!(resource_dir_from_uri("file:///a/%2").unwrap(), PathBuf::from("/a/%2"));
+        assert_eq!(resource_dir_from_uri("file:///").unwrap(), PathBuf::from("/"));
     }
 
     #[test]
     fn bad_forms_are_refused_with_a_reason() {
-        for uri in [
-            "",
-            "http://x/y",
-            "file://server/share",
-            "file:relative/dir",
-            "relative/dir",
-        ] {
+        for uri in ["", "http://x/y", "file://server/share", "file:relative/dir", "relative/dir"] {
             let e = resource_dir_from_uri(uri).unwrap_err();
             assert!(!e.is_empty(), "{uri}");
         }
-        assert!(resource_dir_from_uri("file://server/share")
-            .unwrap_err()
-            .contains("server"));
+        assert!(resource_dir_from_uri("file://server/share").unwrap_err().contains("server"));
     }
 }

@@ -15,7 +15,11 @@
 /// covered by the samples.
 pub fn equivalent_conicity(y: &[f64], delta_r: &[f64], amplitude: f64) -> Result<f64, String> {
     check_samples(y, delta_r)?;
-    if amplitude.is_nan() || amplitude <= 0.0 || -amplitude < y[0] - 1e-12 || amplitude > y[y.len() - 1] + 1e-12 {
+    if amplitude.is_nan()
+        || amplitude <= 0.0
+        || -amplitude < y[0] - 1e-12
+        || amplitude > y[y.len() - 1] + 1e-12
+    {
         return Err(format!(
             "equivalent conicity: amplitude {amplitude} m not inside the computed range {} to {} m",
             y[0],
@@ -41,7 +45,9 @@ pub fn equivalent_conicity(y: &[f64], delta_r: &[f64], amplitude: f64) -> Result
 /// Check (y, Δr) samples: equal counts, at least two, y increasing.
 fn check_samples(y: &[f64], delta_r: &[f64]) -> Result<(), String> {
     if y.len() != delta_r.len() || y.len() < 2 {
-        return Err("equivalent conicity: need at least two (y, delta r) samples of equal count".into());
+        return Err(
+            "equivalent conicity: need at least two (y, delta r) samples of equal count".into()
+        );
     }
     if y.windows(2).any(|w| w[1] <= w[0]) {
         return Err("equivalent conicity: y samples must increase".into());
@@ -101,7 +107,11 @@ fn bisect(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
 /// Equivalent conicity by the Klingel integration of EN 15302 Annex B (see the module doc)
 /// for amplitude `amplitude` (m) from a sampled Δr function (`y` increasing, m), linearly
 /// interpolated. Err when no periodic motion of that amplitude fits inside the samples.
-pub fn equivalent_conicity_klingel(y: &[f64], delta_r: &[f64], amplitude: f64) -> Result<f64, String> {
+pub fn equivalent_conicity_klingel(
+    y: &[f64],
+    delta_r: &[f64],
+    amplitude: f64,
+) -> Result<f64, String> {
     check_samples(y, delta_r)?;
     let g = Primitive::new(y, delta_r);
     let (lo, hi) = (y[0], y[y.len() - 1]);
@@ -140,7 +150,8 @@ pub fn equivalent_conicity_klingel(y: &[f64], delta_r: &[f64], amplitude: f64) -
         return Err(format!("equivalent conicity: no kinematic oscillation of amplitude {amplitude} m inside the computed range"));
     }
     let yp = bisect(width, y0 + 1e-12, top);
-    let ym = lower(yp).ok_or("equivalent conicity: lower turning point outside the computed range")?;
+    let ym =
+        lower(yp).ok_or("equivalent conicity: lower turning point outside the computed range")?;
     let gp = g.at(yp);
     // I = ∫ dy / sqrt(G+ - G) in two halves, y = y0 +- h sin(phi) to tame the turning points.
     let n = 4000;

@@ -65,7 +65,12 @@ impl TableWithSearch {
     /// Per wheel, whether a node of the pose's table cell has a contact on that wheel's flank
     /// within [`SEARCH_WITHIN`] of closing.
     fn flank_near(&self, pose: &WheelsetPose) -> [bool; 2] {
-        self.table.flange_near(ContactTable::relative_lateral(pose), pose.yaw, FLANK_CONTACT_ANGLE, SEARCH_WITHIN)
+        self.table.flange_near(
+            ContactTable::relative_lateral(pose),
+            pose.yaw,
+            FLANK_CONTACT_ANGLE,
+            SEARCH_WITHIN,
+        )
     }
 }
 
@@ -94,9 +99,17 @@ impl ContactGeometry for TableWithSearch {
             [false, false] => tab,
             // One wheel on its flank (hard flange contact): that wheel searched around the
             // table's contacts, the other (on its tread) moved from the table's pose.
-            [true, false] => self.model.search_side_at_roll(pose, roll, LEFT, &tab.wheels[LEFT], &tab).unwrap_or_default(),
-            [false, true] => self.model.search_side_at_roll(pose, roll, RIGHT, &tab.wheels[RIGHT], &tab).unwrap_or_default(),
-            [true, true] => self.model.search_at_roll_near(pose, roll, &tab.wheels).unwrap_or_default(),
+            [true, false] => self
+                .model
+                .search_side_at_roll(pose, roll, LEFT, &tab.wheels[LEFT], &tab)
+                .unwrap_or_default(),
+            [false, true] => self
+                .model
+                .search_side_at_roll(pose, roll, RIGHT, &tab.wheels[RIGHT], &tab)
+                .unwrap_or_default(),
+            [true, true] => {
+                self.model.search_at_roll_near(pose, roll, &tab.wheels).unwrap_or_default()
+            }
         }
     }
 

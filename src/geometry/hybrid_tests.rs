@@ -1,19 +1,15 @@
 //! Tests of the search at the actual roll and of the table with search.
 
 use super::*;
-use crate::geometry::{LEFT, RIGHT};
 use crate::geometry::tests::{approaches, largest_relative_step, standard_model, vertical_support};
+use crate::geometry::{LEFT, RIGHT};
 
 fn model(cant_n: f64) -> WheelsetGeometryModel {
     standard_model(cant_n)
 }
 
 fn pose(y: f64, yaw: f64) -> WheelsetPose {
-    WheelsetPose {
-        lateral: y,
-        yaw,
-        ..Default::default()
-    }
+    WheelsetPose { lateral: y, yaw, ..Default::default() }
 }
 
 /// At the rigid touching roll the search at roll is the direct search: same height, same
@@ -23,9 +19,7 @@ fn pose(y: f64, yaw: f64) -> WheelsetPose {
 #[test]
 fn search_at_the_touching_roll_is_the_search() {
     let m = model(40.0);
-    for y in [
-        -6.5e-3, -6.3e-3, -6.0e-3, -5.0e-3, -2.0e-3, 0.0, 3.0e-3, 6.4e-3,
-    ] {
+    for y in [-6.5e-3, -6.3e-3, -6.0e-3, -5.0e-3, -2.0e-3, 0.0, 3.0e-3, 6.4e-3] {
         for yaw in [0.0, 4e-3] {
             let p = pose(y, yaw);
             let g = m.search(&p).unwrap();
@@ -38,21 +32,14 @@ fn search_at_the_touching_roll_is_the_search() {
             );
             for side in [LEFT, RIGHT] {
                 let (a, b) = (g.wheels[side].valid(), r.wheels[side].valid());
-                assert_eq!(
-                    a.len(),
-                    b.len(),
-                    "y {y} yaw {yaw} side {side}: {a:?} vs {b:?}"
-                );
+                assert_eq!(a.len(), b.len(), "y {y} yaw {yaw} side {side}: {a:?} vs {b:?}");
                 for (c, d) in a.iter().zip(b) {
                     assert!(
                         (c.wheel_y - d.wheel_y).abs() < 1e-6
                             && (c.contact_angle - d.contact_angle).abs() < 1e-6,
                         "y {y}: {c:?} vs {d:?}"
                     );
-                    assert!(
-                        (c.separation - d.separation).abs() < 1e-9,
-                        "y {y}: {c:?} vs {d:?}"
-                    );
+                    assert!((c.separation - d.separation).abs() < 1e-9, "y {y}: {c:?} vs {d:?}");
                 }
             }
         }
@@ -85,7 +72,12 @@ fn first_order_roll_step_is_right_on_the_tread() {
             worst
         };
         let (e2, e1) = (err(2e-4), err(1e-4));
-        println!("y {:.1} mm: first-order error {:.2e} m at 0.2 mrad, {:.2e} m at 0.1 mrad", y * 1e3, e2, e1);
+        println!(
+            "y {:.1} mm: first-order error {:.2e} m at 0.2 mrad, {:.2e} m at 0.1 mrad",
+            y * 1e3,
+            e2,
+            e1
+        );
         assert!(e2 < 0.5e-6, "y {y}: error {e2} m at 0.2 mrad");
         assert!(e1 < 0.4 * e2 || e2 < 1e-12, "y {y}: not second order: {e2} then {e1}");
     }
@@ -103,18 +95,34 @@ fn the_flange_root_keeps_its_contact_at_the_actual_roll() {
     let m = model(30.0);
     let p = pose(-6.30e-3, 0.0);
     let g = m.search(&p).unwrap();
-    let is_root = |c: &crate::geometry::ContactPoint| c.contact_angle > FLANGE_CONTACT_ANGLE && c.contact_angle < FLANK_CONTACT_ANGLE;
+    let is_root = |c: &crate::geometry::ContactPoint| {
+        c.contact_angle > FLANGE_CONTACT_ANGLE && c.contact_angle < FLANK_CONTACT_ANGLE
+    };
     let root = |w: &crate::geometry::WheelContacts| w.valid().iter().any(is_root);
-    assert!(!root(&g.wheels[LEFT]) && g.wheels[LEFT].points[0].contact_angle > FLANK_CONTACT_ANGLE, "rigid pose: {:?}", g.wheels[LEFT]);
+    assert!(
+        !root(&g.wheels[LEFT]) && g.wheels[LEFT].points[0].contact_angle > FLANK_CONTACT_ANGLE,
+        "rigid pose: {:?}",
+        g.wheels[LEFT]
+    );
     let (z, phi) = (g.height + 70e-6, g.roll - 1e-4);
     let r = m.search_at_roll(&p, phi).unwrap();
     assert!(root(&r.wheels[LEFT]), "at the actual roll: {:?}", r.wheels[LEFT]);
-    let a: Vec<(f64, f64)> = approaches(&r, z, phi, LEFT).into_iter().filter(|x| x.1 > FLANGE_CONTACT_ANGLE && x.1 < FLANK_CONTACT_ANGLE).collect();
+    let a: Vec<(f64, f64)> = approaches(&r, z, phi, LEFT)
+        .into_iter()
+        .filter(|x| x.1 > FLANGE_CONTACT_ANGLE && x.1 < FLANK_CONTACT_ANGLE)
+        .collect();
     println!("root approach at the actual roll: {:.1} um", a[0].0 * 1e6);
     assert!(a[0].0 > 20e-6, "{a:?}");
-    let t = TableWithSearch::new(Arc::new(ContactTable::build(&m, (-12e-3, 12e-3), 241, &[0.0]).unwrap()), Arc::new(m.clone()));
+    let t = TableWithSearch::new(
+        Arc::new(ContactTable::build(&m, (-12e-3, 12e-3), 241, &[0.0]).unwrap()),
+        Arc::new(m.clone()),
+    );
     assert!(t.searches(&p));
-    assert!(!t.searches(&pose(-5.0e-3, 0.0)) && !t.searches(&pose(0.0, 0.0)) && !t.searches(&pose(3.0e-3, 0.0)));
+    assert!(
+        !t.searches(&pose(-5.0e-3, 0.0))
+            && !t.searches(&pose(0.0, 0.0))
+            && !t.searches(&pose(3.0e-3, 0.0))
+    );
     let h = t.evaluate_at_roll(&p, phi);
     assert_eq!(h.roll, phi);
     assert!(root(&h.wheels[LEFT]), "table with search: {:?}", h.wheels[LEFT]);
@@ -143,7 +151,9 @@ fn windowed_search_at_roll_equals_the_whole_scan() {
                         let (a, b) = (full.wheels[side].valid(), near.wheels[side].valid());
                         a.len() == b.len()
                             && a.iter().zip(b).all(|(c, d)| {
-                                (c.wheel_y - d.wheel_y).abs() < 1e-9 && (c.separation - d.separation).abs() < 1e-12 && (c.contact_angle - d.contact_angle).abs() < 1e-9
+                                (c.wheel_y - d.wheel_y).abs() < 1e-9
+                                    && (c.separation - d.separation).abs() < 1e-12
+                                    && (c.contact_angle - d.contact_angle).abs() < 1e-9
                             })
                     });
                 assert!(close, "y {y} yaw {yaw} dphi {dphi}: {full:?} vs {near:?}");
@@ -165,7 +175,10 @@ fn windowed_search_at_roll_equals_the_whole_scan() {
 fn support_is_continuous_where_the_table_hands_over_to_the_search() {
     for cant in [30.0, 40.0] {
         let m = model(cant);
-        let t = TableWithSearch::new(Arc::new(ContactTable::build(&m, (-8e-3, -4e-3), 41, &[0.0]).unwrap()), Arc::new(m.clone()));
+        let t = TableWithSearch::new(
+            Arc::new(ContactTable::build(&m, (-8e-3, -4e-3), 41, &[0.0]).unwrap()),
+            Arc::new(m.clone()),
+        );
         let mut worst = (0.0f64, 0.0);
         let mut switches = 0;
         for w in 0..75 {
@@ -190,7 +203,11 @@ fn support_is_continuous_where_the_table_hands_over_to_the_search() {
                 worst = (step, y0 + at_j as f64 * 0.1e-6);
             }
         }
-        println!("cant 1:{cant}: {switches} hand-overs, largest step {:.2} % at y = {:.4} mm", 100.0 * worst.0, worst.1 * 1e3);
+        println!(
+            "cant 1:{cant}: {switches} hand-overs, largest step {:.2} % at y = {:.4} mm",
+            100.0 * worst.0,
+            worst.1 * 1e3
+        );
         assert!(switches >= 1, "cant 1:{cant}: the sweep never reached the search");
         assert!(worst.0 < 0.02, "cant 1:{cant}: step {:.3} at y = {}", worst.0, worst.1);
     }
@@ -213,11 +230,18 @@ fn search_at_roll_approach_gradient_is_the_normal_plus_the_angle_term() {
     let m = model(30.0);
     let at = |y: f64, z: f64, phi: f64, wheel_y: f64, side: usize| -> (f64, f64) {
         let r = m.search_at_roll(&pose(y, 0.0), phi).unwrap();
-        let (k, c) = r.wheels[side].valid().iter().enumerate().min_by(|a, b| (a.1.wheel_y - wheel_y).abs().total_cmp(&(b.1.wheel_y - wheel_y).abs())).unwrap();
+        let (k, c) = r.wheels[side]
+            .valid()
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1.wheel_y - wheel_y).abs().total_cmp(&(b.1.wheel_y - wheel_y).abs()))
+            .unwrap();
         (approaches(&r, z, phi, side)[k].0, c.contact_angle)
     };
     let (mut checked, mut largest_angle_term) = (0, 0.0f64);
-    for (y, dphi) in [(-6.30e-3, -1e-4), (-6.29e-3, -1e-5), (-6.0e-3, 0.0), (-2.0e-3, 5e-5), (3.0e-3, -5e-5)] {
+    for (y, dphi) in
+        [(-6.30e-3, -1e-4), (-6.29e-3, -1e-5), (-6.0e-3, 0.0), (-2.0e-3, 5e-5), (3.0e-3, -5e-5)]
+    {
         let g = m.search(&pose(y, 0.0)).unwrap();
         let (z, phi) = (g.height + 70e-6, g.roll + dphi);
         let r = m.search_at_roll(&pose(y, 0.0), phi).unwrap();
@@ -230,11 +254,15 @@ fn search_at_roll_approach_gradient_is_the_normal_plus_the_angle_term() {
                 let overlap = approaches(&r, z, phi, side)[k].0 / cd;
                 let h = 1e-7;
                 let diff = |d: [f64; 3]| {
-                    let (p, q) = (at(y + d[0], z + d[1], phi + d[2], c.wheel_y, side), at(y - d[0], z - d[1], phi - d[2], c.wheel_y, side));
+                    let (p, q) = (
+                        at(y + d[0], z + d[1], phi + d[2], c.wheel_y, side),
+                        at(y - d[0], z - d[1], phi - d[2], c.wheel_y, side),
+                    );
                     ((p.0 - q.0) / (2.0 * h), (p.1 - q.1) / (2.0 * h))
                 };
                 let size = (normal[0] * normal[0] + normal[1] * normal[1]).sqrt();
-                for (j, d) in [[h, 0.0, 0.0], [0.0, h, 0.0], [0.0, 0.0, h]].into_iter().enumerate() {
+                for (j, d) in [[h, 0.0, 0.0], [0.0, h, 0.0], [0.0, 0.0, h]].into_iter().enumerate()
+                {
                     let (grad_a, grad_delta) = diff(d);
                     let angle_term = -overlap * sd * grad_delta;
                     largest_angle_term = largest_angle_term.max(angle_term.abs() / size);
@@ -245,7 +273,10 @@ fn search_at_roll_approach_gradient_is_the_normal_plus_the_angle_term() {
             }
         }
     }
-    println!("{checked} contacts; largest angle term {:.1} % of the gradient", 100.0 * largest_angle_term);
+    println!(
+        "{checked} contacts; largest angle term {:.1} % of the gradient",
+        100.0 * largest_angle_term
+    );
     assert!(checked >= 10, "{checked} contacts checked");
 }
 
@@ -273,10 +304,16 @@ fn one_wheel_searched_matches_both_searched() {
                 let (a, b) = (approaches(&full, z, phi, LEFT), approaches(&side, z, phi, LEFT));
                 assert_eq!(a.len(), b.len(), "y {y} yaw {yaw} dphi {dphi}");
                 for (x, w) in a.iter().zip(&b) {
-                    assert!((x.0 - w.0).abs() < 1e-8 && (x.1 - w.1).abs() < 1e-9, "y {y} yaw {yaw} dphi {dphi}: searched wheel {a:?} vs {b:?}");
+                    assert!(
+                        (x.0 - w.0).abs() < 1e-8 && (x.1 - w.1).abs() < 1e-9,
+                        "y {y} yaw {yaw} dphi {dphi}: searched wheel {a:?} vs {b:?}"
+                    );
                 }
                 let (a, b) = (approaches(&full, z, phi, RIGHT), approaches(&side, z, phi, RIGHT));
-                let (amax, bmax) = (a.iter().map(|x| x.0).fold(f64::MIN, f64::max), b.iter().map(|x| x.0).fold(f64::MIN, f64::max));
+                let (amax, bmax) = (
+                    a.iter().map(|x| x.0).fold(f64::MIN, f64::max),
+                    b.iter().map(|x| x.0).fold(f64::MIN, f64::max),
+                );
                 worst = worst.max((amax - bmax).abs());
             }
         }

@@ -34,10 +34,10 @@ pub mod table;
 #[cfg(test)]
 mod tests;
 
+pub use hybrid::TableWithSearch;
 pub use placement::TrackPlacement;
 pub use search::{GapGrid, GridSpec, SearchSettings, Solution, WheelsetGeometryModel};
 pub use table::ContactTable;
-pub use hybrid::TableWithSearch;
 
 /// Side index of the left wheel and rail.
 pub const LEFT: usize = 0;
@@ -144,7 +144,13 @@ impl WheelContacts {
     /// (phi_from - phi_to), lateral Z (phi_to - phi_from), projected on the normal
     /// (m sin delta, cos delta)). The dynamics' first-order step, so equal poses change
     /// nothing. Not re-sorted; a separation may turn negative (closer than the pose `to`).
-    pub fn moved(&self, side: usize, datum_half: f64, from: (f64, f64), to: (f64, f64)) -> WheelContacts {
+    pub fn moved(
+        &self,
+        side: usize,
+        datum_half: f64,
+        from: (f64, f64),
+        to: (f64, f64),
+    ) -> WheelContacts {
         let m = placement::side_sign(side);
         let (dh, droll) = (from.0 - to.0, from.1 - to.1);
         let mut out = *self;

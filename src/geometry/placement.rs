@@ -74,7 +74,9 @@ impl TrackPlacement {
             if v.is_finite() && v >= lo && v <= hi {
                 Ok(())
             } else {
-                Err(format!("track placement: {name} = {v} outside the accepted range {lo} to {hi}"))
+                Err(format!(
+                    "track placement: {name} = {v} outside the accepted range {lo} to {hi}"
+                ))
             }
         };
         check("gauge (m)", self.gauge, 0.5, 2.0)?;
@@ -112,7 +114,10 @@ pub struct RailFrame {
 
 impl RailFrame {
     pub fn to_track(&self, y: f64, z: f64) -> [f64; 2] {
-        [self.a[0][0] * y + self.a[0][1] * z + self.b[0], self.a[1][0] * y + self.a[1][1] * z + self.b[1]]
+        [
+            self.a[0][0] * y + self.a[0][1] * z + self.b[0],
+            self.a[1][0] * y + self.a[1][1] * z + self.b[1],
+        ]
     }
     /// A direction (no translation) from profile to track.
     pub fn dir_to_track(&self, dy: f64, dz: f64) -> [f64; 2] {
@@ -150,9 +155,14 @@ impl RailNominal {
         };
         // Top: minimum canted z, from the best knot refined by golden section.
         let knots = rail.knots();
-        let k = (0..knots.len()).min_by(|&i, &j| canted(knots[i]).1.total_cmp(&canted(knots[j]).1)).unwrap_or(0);
+        let k = (0..knots.len())
+            .min_by(|&i, &j| canted(knots[i]).1.total_cmp(&canted(knots[j]).1))
+            .unwrap_or(0);
         if k == 0 || k == knots.len() - 1 {
-            return Err(format!("rail profile '{}': its highest point is at an end of the profile", rail.name));
+            return Err(format!(
+                "rail profile '{}': its highest point is at an end of the profile",
+                rail.name
+            ));
         }
         let (s_top, z_top) = golden_min(|par| canted(par).1, knots[k - 1], knots[k + 1], 1e-12);
         // Gauge point: walking from the top towards the gauge side (decreasing y), where the

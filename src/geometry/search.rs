@@ -29,7 +29,9 @@
 //! grid in the tangent plane with x along the track.
 
 use super::placement::{side_sign, RailFrame, RailNominal, TrackPlacement};
-use super::{ContactPoint, WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, MAX_CONTACTS, RIGHT};
+use super::{
+    ContactPoint, WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, MAX_CONTACTS, RIGHT,
+};
 use crate::profile::spline::CurvePoint;
 use crate::profile::{golden_min, Profile, ProfileKind, WearDepth};
 use serde::{Deserialize, Serialize};
@@ -112,7 +114,12 @@ pub struct SearchSettings {
 
 impl Default for SearchSettings {
     fn default() -> Self {
-        SearchSettings { scan_step: 0.5e-3, max_secondary_gap: 1.0e-3, min_contact_spacing: 3.0e-3, prune_verification: true }
+        SearchSettings {
+            scan_step: 0.5e-3,
+            max_secondary_gap: 1.0e-3,
+            min_contact_spacing: 3.0e-3,
+            prune_verification: true,
+        }
     }
 }
 
@@ -160,7 +167,9 @@ impl std::fmt::Display for GapGridError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             GapGridError::Input(m) => write!(f, "{m}"),
-            GapGridError::RailRay { row, y } => write!(f, "gap grid: row {row} (y = {y} m) runs off the rail profile"),
+            GapGridError::RailRay { row, y } => {
+                write!(f, "gap grid: row {row} (y = {y} m) runs off the rail profile")
+            }
             GapGridError::WheelRay { column, row } => {
                 write!(f, "gap grid: element ({column}, {row}) runs off the wheel profile")
             }
@@ -227,8 +236,17 @@ pub struct WheelsetGeometryModel {
 
 impl WheelsetGeometryModel {
     /// One wheel and one rail profile for both sides.
-    pub fn new(wheel: Profile, rail: Profile, placement: TrackPlacement) -> Result<Self, GeometryError> {
-        Self::with_sides([wheel.clone(), wheel], [rail.clone(), rail], placement, SearchSettings::default())
+    pub fn new(
+        wheel: Profile,
+        rail: Profile,
+        placement: TrackPlacement,
+    ) -> Result<Self, GeometryError> {
+        Self::with_sides(
+            [wheel.clone(), wheel],
+            [rail.clone(), rail],
+            placement,
+            SearchSettings::default(),
+        )
     }
 
     /// Profiles per side (e.g. worn rails differ) and search settings.
@@ -240,30 +258,52 @@ impl WheelsetGeometryModel {
     ) -> Result<Self, GeometryError> {
         placement.validate()?;
         if !(settings.scan_step > 1e-6 && settings.scan_step < 5e-3) {
-            return Err(format!("search settings: scan_step = {} m outside 1e-6 to 5e-3", settings.scan_step));
+            return Err(format!(
+                "search settings: scan_step = {} m outside 1e-6 to 5e-3",
+                settings.scan_step
+            ));
         }
         for w in &wheels {
             if w.kind != ProfileKind::Wheel {
-                return Err(format!("profile '{}' is a rail profile, a wheel profile is needed", w.name));
+                return Err(format!(
+                    "profile '{}' is a rail profile, a wheel profile is needed",
+                    w.name
+                ));
             }
         }
         for r in &rails {
             if r.kind != ProfileKind::Rail {
-                return Err(format!("profile '{}' is a wheel profile, a rail profile is needed", r.name));
+                return Err(format!(
+                    "profile '{}' is a wheel profile, a rail profile is needed",
+                    r.name
+                ));
             }
             if !r.is_monotonic_in_y() {
-                return Err(format!("rail profile '{}': y must increase along the profile (no overhang)", r.name));
+                return Err(format!(
+                    "rail profile '{}': y must increase along the profile (no overhang)",
+                    r.name
+                ));
             }
         }
-        let nominal = [RailNominal::new(&rails[0], &placement)?, RailNominal::new(&rails[1], &placement)?];
+        let nominal =
+            [RailNominal::new(&rails[0], &placement)?, RailNominal::new(&rails[1], &placement)?];
         let scan_of = |w: &Profile| {
             let n = (w.length() / settings.scan_step).ceil() as usize;
             (0..=n).map(|i| w.length() * i as f64 / n as f64).collect::<Vec<f64>>()
         };
         let scan = [scan_of(&wheels[0]), scan_of(&wheels[1])];
-        let scan_points = [0, 1].map(|side| scan[side].iter().map(|&s| wheels[side].at(s)).collect());
-        let mut model =
-            WheelsetGeometryModel { wheels, rails, placement, settings, nominal, scan, scan_points, reference_height: 0.0 };
+        let scan_points =
+            [0, 1].map(|side| scan[side].iter().map(|&s| wheels[side].at(s)).collect());
+        let mut model = WheelsetGeometryModel {
+            wheels,
+            rails,
+            placement,
+            settings,
+            nominal,
+            scan,
+            scan_points,
+            reference_height: 0.0,
+        };
         let centred = model.solve(&WheelsetPose::default())?;
         model.reference_height = centred.height;
         Ok(model)
@@ -280,13 +320,19 @@ impl WheelsetGeometryModel {
     /// rails keep their placement - wear removes material, it does not move the rail - and
     /// the height reference stays that of the new rails, so the wheelset's height shows the
     /// drop caused by wear.
-    pub fn with_worn_rails(&self, wear: [Option<&dyn WearDepth>; 2]) -> Result<Self, GeometryError> {
+    pub fn with_worn_rails(
+        &self,
+        wear: [Option<&dyn WearDepth>; 2],
+    ) -> Result<Self, GeometryError> {
         let mut out = self.clone();
         for side in [LEFT, RIGHT] {
             if let Some(w) = wear[side] {
                 let worn = self.rails[side].worn(w).map_err(|e| e.to_string())?;
                 if !worn.is_monotonic_in_y() {
-                    return Err(format!("worn rail '{}': the wear map folds the profile", worn.name));
+                    return Err(format!(
+                        "worn rail '{}': the wear map folds the profile",
+                        worn.name
+                    ));
                 }
                 out.rails[side] = worn;
             }
@@ -309,7 +355,11 @@ impl WheelsetGeometryModel {
     /// round-off (the roll balance converges to the same root), with fewer iterations and a
     /// verification scan that can skip more of the profiles. A start from which the search
     /// fails is replaced by zero roll.
-    pub fn search_from(&self, pose: &WheelsetPose, roll: f64) -> Result<WheelsetGeometry, GeometryError> {
+    pub fn search_from(
+        &self,
+        pose: &WheelsetPose,
+        roll: f64,
+    ) -> Result<WheelsetGeometry, GeometryError> {
         // A start the scan cannot work from (a wheel lifted off its rail) falls back to zero.
         let mut sol = self.solve_from(pose, roll).or_else(|_| self.solve_from(pose, 0.0))?;
         sol.geometry.height -= self.reference_height;
@@ -324,7 +374,11 @@ impl WheelsetGeometryModel {
     /// What the dynamics needs in hard flange contact: at the wheelset's actual roll, a loaded
     /// flange root keeps its local minimum of the gap where, at the rigid touching roll (the
     /// wheel lifted up the flange), that minimum has vanished (issue 5, sharp curves).
-    pub fn search_at_roll(&self, pose: &WheelsetPose, roll: f64) -> Result<WheelsetGeometry, GeometryError> {
+    pub fn search_at_roll(
+        &self,
+        pose: &WheelsetPose,
+        roll: f64,
+    ) -> Result<WheelsetGeometry, GeometryError> {
         // A scan that skips nothing always gives a result or an error.
         Ok(self.at_roll_scanning(pose, roll, &[vec![], vec![]])?.unwrap_or_default())
     }
@@ -338,7 +392,12 @@ impl WheelsetGeometryModel {
     /// a nearby roll. (On the tread a new minimum of the gap can appear anywhere on the
     /// profile as the wheelset rolls: scan such a wheel whole.) Where a minimum found lies at a
     /// window's edge (the distance may still fall beyond it), both wheels are scanned whole.
-    pub fn search_at_roll_near(&self, pose: &WheelsetPose, roll: f64, near: &[WheelContacts; 2]) -> Result<WheelsetGeometry, GeometryError> {
+    pub fn search_at_roll_near(
+        &self,
+        pose: &WheelsetPose,
+        roll: f64,
+        near: &[WheelContacts; 2],
+    ) -> Result<WheelsetGeometry, GeometryError> {
         let mut skip: [Vec<bool>; 2] = [vec![], vec![]];
         for side in [LEFT, RIGHT] {
             let centres = near[side].valid();
@@ -361,11 +420,19 @@ impl WheelsetGeometryModel {
     /// (the searched wheel's gap minimum, or a moved contact's), the separations are measured
     /// from it. A quarter of the cost of searching both wheels when one
     /// runs on its flank and the other on its tread (`cargo bench --bench geometry`).
-    pub fn search_side_at_roll(&self, pose: &WheelsetPose, roll: f64, side: usize, near: &WheelContacts, rigid: &WheelsetGeometry) -> Result<WheelsetGeometry, GeometryError> {
+    pub fn search_side_at_roll(
+        &self,
+        pose: &WheelsetPose,
+        roll: f64,
+        side: usize,
+        near: &WheelContacts,
+        rigid: &WheelsetGeometry,
+    ) -> Result<WheelsetGeometry, GeometryError> {
         Self::check_pose(pose)?;
         Self::check_roll(roll)?;
         let frame = self.rail_frame(pose, side);
-        let window: Vec<bool> = if near.count == 0 { vec![] } else { self.outside_windows(side, near) };
+        let window: Vec<bool> =
+            if near.count == 0 { vec![] } else { self.outside_windows(side, near) };
         let minima_with = |skip: &[bool]| {
             let probes = self.scan_skipping(pose, roll, side, &frame, skip);
             let minima = self.local_minima_of(pose, roll, side, &frame, &probes);
@@ -384,17 +451,29 @@ impl WheelsetGeometryModel {
         // then to the height of the closest of all (relative to the centred pose's height).
         let other = 1 - side;
         let datum = self.placement.datum_offset();
-        let searched_min = found.iter().map(|p| p.d).fold(f64::INFINITY, f64::min) - self.reference_height;
-        let moved = rigid.wheels[other].moved(other, datum, (rigid.height, rigid.roll), (searched_min, roll));
-        let height = moved.valid().iter().map(|c| searched_min + c.separation / c.contact_angle.cos()).fold(searched_min, f64::min);
+        let searched_min =
+            found.iter().map(|p| p.d).fold(f64::INFINITY, f64::min) - self.reference_height;
+        let moved = rigid.wheels[other].moved(
+            other,
+            datum,
+            (rigid.height, rigid.roll),
+            (searched_min, roll),
+        );
+        let height = moved
+            .valid()
+            .iter()
+            .map(|c| searched_min + c.separation / c.contact_angle.cos())
+            .fold(searched_min, f64::min);
         let mut geometry = WheelsetGeometry { roll, height, ..Default::default() };
         let mut wc = WheelContacts::default();
         for p in found.iter().take(MAX_CONTACTS) {
-            wc.points[wc.count] = self.contact_point(pose, roll, side, &frame, p, height + self.reference_height);
+            wc.points[wc.count] =
+                self.contact_point(pose, roll, side, &frame, p, height + self.reference_height);
             wc.count += 1;
         }
         geometry.wheels[side] = wc;
-        let mut list = moved.moved(other, datum, (searched_min, roll), (height, roll)).valid().to_vec();
+        let mut list =
+            moved.moved(other, datum, (searched_min, roll), (height, roll)).valid().to_vec();
         geometry.wheels[other] = WheelContacts::closest_of(&mut list);
         Ok(geometry)
     }
@@ -406,7 +485,10 @@ impl WheelsetGeometryModel {
             .iter()
             .enumerate()
             .map(|(i, &s)| {
-                let y = self.scan_points[side].get(i).map(|w| w.y).unwrap_or_else(|| self.wheels[side].at(s).y);
+                let y = self.scan_points[side]
+                    .get(i)
+                    .map(|w| w.y)
+                    .unwrap_or_else(|| self.wheels[side].at(s).y);
                 !near.valid().iter().any(|c| (y - c.wheel_y).abs() < NEAR_WINDOW)
             })
             .collect()
@@ -423,7 +505,12 @@ impl WheelsetGeometryModel {
 
     /// The search at roll over the scan samples not in `skip` (empty: all). None when a local
     /// minimum found lies next to a skipped sample (it may not be one), or none is found.
-    fn at_roll_scanning(&self, pose: &WheelsetPose, roll: f64, skip: &[Vec<bool>; 2]) -> Result<Option<WheelsetGeometry>, GeometryError> {
+    fn at_roll_scanning(
+        &self,
+        pose: &WheelsetPose,
+        roll: f64,
+        skip: &[Vec<bool>; 2],
+    ) -> Result<Option<WheelsetGeometry>, GeometryError> {
         Self::check_pose(pose)?;
         Self::check_roll(roll)?;
         let frames = [self.rail_frame(pose, LEFT), self.rail_frame(pose, RIGHT)];
@@ -440,11 +527,13 @@ impl WheelsetGeometryModel {
             }
         }
         let height = minima[LEFT][0].d.min(minima[RIGHT][0].d);
-        let mut geometry = WheelsetGeometry { roll, height: height - self.reference_height, ..Default::default() };
+        let mut geometry =
+            WheelsetGeometry { roll, height: height - self.reference_height, ..Default::default() };
         for side in [LEFT, RIGHT] {
             let mut wc = WheelContacts::default();
             for p in self.contacts(side, &minima[side]).iter().take(MAX_CONTACTS) {
-                wc.points[wc.count] = self.contact_point(pose, roll, side, &frames[side], p, height);
+                wc.points[wc.count] =
+                    self.contact_point(pose, roll, side, &frames[side], p, height);
                 wc.count += 1;
             }
             geometry.wheels[side] = wc;
@@ -474,7 +563,8 @@ impl WheelsetGeometryModel {
         wear: Option<&dyn WearDepth>,
     ) -> Result<GapGrid, GeometryError> {
         let sol = self.solve_pose(pose)?;
-        self.gap_grid_of(&sol, side, index, &GridSpec { nx, ny, dx, dy }, wear).map_err(GeometryError::from)
+        self.gap_grid_of(&sol, side, index, &GridSpec { nx, ny, dx, dy }, wear)
+            .map_err(GeometryError::from)
     }
 
     /// The gap grid for a pose whose geometry is already known, e.g. interpolated by a
@@ -490,19 +580,25 @@ impl WheelsetGeometryModel {
         spec: &GridSpec,
         wear: Option<&dyn WearDepth>,
     ) -> Result<GapGrid, GeometryError> {
-        let w = geometry.wheels.get(side).ok_or_else(|| format!("gap grid: side {side} outside 0 (left) to 1 (right)"))?;
+        let w = geometry
+            .wheels
+            .get(side)
+            .ok_or_else(|| format!("gap grid: side {side} outside 0 (left) to 1 (right)"))?;
         if index >= w.count.min(MAX_CONTACTS) {
-            return Err(format!("gap grid: wheel {side} has {} contact(s), index {index} requested", w.count));
+            return Err(format!(
+                "gap grid: wheel {side} has {} contact(s), index {index} requested",
+                w.count
+            ));
         }
         let cp = w.points[index];
-        let s_w = self.wheels[side]
-            .param_at_y(cp.wheel_y)
-            .ok_or_else(|| format!("gap grid: wheel position {} m is outside the wheel profile", cp.wheel_y))?;
+        let s_w = self.wheels[side].param_at_y(cp.wheel_y).ok_or_else(|| {
+            format!("gap grid: wheel position {} m is outside the wheel profile", cp.wheel_y)
+        })?;
         let frame = self.rail_frame(pose, side);
         let rot = Self::rotation(pose, geometry.roll);
-        let probe = self
-            .probe(pose, &rot, side, &frame, s_w, None, true)
-            .ok_or_else(|| format!("gap grid: wheel position {} m is not above the rail", cp.wheel_y))?;
+        let probe = self.probe(pose, &rot, side, &frame, s_w, None, true).ok_or_else(|| {
+            format!("gap grid: wheel position {} m is not above the rail", cp.wheel_y)
+        })?;
         let mut sol = Solution {
             pose: *pose,
             geometry: *geometry,
@@ -529,7 +625,9 @@ impl WheelsetGeometryModel {
             return Err(input(format!("gap grid: side {side} outside 0 (left) to 1 (right)")));
         }
         if nx == 0 || ny == 0 || nx * ny > 1_000_000 {
-            return Err(input(format!("gap grid: nx = {nx}, ny = {ny}: accepted 1 to 1e6 elements")));
+            return Err(input(format!(
+                "gap grid: nx = {nx}, ny = {ny}: accepted 1 to 1e6 elements"
+            )));
         }
         if !(dx > 0.0 && dy > 0.0 && dx < 0.1 && dy < 0.1) {
             return Err(input(format!("gap grid: dx = {dx}, dy = {dy} m: accepted 0 to 0.1 m")));
@@ -537,7 +635,10 @@ impl WheelsetGeometryModel {
         let pose = &sol.pose;
         let probes = &sol.probes[side];
         let probe = probes.get(index).ok_or_else(|| {
-            input(format!("gap grid: wheel {side} has {} contact(s), index {index} requested", probes.len()))
+            input(format!(
+                "gap grid: wheel {side} has {} contact(s), index {index} requested",
+                probes.len()
+            ))
         })?;
         let cp = sol.geometry.wheels[side].points[index];
         let frame = self.rail_frame(pose, side);
@@ -553,8 +654,15 @@ impl WheelsetGeometryModel {
         if n[2] > 0.0 {
             n = [0.0, -n[1], -n[2]];
         }
-        let mut grid =
-            GapGrid { dx, dy, nx, ny, h: vec![0.0; nx * ny], y_rail_centre: vec![0.0; ny], off_rail: vec![false; ny] };
+        let mut grid = GapGrid {
+            dx,
+            dy,
+            nx,
+            ny,
+            h: vec![0.0; nx * ny],
+            y_rail_centre: vec![0.0; ny],
+            off_rail: vec![false; ny],
+        };
         // The rail head's lateral extent (profile frame): a row whose tangent-plane point lies
         // beyond it has no rail under it.
         let (y_first, y_last) = (rail.at(0.0).y, rail.at(rail.length()).y);
@@ -568,7 +676,8 @@ impl WheelsetGeometryModel {
             let mut s_w = row_start;
             // Rail hit: prismatic rail, so independent of x.
             let p0 = [centre[1] + yj * e2[1], centre[2] + yj * e2[2]];
-            let Some((s_r, t_r)) = self.rail_ray(&frame, rail, p0, [n[1], n[2]], probe.s_r + yj) else {
+            let Some((s_r, t_r)) = self.rail_ray(&frame, rail, p0, [n[1], n[2]], probe.s_r + yj)
+            else {
                 let q0 = frame.to_profile(p0[0], p0[1]);
                 if q0[0] < head_min || q0[0] > head_max {
                     // Beside the rail head: no contact in this row.
@@ -586,9 +695,11 @@ impl WheelsetGeometryModel {
                 let xi = (i as f64 + 0.5 - nx as f64 / 2.0) * dx;
                 let q = [centre[0] + xi, p0[0], p0[1]];
                 // Start from the quadratic (Hertz) estimate of the gap.
-                let guess = t_r + cp.curvature_a * xi * xi + cp.curvature_b * yj * yj + cp.separation;
-                let t_w =
-                    self.wheel_ray(&wheel, side, q, nl, &mut s_w, guess).ok_or(GapGridError::WheelRay { column: i, row: j })?;
+                let guess =
+                    t_r + cp.curvature_a * xi * xi + cp.curvature_b * yj * yj + cp.separation;
+                let t_w = self
+                    .wheel_ray(&wheel, side, q, nl, &mut s_w, guess)
+                    .ok_or(GapGridError::WheelRay { column: i, row: j })?;
                 if i == 0 {
                     row_start = s_w;
                 }
@@ -647,7 +758,9 @@ impl WheelsetGeometryModel {
         // (|Y'| + PRUNE_SLOPE |Z'|) |dphi| to first order (Y', Z' from the wheelset centre),
         // taken twice, plus a margin.
         let no_skip = [vec![], vec![]];
-        let scan_both = |phi: f64, skip: &[Vec<bool>; 2]| -> Result<[ScanResult; 2], GeometryError> {
+        let scan_both = |phi: f64,
+                         skip: &[Vec<bool>; 2]|
+         -> Result<[ScanResult; 2], GeometryError> {
             let mut out: [ScanResult; 2] = Default::default();
             for side in [LEFT, RIGHT] {
                 let probes = self.scan_skipping(pose, phi, side, &frames[side], &skip[side]);
@@ -659,7 +772,8 @@ impl WheelsetGeometryModel {
             }
             Ok(out)
         };
-        let mut phi0 = if roll_start.is_finite() && roll_start.abs() < 0.1 { roll_start } else { 0.0 };
+        let mut phi0 =
+            if roll_start.is_finite() && roll_start.abs() < 0.1 { roll_start } else { 0.0 };
         let mut scanned = scan_both(phi0, &no_skip)?;
         let mut phi = 0.0;
         let mut verified = false;
@@ -690,7 +804,8 @@ impl WheelsetGeometryModel {
                     .iter()
                     .map(|p| match p {
                         Some(p) => {
-                            let arm = (p.point[1] - pose.lateral).abs() + PRUNE_SLOPE * p.point[2].abs();
+                            let arm =
+                                (p.point[1] - pose.lateral).abs() + PRUNE_SLOPE * p.point[2].abs();
                             self.settings.prune_verification && p.d - 2.0 * arm * dphi > reach
                         }
                         None => false,
@@ -708,8 +823,11 @@ impl WheelsetGeometryModel {
         let mut minima = [scanned[LEFT].1.clone(), scanned[RIGHT].1.clone()];
         if !verified {
             // Robust fallback: every roll iterate scans the whole profiles.
-            let full = |phi: f64| scan_both(phi, &no_skip).map(|m| [m[LEFT].1.clone(), m[RIGHT].1.clone()]);
-            phi = self.balance(pose, phi0, |phi| full(phi).map(|m| m[LEFT][0].d - m[RIGHT][0].d))?;
+            let full = |phi: f64| {
+                scan_both(phi, &no_skip).map(|m| [m[LEFT].1.clone(), m[RIGHT].1.clone()])
+            };
+            phi =
+                self.balance(pose, phi0, |phi| full(phi).map(|m| m[LEFT][0].d - m[RIGHT][0].d))?;
             minima = full(phi)?;
         }
         let height = 0.5 * (minima[LEFT][0].d + minima[RIGHT][0].d);
@@ -739,7 +857,12 @@ impl WheelsetGeometryModel {
 
     /// The roll at which g(phi) = d_left - d_right vanishes; g increases with phi (positive
     /// roll lowers the right wheel). Bracketing from `phi0`, then Illinois regula falsi.
-    fn balance(&self, pose: &WheelsetPose, phi0: f64, g: impl Fn(f64) -> Result<f64, GeometryError>) -> Result<f64, GeometryError> {
+    fn balance(
+        &self,
+        pose: &WheelsetPose,
+        phi0: f64,
+        g: impl Fn(f64) -> Result<f64, GeometryError>,
+    ) -> Result<f64, GeometryError> {
         let lever = 2.0 * self.placement.datum_offset();
         let (mut a, mut ga) = (phi0, g(phi0)?);
         if ga == 0.0 {
@@ -751,7 +874,10 @@ impl WheelsetGeometryModel {
         while ga * gb > 0.0 {
             tries += 1;
             if tries > 40 {
-                return Err(format!("contact search: no roll balances both wheels for lateral {} m", pose.lateral));
+                return Err(format!(
+                    "contact search: no roll balances both wheels for lateral {} m",
+                    pose.lateral
+                ));
             }
             a = b;
             ga = gb;
@@ -778,7 +904,14 @@ impl WheelsetGeometryModel {
     /// Refine a candidate contact near its last position (two scan steps either side).
     /// When the minimum has moved out of that bracket (dD/ds of one sign at both ends), the
     /// bracket follows it downhill, doubling in width, up to 16 scan steps away.
-    fn refine_near(&self, pose: &WheelsetPose, phi: f64, side: usize, frame: &RailFrame, c: &Probe) -> Option<Probe> {
+    fn refine_near(
+        &self,
+        pose: &WheelsetPose,
+        phi: f64,
+        side: usize,
+        frame: &RailFrame,
+        c: &Probe,
+    ) -> Option<Probe> {
         let mut h = 2.0 * self.settings.scan_step;
         let len = self.wheels[side].length();
         let rot = Self::rotation(pose, phi);
@@ -818,7 +951,14 @@ impl WheelsetGeometryModel {
     }
 
     /// Wheel circle of profile parameter s on a side: centre (height 0), axle, radius.
-    fn circle(&self, pose: &WheelsetPose, rot: &[[f64; 3]; 3], side: usize, y_w: f64, z_w: f64) -> ([f64; 3], [f64; 3], f64) {
+    fn circle(
+        &self,
+        pose: &WheelsetPose,
+        rot: &[[f64; 3]; 3],
+        side: usize,
+        y_w: f64,
+        z_w: f64,
+    ) -> ([f64; 3], [f64; 3], f64) {
         let m = side_sign(side);
         let a = rot[1];
         let lat = m * (self.placement.datum_offset() + y_w);
@@ -834,7 +974,13 @@ impl WheelsetGeometryModel {
     /// `start` is where the iteration begins: a rail point already evaluated (no evaluation
     /// is repeated there), a parameter, or nothing (the rail profile's parameter at the
     /// lateral coordinate). Returns the rail point found as well.
-    fn rail_below(&self, frame: &RailFrame, rail: &Profile, y: f64, start: RailStart) -> Option<Below> {
+    fn rail_below(
+        &self,
+        frame: &RailFrame,
+        rail: &Profile,
+        y: f64,
+        start: RailStart,
+    ) -> Option<Below> {
         let mut cur = match start {
             RailStart::Point(r) => r,
             RailStart::Param(s) => RailPoint::at(rail, s),
@@ -859,7 +1005,12 @@ impl WheelsetGeometryModel {
                 // residual, so the result does not depend on where the iteration began.
                 let slope = d[1] * inv;
                 let dslope = (dd[1] - slope * dd[0]) * inv;
-                return Some(Below { z: q[1] - newton * d[1], slope: slope - newton * dslope, s: s - newton, point: cur });
+                return Some(Below {
+                    z: q[1] - newton * d[1],
+                    slope: slope - newton * dslope,
+                    s: s - newton,
+                    point: cur,
+                });
             }
             let correction = 0.5 * newton * dd[0] * inv;
             let s = s - if correction.abs() < 0.5 { newton * (1.0 + correction) } else { newton };
@@ -878,9 +1029,19 @@ impl WheelsetGeometryModel {
     /// order (one secant step when the point moves far along the circle; enough to locate
     /// candidate minima in the coarse scan; refinements use `exact = true`).
     #[allow(clippy::too_many_arguments)]
-    fn probe(&self, pose: &WheelsetPose, rot: &[[f64; 3]; 3], side: usize, frame: &RailFrame, s_w: f64, s_guess: Option<f64>, exact: bool) -> Option<Probe> {
+    fn probe(
+        &self,
+        pose: &WheelsetPose,
+        rot: &[[f64; 3]; 3],
+        side: usize,
+        frame: &RailFrame,
+        s_w: f64,
+        s_guess: Option<f64>,
+        exact: bool,
+    ) -> Option<Probe> {
         let start = s_guess.map(RailStart::Param).unwrap_or(RailStart::Search);
-        self.probe_from(pose, rot, side, frame, (s_w, self.wheels[side].at(s_w)), start, exact).map(|(p, _)| p)
+        self.probe_from(pose, rot, side, frame, (s_w, self.wheels[side].at(s_w)), start, exact)
+            .map(|(p, _)| p)
     }
 
     /// [`Self::probe`] at the wheel profile parameter s_w with its profile point `w`, starting
@@ -912,7 +1073,10 @@ impl WheelsetGeometryModel {
         };
         let rail = &self.rails[side];
         let m = side_sign(side);
-        let finish = |u: [f64; 3], below: Option<Below>, hint: RailPoint| -> Option<(Probe, RailPoint)> {
+        let finish = |u: [f64; 3],
+                      below: Option<Below>,
+                      hint: RailPoint|
+         -> Option<(Probe, RailPoint)> {
             let p = [c[0] + rho * u[0], c[1] + rho * u[1], c[2] + rho * u[2]];
             let b = match below {
                 Some(b) => b,
@@ -963,7 +1127,14 @@ impl WheelsetGeometryModel {
 
     /// Scan the wheel profile: probes at the scan parameters (None off the rail).
     /// Samples with `skip[i]` true (an empty `skip` skips none) are left out (None).
-    fn scan_skipping(&self, pose: &WheelsetPose, phi: f64, side: usize, frame: &RailFrame, skip: &[bool]) -> Vec<Option<Probe>> {
+    fn scan_skipping(
+        &self,
+        pose: &WheelsetPose,
+        phi: f64,
+        side: usize,
+        frame: &RailFrame,
+        skip: &[bool],
+    ) -> Vec<Option<Probe>> {
         let rot = Self::rotation(pose, phi);
         let mut guess = None;
         self.scan[side]
@@ -975,7 +1146,10 @@ impl WheelsetGeometryModel {
                     return None;
                 }
                 let start = guess.map(RailStart::Point).unwrap_or(RailStart::Search);
-                let w = self.scan_points[side].get(i).copied().unwrap_or_else(|| self.wheels[side].at(s));
+                let w = self.scan_points[side]
+                    .get(i)
+                    .copied()
+                    .unwrap_or_else(|| self.wheels[side].at(s));
                 let p = self.probe_from(pose, &rot, side, frame, (s, w), start, false);
                 guess = p.map(|p| p.1);
                 p.map(|p| p.0)
@@ -1003,7 +1177,15 @@ impl WheelsetGeometryModel {
         // Each probe starts its rail search from the previous probe's rail point.
         let last = std::cell::Cell::new(RailStart::Param(s_r));
         let at = |s: f64| {
-            let (p, r) = self.probe_from(pose, &rot, side, frame, (s, self.wheels[side].at(s)), last.get(), true)?;
+            let (p, r) = self.probe_from(
+                pose,
+                &rot,
+                side,
+                frame,
+                (s, self.wheels[side].at(s)),
+                last.get(),
+                true,
+            )?;
             last.set(RailStart::Point(r));
             Some(p)
         };
@@ -1030,7 +1212,11 @@ impl WheelsetGeometryModel {
 
     /// The root of dD/ds between a (dD/ds < 0) and b (> 0) by safeguarded secant (Illinois):
     /// the probe there.
-    fn derivative_root(at: &impl Fn(f64) -> Option<Probe>, (lo, pa): (f64, Probe), (hi, pb): (f64, Probe)) -> Probe {
+    fn derivative_root(
+        at: &impl Fn(f64) -> Option<Probe>,
+        (lo, pa): (f64, Probe),
+        (hi, pb): (f64, Probe),
+    ) -> Probe {
         let mut bracket = Illinois::new((lo, pa.dd), (hi, pb.dd));
         let mut best = if pa.d < pb.d { pa } else { pb };
         for _ in 0..100 {
@@ -1050,7 +1236,14 @@ impl WheelsetGeometryModel {
 
     /// Local minima of the distance over the scan, refined, sorted by distance.
     /// Skipped samples (None) count as far away: they lie beyond the cutoff by construction.
-    fn local_minima_of(&self, pose: &WheelsetPose, phi: f64, side: usize, frame: &RailFrame, probes: &[Option<Probe>]) -> Vec<Probe> {
+    fn local_minima_of(
+        &self,
+        pose: &WheelsetPose,
+        phi: f64,
+        side: usize,
+        frame: &RailFrame,
+        probes: &[Option<Probe>],
+    ) -> Vec<Probe> {
         let sc = &self.scan[side];
         let d = |i: usize| probes[i].map(|p| p.d).unwrap_or(f64::MAX);
         // Only minima that can matter: within the secondary-contact window of the smallest
@@ -1096,7 +1289,15 @@ impl WheelsetGeometryModel {
     }
 
     /// Contact quantities of a probe at the solved roll and height.
-    fn contact_point(&self, pose: &WheelsetPose, phi: f64, side: usize, frame: &RailFrame, p: &Probe, height: f64) -> ContactPoint {
+    fn contact_point(
+        &self,
+        pose: &WheelsetPose,
+        phi: f64,
+        side: usize,
+        frame: &RailFrame,
+        p: &Probe,
+        height: f64,
+    ) -> ContactPoint {
         let w = self.wheels[side].at(p.s_w);
         let r = self.rails[side].at(p.s_r);
         // delta = atan(-dz_w/dy_w): the wheel's tangent against the axle (tread rising outwards,
@@ -1134,7 +1335,14 @@ impl WheelsetGeometryModel {
 
     /// Distance t along the line through `p0` (track YZ) with direction `dir` to the rail:
     /// returns (rail parameter, t).
-    fn rail_ray(&self, frame: &RailFrame, rail: &Profile, p0: [f64; 2], dir: [f64; 2], s_init: f64) -> Option<(f64, f64)> {
+    fn rail_ray(
+        &self,
+        frame: &RailFrame,
+        rail: &Profile,
+        p0: [f64; 2],
+        dir: [f64; 2],
+        s_init: f64,
+    ) -> Option<(f64, f64)> {
         let q0 = frame.to_profile(p0[0], p0[1]);
         let v = frame.dir_to_profile(dir[0], dir[1]);
         let mut s = s_init.clamp(0.0, rail.length());
@@ -1178,7 +1386,15 @@ impl WheelsetGeometryModel {
     /// F1 = radial distance - (r0 + z_w(s)) = 0, F2 = y_w(s) - axial position = 0,
     /// stopped when both steps are below [`WHEEL_RAY_STEP`] (quadratic convergence: the
     /// remaining error is of the order of the squared step).
-    fn wheel_ray(&self, wp: &WheelAtPose, side: usize, q: [f64; 3], nl: [f64; 3], s_w: &mut f64, t_init: f64) -> Option<f64> {
+    fn wheel_ray(
+        &self,
+        wp: &WheelAtPose,
+        side: usize,
+        q: [f64; 3],
+        nl: [f64; 3],
+        s_w: &mut f64,
+        t_init: f64,
+    ) -> Option<f64> {
         let wheel = &self.wheels[side];
         let len = wheel.length();
         let x0 = wp.local([q[0] - wp.centre[0], q[1] - wp.centre[1], q[2] - wp.centre[2]]);

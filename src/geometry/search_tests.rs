@@ -33,16 +33,34 @@ fn rail_below_solves_its_equation() {
                 continue; // the near-vertical flanks are never below a wheel point
             }
             let near = RailPoint::at(rail, s_true + 2e-4);
-            for guess in [RailStart::Param(s_true - 5e-4), RailStart::Param(s_true + 5e-4), RailStart::Point(near), RailStart::Search] {
-                let Some(Below { z, slope, s, .. }) = m.rail_below(&frame, rail, q[0], guess) else {
+            for guess in [
+                RailStart::Param(s_true - 5e-4),
+                RailStart::Param(s_true + 5e-4),
+                RailStart::Point(near),
+                RailStart::Search,
+            ] {
+                let Some(Below { z, slope, s, .. }) = m.rail_below(&frame, rail, q[0], guess)
+                else {
                     panic!("side {side}: no rail below Y = {} (guess {guess:?})", q[0]);
                 };
                 let p = rail.at_reference(s);
                 let qp = frame.to_track(p.y, p.z);
                 let dp = frame.dir_to_track(p.dy, p.dz);
-                assert!((qp[0] - q[0]).abs() < 1e-15, "side {side}: lateral residual {:e} m", qp[0] - q[0]);
-                assert!((z - qp[1]).abs() < 1e-15, "side {side}: height {z} against reference {}", qp[1]);
-                assert!((slope - dp[1] / dp[0]).abs() < 1e-12, "side {side}: slope {slope} against {}", dp[1] / dp[0]);
+                assert!(
+                    (qp[0] - q[0]).abs() < 1e-15,
+                    "side {side}: lateral residual {:e} m",
+                    qp[0] - q[0]
+                );
+                assert!(
+                    (z - qp[1]).abs() < 1e-15,
+                    "side {side}: height {z} against reference {}",
+                    qp[1]
+                );
+                assert!(
+                    (slope - dp[1] / dp[0]).abs() < 1e-12,
+                    "side {side}: slope {slope} against {}",
+                    dp[1] / dp[0]
+                );
                 checked += 1;
             }
         }
@@ -69,7 +87,11 @@ fn wheel_ray_hits_the_wheel_surface() {
         for j in 0..21 {
             for i in 0..21 {
                 let (x, y) = ((i as f64 - 10.0) * 0.8e-3, (j as f64 - 10.0) * 0.8e-3);
-                let q = [probe.point[0] + x, probe.point[1] + y * n[2].abs(), probe.point[2] + sol.height + 0.5e-3];
+                let q = [
+                    probe.point[0] + x,
+                    probe.point[1] + y * n[2].abs(),
+                    probe.point[2] + sol.height + 0.5e-3,
+                ];
                 let mut s_w = probe.s_w;
                 let t = m.wheel_ray(&wp, side, q, nl, &mut s_w, 0.0).expect("ray hits the wheel");
                 let x0 = wp.local([q[0] - wp.centre[0], q[1] - wp.centre[1], q[2] - wp.centre[2]]);
@@ -80,10 +102,14 @@ fn wheel_ray_hits_the_wheel_surface() {
                 worst = (worst.0.max(axial), worst.1.max(radial));
             }
         }
-        assert!(worst.0 < 1e-12 && worst.1 < 1e-12, "side {side}: axial residual {:e} m, radial {:e} m", worst.0, worst.1);
+        assert!(
+            worst.0 < 1e-12 && worst.1 < 1e-12,
+            "side {side}: axial residual {:e} m, radial {:e} m",
+            worst.0,
+            worst.1
+        );
     }
 }
-
 
 /// Every contact the search reports over a sweep of S1002 on 60E1 1:40 (-9 to 9 mm, with and
 /// without yaw) is a stationary point of the vertical distance along the wheel profile:
@@ -92,15 +118,26 @@ fn wheel_ray_hits_the_wheel_surface() {
 /// section alone left 1e-9 m off (|dD/ds| ~ 7e-8).
 #[test]
 fn contacts_are_stationary_points_of_the_distance() {
-    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(40.0)).unwrap();
+    let m = WheelsetGeometryModel::new(
+        s1002(),
+        rail_60e1(),
+        TrackPlacement::default().with_cant_ratio(40.0),
+    )
+    .unwrap();
     let mut checked = 0;
     for &yaw in &[0.0, 3e-3] {
         for i in 0..=36 {
-            let pose = WheelsetPose { lateral: -9e-3 + 0.5e-3 * i as f64, yaw, ..Default::default() };
+            let pose =
+                WheelsetPose { lateral: -9e-3 + 0.5e-3 * i as f64, yaw, ..Default::default() };
             let sol = m.solve_pose(&pose).unwrap();
             for side in [LEFT, RIGHT] {
                 for p in &sol.probes[side] {
-                    assert!(p.dd.abs() < 1e-10, "{pose:?} side {side}: dD/ds = {:e} at s_w = {}", p.dd, p.s_w);
+                    assert!(
+                        p.dd.abs() < 1e-10,
+                        "{pose:?} side {side}: dD/ds = {:e} at s_w = {}",
+                        p.dd,
+                        p.s_w
+                    );
                     checked += 1;
                 }
             }
@@ -115,19 +152,36 @@ fn contacts_are_stationary_points_of_the_distance() {
 /// verification's balance tolerance), contact positions within 1e-12 m.
 #[test]
 fn search_from_a_roll_equals_search() {
-    let m = WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(40.0)).unwrap();
+    let m = WheelsetGeometryModel::new(
+        s1002(),
+        rail_60e1(),
+        TrackPlacement::default().with_cant_ratio(40.0),
+    )
+    .unwrap();
     for &yaw in &[0.0, 4e-3] {
         let mut previous = 0.0;
         for i in 0..=40 {
-            let pose = WheelsetPose { lateral: -10e-3 + 0.5e-3 * i as f64, yaw, ..Default::default() };
+            let pose =
+                WheelsetPose { lateral: -10e-3 + 0.5e-3 * i as f64, yaw, ..Default::default() };
             let plain = m.search(&pose).unwrap();
             for start in [previous, 0.01] {
                 let g = m.search_from(&pose, start).unwrap();
-                assert!((g.roll - plain.roll).abs() < 1e-12 && (g.height - plain.height).abs() < 1e-12, "{pose:?} from {start}");
+                assert!(
+                    (g.roll - plain.roll).abs() < 1e-12 && (g.height - plain.height).abs() < 1e-12,
+                    "{pose:?} from {start}"
+                );
                 for side in [LEFT, RIGHT] {
-                    assert_eq!(g.wheels[side].count, plain.wheels[side].count, "{pose:?} from {start}");
+                    assert_eq!(
+                        g.wheels[side].count, plain.wheels[side].count,
+                        "{pose:?} from {start}"
+                    );
                     for (p, q) in g.wheels[side].valid().iter().zip(plain.wheels[side].valid()) {
-                        assert!((p.wheel_y - q.wheel_y).abs() < 1e-12, "{pose:?} from {start}: {} vs {}", p.wheel_y, q.wheel_y);
+                        assert!(
+                            (p.wheel_y - q.wheel_y).abs() < 1e-12,
+                            "{pose:?} from {start}: {} vs {}",
+                            p.wheel_y,
+                            q.wheel_y
+                        );
                     }
                 }
             }
@@ -145,7 +199,11 @@ fn deserialized_model_searches_identically() {
     let text = serde_json::to_string(&m).unwrap();
     let back: WheelsetGeometryModel = serde_json::from_str(&text).unwrap();
     for i in 0..12 {
-        let pose = WheelsetPose { lateral: -8e-3 + 1.5e-3 * i as f64, yaw: 2e-3 * ((i % 3) as f64 - 1.0), ..Default::default() };
+        let pose = WheelsetPose {
+            lateral: -8e-3 + 1.5e-3 * i as f64,
+            yaw: 2e-3 * ((i % 3) as f64 - 1.0),
+            ..Default::default()
+        };
         assert_eq!(m.search(&pose).unwrap(), back.search(&pose).unwrap(), "{pose:?}");
     }
 }

@@ -52,29 +52,45 @@ impl ContactTable {
 
     /// Build the table: `n` lateral displacements uniformly over `y_range` (m) for each yaw in
     /// `psi` (rad; one value, e.g. `[0.0]`, for a table over y only).
-    pub fn build(model: &WheelsetGeometryModel, y_range: (f64, f64), n: usize, psi: &[f64]) -> Result<ContactTable, GeometryError> {
+    pub fn build(
+        model: &WheelsetGeometryModel,
+        y_range: (f64, f64),
+        n: usize,
+        psi: &[f64],
+    ) -> Result<ContactTable, GeometryError> {
         let (a, b) = y_range;
         if !(a.is_finite() && b.is_finite() && b > a) {
-            return Err(format!("contact table: y range ({a}, {b}) m must be finite and increasing"));
+            return Err(format!(
+                "contact table: y range ({a}, {b}) m must be finite and increasing"
+            ));
         }
         if !(2..=100_000).contains(&n) {
             return Err(format!("contact table: n = {n} lateral positions, accepted 2 to 100000"));
         }
-        if psi.is_empty() || psi.windows(2).any(|w| w[1] <= w[0]) || psi.iter().any(|p| !p.is_finite()) {
-            return Err("contact table: yaw values must be finite, strictly increasing and at least one".into());
+        if psi.is_empty()
+            || psi.windows(2).any(|w| w[1] <= w[0])
+            || psi.iter().any(|p| !p.is_finite())
+        {
+            return Err(
+                "contact table: yaw values must be finite, strictly increasing and at least one"
+                    .into(),
+            );
         }
         let dy = (b - a) / (n - 1) as f64;
         let mut nodes = Vec::with_capacity(n * psi.len());
         for &p in psi {
             for i in 0..n {
-                let pose = WheelsetPose { lateral: a + dy * i as f64, yaw: p, ..Default::default() };
+                let pose =
+                    WheelsetPose { lateral: a + dy * i as f64, yaw: p, ..Default::default() };
                 // Each node's roll iteration starts from the previous node's roll.
-                let roll = if i > 0 { nodes.last().map(|g: &WheelsetGeometry| g.roll).unwrap_or(0.0) } else { 0.0 };
-                nodes.push(
-                    model
-                        .search_from(&pose, roll)
-                        .map_err(|e| format!("contact table node y = {} m, psi = {p} rad: {e}", pose.lateral))?,
-                );
+                let roll = if i > 0 {
+                    nodes.last().map(|g: &WheelsetGeometry| g.roll).unwrap_or(0.0)
+                } else {
+                    0.0
+                };
+                nodes.push(model.search_from(&pose, roll).map_err(|e| {
+                    format!("contact table node y = {} m, psi = {p} rad: {e}", pose.lateral)
+                })?);
             }
         }
         let rail_spacing = model.rail_nominal(LEFT).u0 + model.rail_nominal(RIGHT).u0;
@@ -115,7 +131,10 @@ impl ContactTable {
         let mut out = [false; 2];
         for g in yaws.flat_map(|ip| [self.at(iy, ip), self.at(iy + 1, ip)]) {
             for (side, w) in g.wheels.iter().enumerate() {
-                out[side] |= w.valid().iter().any(|p| p.contact_angle.abs() > angle && p.separation < separation);
+                out[side] |= w
+                    .valid()
+                    .iter()
+                    .any(|p| p.contact_angle.abs() > angle && p.separation < separation);
             }
         }
         out
@@ -135,9 +154,19 @@ impl ContactTable {
         let (lo, hi) = self.y_range();
         let (p_lo, p_hi) = (self.psi[0], self.psi[self.psi.len() - 1]);
         if !(y >= lo - 1e-12 && y <= hi + 1e-12) {
-            Some(format!("lateral displacement {:.4} mm is outside the table's {} to {} mm", y * 1e3, lo * 1e3, hi * 1e3))
+            Some(format!(
+                "lateral displacement {:.4} mm is outside the table's {} to {} mm",
+                y * 1e3,
+                lo * 1e3,
+                hi * 1e3
+            ))
         } else if !(psi >= p_lo - 1e-15 && psi <= p_hi + 1e-15) {
-            Some(format!("yaw {:.4} mrad is outside the table's {} to {} mrad", psi * 1e3, p_lo * 1e3, p_hi * 1e3))
+            Some(format!(
+                "yaw {:.4} mrad is outside the table's {} to {} mrad",
+                psi * 1e3,
+                p_lo * 1e3,
+                p_hi * 1e3
+            ))
         } else {
             None
         }
@@ -191,7 +220,10 @@ impl ContactTable {
             return g;
         }
         let slope = |i: usize, j: usize| self.smooth_slope(i, j, ip);
-        let (sa, sb) = (if iy >= 1 { slope(iy - 1, iy) } else { None }, if iy + 2 < self.ny { slope(iy + 1, iy + 2) } else { None });
+        let (sa, sb) = (
+            if iy >= 1 { slope(iy - 1, iy) } else { None },
+            if iy + 2 < self.ny { slope(iy + 1, iy + 2) } else { None },
+        );
         let (da, db) = (t * self.dy, (1.0 - t) * self.dy);
         // Without a smooth neighbour interval on either side (a table edge, or a coarse table
         // with jumps in neighbouring intervals) there is no branch to extend: the nearer
@@ -213,7 +245,12 @@ impl ContactTable {
                 // Two-point contact: the other branch's contacts stay, open by what that
                 // branch's pose differs from the resting one, so that the load passes from
                 // one contact to the other as the wheelset moves instead of switching.
-                let carried = other.wheels[side].moved(side, self.datum_half, (h_other, r_other), (height, roll));
+                let carried = other.wheels[side].moved(
+                    side,
+                    self.datum_half,
+                    (h_other, r_other),
+                    (height, roll),
+                );
                 merge_contacts(&branch.wheels[side], &carried)
             } else {
                 // A wheel whose own contacts do not jump is interpolated as usual.
@@ -227,7 +264,8 @@ impl ContactTable {
     /// where a primary contact jumps inside it (no smooth branch to extend).
     fn smooth_slope(&self, i: usize, j: usize, ip: usize) -> Option<(f64, f64)> {
         let (p, q) = (self.at(i, ip), self.at(j, ip));
-        (!primary_jumps(p, q)).then(|| ((q.height - p.height) / self.dy, (q.roll - p.roll) / self.dy))
+        (!primary_jumps(p, q))
+            .then(|| ((q.height - p.height) / self.dy, (q.roll - p.roll) / self.dy))
     }
 
     /// A smooth interval (iy, iy + 1) next to a jump interval: the jump interval carries the
@@ -241,7 +279,13 @@ impl ContactTable {
     /// far node (weight 1 at the node next to the jump, 0 at the other), so that they leave
     /// without load where no carry-over continues them. Nothing is carried where the other
     /// branch has no smooth interval to extend.
-    fn carry_from_neighbouring_jumps(&self, g: &mut WheelsetGeometry, iy: usize, ip: usize, t: f64) {
+    fn carry_from_neighbouring_jumps(
+        &self,
+        g: &mut WheelsetGeometry,
+        iy: usize,
+        ip: usize,
+        t: f64,
+    ) {
         // (node beyond the jump, its smooth neighbour, the jump's near node, signed distance
         // from the far node to the pose in table steps, weight of the carried contacts)
         let mut sides = [None, None];
@@ -256,13 +300,16 @@ impl ContactTable {
             if weight <= 0.0 || !primary_jumps(n, c) {
                 continue;
             }
-            let Some((sh, sr)) = self.smooth_slope(far.min(beyond), far.max(beyond), ip) else { continue };
+            let Some((sh, sr)) = self.smooth_slope(far.min(beyond), far.max(beyond), ip) else {
+                continue;
+            };
             let from = (c.height + sh * steps * self.dy, c.roll + sr * steps * self.dy);
             for side in [LEFT, RIGHT] {
                 if !side_jumps(&n.wheels[side], &c.wheels[side]) {
                     continue;
                 }
-                let mut carried = c.wheels[side].moved(side, self.datum_half, from, (g.height, g.roll));
+                let mut carried =
+                    c.wheels[side].moved(side, self.datum_half, from, (g.height, g.roll));
                 let count = carried.valid().len();
                 for p in carried.points[..count].iter_mut() {
                     p.separation = faded(p.separation, 1.0 - weight);
@@ -287,7 +334,8 @@ fn primary_jumps(a: &WheelsetGeometry, b: &WheelsetGeometry) -> bool {
 /// True when one node's primary contact has no partner (same wheel position within
 /// [`ContactTable::JUMP`]) at the other: the wheel's contact point jumps between the nodes.
 fn side_jumps(wa: &WheelContacts, wb: &WheelContacts) -> bool {
-    let paired = |p: &super::ContactPoint, w: &WheelContacts| w.valid().iter().any(|q| same_contact(p, q));
+    let paired =
+        |p: &super::ContactPoint, w: &WheelContacts| w.valid().iter().any(|q| same_contact(p, q));
     match (wa.valid().first(), wb.valid().first()) {
         (Some(p), Some(q)) => !paired(p, wb) || !paired(q, wa),
         (None, None) => false,
@@ -317,7 +365,11 @@ fn merge_contacts(primary: &WheelContacts, extra: &WheelContacts) -> WheelContac
 /// Linear blend of two geometries with weight t for `b` (see the module doc for contacts).
 fn blend(a: &WheelsetGeometry, b: &WheelsetGeometry, t: f64) -> WheelsetGeometry {
     let lin = |x: f64, y: f64| x + (y - x) * t;
-    let mut out = WheelsetGeometry { roll: lin(a.roll, b.roll), height: lin(a.height, b.height), ..Default::default() };
+    let mut out = WheelsetGeometry {
+        roll: lin(a.roll, b.roll),
+        height: lin(a.height, b.height),
+        ..Default::default()
+    };
     for side in [LEFT, RIGHT] {
         out.wheels[side] = blend_contacts(&a.wheels[side], &b.wheels[side], t);
     }
@@ -386,7 +438,12 @@ fn blend_contacts(wa: &WheelContacts, wb: &WheelContacts, t: f64) -> WheelContac
 /// gradually instead of at mid-interval (a wheelset pressed 0.25 mm into the two-point contact
 /// at the flange root, S1002 on 60E1 at 1:30 and 1:40, saw its vertical support step by 20 to
 /// 36 % there).
-fn unpaired(p: &super::ContactPoint, own: &[super::ContactPoint], w: f64, second: bool) -> Option<super::ContactPoint> {
+fn unpaired(
+    p: &super::ContactPoint,
+    own: &[super::ContactPoint],
+    w: f64,
+    second: bool,
+) -> Option<super::ContactPoint> {
     let primary = own.first().is_some_and(|q| std::ptr::eq(q, p));
     if primary {
         return (w < 0.5 || (second && w == 0.5)).then_some(*p);
@@ -421,6 +478,7 @@ impl ContactGeometry for ContactTable {
     /// only and covers every yaw.
     fn uncovered(&self, pose: &WheelsetPose) -> Option<String> {
         let yaw = if self.psi.len() == 1 { self.psi[0] } else { pose.yaw };
-        self.outside(Self::relative_lateral(pose), yaw).map(|why| format!("{why} (contact table; lateral relative to the rails)"))
+        self.outside(Self::relative_lateral(pose), yaw)
+            .map(|why| format!("{why} (contact table; lateral relative to the rails)"))
     }
 }

@@ -24,7 +24,14 @@ fn crown(r: f64) -> Profile {
 /// Upright rails whose crown tops are 1.5 m apart (gauge point = top: depth 0), wheels 1.5 m
 /// apart at their datum: a cone centred on each crown at y = 0.
 fn cone_placement() -> TrackPlacement {
-    TrackPlacement { gauge: 1.5, gauge_depth: 0.0, cant: 0.0, back_to_back: 1.36, flange_back_to_datum: 0.07, nominal_radius: 0.4575 }
+    TrackPlacement {
+        gauge: 1.5,
+        gauge_depth: 0.0,
+        cant: 0.0,
+        back_to_back: 1.36,
+        flange_back_to_datum: 0.07,
+        nominal_radius: 0.4575,
+    }
 }
 
 /// Exact rigid contact of cones (conicity lambda) on circular crowns (radius rc, centres at
@@ -66,7 +73,11 @@ fn cone_on_circular_crown_is_exact() {
             let (cl, cr) = (g.wheels[LEFT].points[0], g.wheels[RIGHT].points[0]);
             assert!((g.roll - phi).abs() < 1e-12, "roll {} vs {phi}", g.roll);
             assert!((cl.rolling_radius - rl).abs() < 1e-12, "left r {} vs {rl}", cl.rolling_radius);
-            assert!((cr.rolling_radius - rr).abs() < 1e-12, "right r {} vs {rr}", cr.rolling_radius);
+            assert!(
+                (cr.rolling_radius - rr).abs() < 1e-12,
+                "right r {} vs {rr}",
+                cr.rolling_radius
+            );
             let dr = cr.rolling_radius - cl.rolling_radius;
             assert!((dr - (rr - rl)).abs() < 1e-12);
             for c in [cl, cr] {
@@ -80,7 +91,12 @@ fn cone_on_circular_crown_is_exact() {
 }
 
 pub(crate) fn standard_model(cant_n: f64) -> WheelsetGeometryModel {
-    WheelsetGeometryModel::new(s1002(), rail_60e1(), TrackPlacement::default().with_cant_ratio(cant_n)).unwrap()
+    WheelsetGeometryModel::new(
+        s1002(),
+        rail_60e1(),
+        TrackPlacement::default().with_cant_ratio(cant_n),
+    )
+    .unwrap()
 }
 
 fn at(m: &WheelsetGeometryModel, y: f64) -> WheelsetGeometry {
@@ -94,7 +110,11 @@ fn at(m: &WheelsetGeometryModel, y: f64) -> WheelsetGeometry {
 fn mirror_symmetry() {
     let m = standard_model(40.0);
     let g0 = at(&m, 0.0);
-    assert!((g0.wheels[RIGHT].points[0].rolling_radius - g0.wheels[LEFT].points[0].rolling_radius).abs() < 1e-12);
+    assert!(
+        (g0.wheels[RIGHT].points[0].rolling_radius - g0.wheels[LEFT].points[0].rolling_radius)
+            .abs()
+            < 1e-12
+    );
     assert!(g0.roll.abs() < 1e-12 && g0.height.abs() < 1e-12);
     for y in [0.7e-3, 2.5e-3, 4.5e-3, 6.5e-3] {
         let (a, b) = (at(&m, y), at(&m, -y));
@@ -169,7 +189,11 @@ fn wear_depth_enters_gap() {
     for j in 0..9 {
         let yj = (j as f64 + 0.5 - 4.5) * 1e-3;
         let want = yj * tau_y + (r * r - yj * yj).sqrt() * uy;
-        assert!((new.y_rail_centre[j] - want).abs() < 1e-9, "column {j}: {} vs {want}", new.y_rail_centre[j]);
+        assert!(
+            (new.y_rail_centre[j] - want).abs() < 1e-9,
+            "column {j}: {} vs {want}",
+            new.y_rail_centre[j]
+        );
     }
 }
 
@@ -187,8 +211,16 @@ fn yawed_gap_matches_curvatures() {
         let h = |i: usize, j: usize| grid.h[j * 3 + i];
         let hxx = (h(0, 1) + h(2, 1) - 2.0 * h(1, 1)) / (0.2e-3f64).powi(2);
         let hyy = (h(1, 0) + h(1, 2) - 2.0 * h(1, 1)) / (0.2e-3f64).powi(2);
-        assert!((hxx - 2.0 * c.curvature_a).abs() < 0.01 * 2.0 * c.curvature_a, "side {side}: {hxx} vs {}", 2.0 * c.curvature_a);
-        assert!((hyy - 2.0 * c.curvature_b).abs() < 0.01 * 2.0 * c.curvature_b.abs(), "side {side}: {hyy} vs {}", 2.0 * c.curvature_b);
+        assert!(
+            (hxx - 2.0 * c.curvature_a).abs() < 0.01 * 2.0 * c.curvature_a,
+            "side {side}: {hxx} vs {}",
+            2.0 * c.curvature_a
+        );
+        assert!(
+            (hyy - 2.0 * c.curvature_b).abs() < 0.01 * 2.0 * c.curvature_b.abs(),
+            "side {side}: {hyy} vs {}",
+            2.0 * c.curvature_b
+        );
         let big = m.gap_grid(&pose, side, 0, 21, 21, 0.8e-3, 0.8e-3, None).unwrap();
         assert!(big.h.iter().all(|&v| v > -1e-9), "negative gap");
     }
@@ -211,8 +243,13 @@ fn sweep(m: &WheelsetGeometryModel, y_max: f64, step: f64) -> Vec<(f64, Wheelset
 fn s1002_on_60e1_radius_difference_and_flange_jump() {
     let m = standard_model(40.0);
     let s = sweep(&m, 9e-3, 0.05e-3);
-    let dr = |g: &WheelsetGeometry| g.wheels[RIGHT].points[0].rolling_radius - g.wheels[LEFT].points[0].rolling_radius;
-    let flange = s.iter().position(|(_, g)| g.wheels[RIGHT].points[0].contact_angle > 1.0).expect("flange contact found");
+    let dr = |g: &WheelsetGeometry| {
+        g.wheels[RIGHT].points[0].rolling_radius - g.wheels[LEFT].points[0].rolling_radius
+    };
+    let flange = s
+        .iter()
+        .position(|(_, g)| g.wheels[RIGHT].points[0].contact_angle > 1.0)
+        .expect("flange contact found");
     let (y_f, g_f) = &s[flange];
     let prev = &s[flange - 1].1;
     let jump = (g_f.wheels[RIGHT].points[0].wheel_y - prev.wheels[RIGHT].points[0].wheel_y).abs();
@@ -232,10 +269,23 @@ fn s1002_on_60e1_radius_difference_and_flange_jump() {
     for w in s[..flange].windows(2) {
         let (a, b) = (&w[0].1.wheels[RIGHT], &w[1].1.wheels[RIGHT]);
         if a.count == 2 && (b.points[0].wheel_y - a.points[0].wheel_y).abs() > 3e-3 {
-            assert!((b.points[0].wheel_y - a.points[1].wheel_y).abs() < 0.5e-3, "jump at {} lands elsewhere", w[1].0);
-            assert!(a.points[1].separation < 0.02e-3, "separation before the jump {}", a.points[1].separation);
+            assert!(
+                (b.points[0].wheel_y - a.points[1].wheel_y).abs() < 0.5e-3,
+                "jump at {} lands elsewhere",
+                w[1].0
+            );
+            assert!(
+                a.points[1].separation < 0.02e-3,
+                "separation before the jump {}",
+                a.points[1].separation
+            );
             swaps += 1;
-            println!("two-point contact jump at y = {:.2} mm: {:.2} -> {:.2} mm on the wheel", w[1].0 * 1e3, a.points[0].wheel_y * 1e3, b.points[0].wheel_y * 1e3);
+            println!(
+                "two-point contact jump at y = {:.2} mm: {:.2} -> {:.2} mm on the wheel",
+                w[1].0 * 1e3,
+                a.points[0].wheel_y * 1e3,
+                b.points[0].wheel_y * 1e3
+            );
         }
     }
     assert!(swaps >= 1, "no tread / flange-root two-point contact found");
@@ -277,7 +327,11 @@ fn table_agrees_with_direct_search() {
     let node = |k: usize| table.node(k, 0).unwrap();
     let same_topology = |a: &WheelsetGeometry, b: &WheelsetGeometry, s: usize| {
         a.wheels[s].count == b.wheels[s].count
-            && a.wheels[s].valid().iter().zip(b.wheels[s].valid()).all(|(p, q)| (p.wheel_y - q.wheel_y).abs() < ContactTable::JUMP)
+            && a.wheels[s]
+                .valid()
+                .iter()
+                .zip(b.wheels[s].valid())
+                .all(|(p, q)| (p.wheel_y - q.wheel_y).abs() < ContactTable::JUMP)
     };
     let mut smooth = 0;
     for k in 1..179 {
@@ -287,8 +341,10 @@ fn table_agrees_with_direct_search() {
             let t = table.evaluate(&pose);
             let d = m.search(&pose).unwrap();
             let nodes = [node(k - 1), node(k), node(k + 1), node(k + 2)];
-            let smooth_side =
-                |s: usize| nodes.windows(2).all(|w| same_topology(w[0], w[1], s)) && same_topology(&d, nodes[1], s);
+            let smooth_side = |s: usize| {
+                nodes.windows(2).all(|w| same_topology(w[0], w[1], s))
+                    && same_topology(&d, nodes[1], s)
+            };
             let bound = |f: &dyn Fn(&WheelsetGeometry) -> f64| {
                 let v: Vec<f64> = nodes.iter().map(|g| f(g)).collect();
                 let d2 = (v[0] - 2.0 * v[1] + v[2]).abs().max((v[1] - 2.0 * v[2] + v[3]).abs());
@@ -315,11 +371,20 @@ fn table_agrees_with_direct_search() {
                         let (p, q) = (t.wheels[s].points[c], d.wheels[s].points[c]);
                         let er = (p.rolling_radius - q.rolling_radius).abs();
                         let ea = (p.contact_angle - q.contact_angle).abs();
-                        assert!(er <= bound(&|g| g.wheels[s].points[c].rolling_radius), "r at {y} side {s}: {er}");
-                        assert!(ea <= bound(&|g| g.wheels[s].points[c].contact_angle), "delta at {y} side {s}: {ea}");
+                        assert!(
+                            er <= bound(&|g| g.wheels[s].points[c].rolling_radius),
+                            "r at {y} side {s}: {er}"
+                        );
+                        assert!(
+                            ea <= bound(&|g| g.wheels[s].points[c].contact_angle),
+                            "delta at {y} side {s}: {ea}"
+                        );
                         if y.abs() <= 4e-3 {
                             assert!(er < 2e-6 && ea < 2e-3, "tread at {y} side {s}: {er} {ea}");
-                            assert!((p.wheel_y - q.wheel_y).abs() < 0.2e-3 && (p.rail_y - q.rail_y).abs() < 0.2e-3);
+                            assert!(
+                                (p.wheel_y - q.wheel_y).abs() < 0.2e-3
+                                    && (p.rail_y - q.rail_y).abs() < 0.2e-3
+                            );
                         }
                     }
                 }
@@ -365,14 +430,20 @@ fn table_converges_in_flange_contact() {
         for k in 0..n - 1 {
             let (a, b) = (t.node(k, 0).unwrap(), t.node(k + 1, 0).unwrap());
             if a.wheels[RIGHT].count != b.wheels[RIGHT].count
-                || (a.wheels[RIGHT].points[0].wheel_y - b.wheels[RIGHT].points[0].wheel_y).abs() > 1e-3
+                || (a.wheels[RIGHT].points[0].wheel_y - b.wheels[RIGHT].points[0].wheel_y).abs()
+                    > 1e-3
             {
                 continue;
             }
             for frac in [0.25, 0.5, 0.75] {
-                let pose = WheelsetPose { lateral: 7.0e-3 + (k as f64 + frac) * h, ..Default::default() };
+                let pose =
+                    WheelsetPose { lateral: 7.0e-3 + (k as f64 + frac) * h, ..Default::default() };
                 let (g, d) = (t.evaluate(&pose), m.search(&pose).unwrap());
-                er = er.max((g.wheels[RIGHT].points[0].rolling_radius - d.wheels[RIGHT].points[0].rolling_radius).abs());
+                er = er.max(
+                    (g.wheels[RIGHT].points[0].rolling_radius
+                        - d.wheels[RIGHT].points[0].rolling_radius)
+                        .abs(),
+                );
                 ephi = ephi.max((g.roll - d.roll).abs());
             }
         }
@@ -392,7 +463,10 @@ fn table_interpolates_in_yaw() {
     let pose = WheelsetPose { lateral: 1e-3, yaw: 0.004, ..Default::default() };
     let (t, d) = (table.evaluate(&pose), m.search(&pose).unwrap());
     for s in [LEFT, RIGHT] {
-        assert!((t.wheels[s].points[0].rolling_radius - d.wheels[s].points[0].rolling_radius).abs() < 2e-6);
+        assert!(
+            (t.wheels[s].points[0].rolling_radius - d.wheels[s].points[0].rolling_radius).abs()
+                < 2e-6
+        );
     }
 }
 
@@ -407,7 +481,9 @@ fn bad_inputs_are_errors() {
     assert!(ContactTable::build(&m, (1.0, 0.0), 10, &[0.0]).is_err());
     let bad = TrackPlacement { gauge: 1.0, ..Default::default() };
     assert!(WheelsetGeometryModel::new(s1002(), rail_60e1(), bad).is_err());
-    assert!(WheelsetGeometryModel::new(rail_60e1(), rail_60e1(), TrackPlacement::default()).is_err());
+    assert!(
+        WheelsetGeometryModel::new(rail_60e1(), rail_60e1(), TrackPlacement::default()).is_err()
+    );
 }
 
 /// Rail roll: rolling a circular crown by eps about its reference point (the crown top) is a
@@ -426,7 +502,10 @@ fn rail_roll_equals_equivalent_shift_on_a_circle() {
         shifted.rails[side].lateral = -r * eps.sin();
         shifted.rails[side].vertical = r * eps.cos() - r;
         let (a, b) = (m.search(&rolled).unwrap(), m.search(&shifted).unwrap());
-        assert!((a.roll - b.roll).abs() < 1e-12 && (a.height - b.height).abs() < 1e-12, "{a:?} vs {b:?}");
+        assert!(
+            (a.roll - b.roll).abs() < 1e-12 && (a.height - b.height).abs() < 1e-12,
+            "{a:?} vs {b:?}"
+        );
         for s in [LEFT, RIGHT] {
             let (p, q) = (a.wheels[s].points[0], b.wheels[s].points[0]);
             assert!((p.rolling_radius - q.rolling_radius).abs() < 1e-12);
@@ -447,7 +526,15 @@ fn yawed_contact_is_the_closest_point() {
         let pose = WheelsetPose { lateral: y, yaw: 5e-3, ..Default::default() };
         let sol = m.solve_pose(&pose).unwrap();
         for side in [LEFT, RIGHT] {
-            let grid = m.gap_grid_of(&sol, side, 0, &GridSpec { nx: 41, ny: 41, dx: 0.05e-3, dy: 0.05e-3 }, None).unwrap();
+            let grid = m
+                .gap_grid_of(
+                    &sol,
+                    side,
+                    0,
+                    &GridSpec { nx: 41, ny: 41, dx: 0.05e-3, dy: 0.05e-3 },
+                    None,
+                )
+                .unwrap();
             let min = grid.h.iter().cloned().fold(f64::MAX, f64::min);
             println!("y = {y}, side {side}: min gap on the fine grid {min:.3e} m");
             assert!(min > -1e-13, "y {y} side {side}: min gap {min}");
@@ -469,17 +556,36 @@ fn yawed_contact_is_the_closest_point() {
 #[test]
 fn en15302_reference_conicities() {
     let Some(dir) = crate::profile::tests::reference_dir() else { return };
-    let rail = crate::profile::readers::read_profile(&dir.join("SUIC519A.dat"), ProfileKind::Rail).unwrap();
+    let rail = crate::profile::readers::read_profile(&dir.join("SUIC519A.dat"), ProfileKind::Rail)
+        .unwrap();
     // (wheel file, [(amplitude mm, reference tan γe)]).
     let cases: [(&str, [(f64, f64); 6]); 4] = [
-        ("RUIC519A.dat", [(1.0, 0.125), (2.0, 0.155), (3.0, 0.188), (4.0, 0.216), (5.0, 0.254), (6.0, 0.303)]),
-        ("RUIC519B.dat", [(1.0, 0.025), (2.0, 0.025), (2.5, 0.025), (4.0, 0.241), (5.0, 0.283), (6.0, 0.302)]),
-        ("RUIC519H.dat", [(1.0, 0.025), (2.0, 0.025), (3.5, 0.308), (4.0, 0.319), (5.0, 0.306), (6.0, 0.284)]),
-        ("RUIC519I.dat", [(1.0, 0.000), (1.5, 0.000), (3.0, 0.489), (4.0, 0.485), (5.0, 0.475), (6.0, 0.447)]),
+        (
+            "RUIC519A.dat",
+            [(1.0, 0.125), (2.0, 0.155), (3.0, 0.188), (4.0, 0.216), (5.0, 0.254), (6.0, 0.303)],
+        ),
+        (
+            "RUIC519B.dat",
+            [(1.0, 0.025), (2.0, 0.025), (2.5, 0.025), (4.0, 0.241), (5.0, 0.283), (6.0, 0.302)],
+        ),
+        (
+            "RUIC519H.dat",
+            [(1.0, 0.025), (2.0, 0.025), (3.5, 0.308), (4.0, 0.319), (5.0, 0.306), (6.0, 0.284)],
+        ),
+        (
+            "RUIC519I.dat",
+            [(1.0, 0.000), (1.5, 0.000), (3.0, 0.489), (4.0, 0.485), (5.0, 0.475), (6.0, 0.447)],
+        ),
     ];
     for (file, refs) in cases {
-        let wheel = crate::profile::readers::read_profile(&dir.join(file), ProfileKind::Wheel).unwrap();
-        let p = TrackPlacement { gauge: 1.43516, cant: 0.0, nominal_radius: 0.46, ..Default::default() };
+        let wheel =
+            crate::profile::readers::read_profile(&dir.join(file), ProfileKind::Wheel).unwrap();
+        let p = TrackPlacement {
+            gauge: 1.43516,
+            cant: 0.0,
+            nominal_radius: 0.46,
+            ..Default::default()
+        };
         let m = WheelsetGeometryModel::new(wheel, rail.clone(), p).unwrap();
         let ys: Vec<f64> = (-80..=80).map(|i| i as f64 * 1e-4).collect();
         let dr: Vec<f64> = ys
@@ -509,7 +615,10 @@ fn worn_rails_lower_the_wheelset() {
     let w0 = 0.2e-3;
     let uniform = |_y: f64| w0;
     let worn = m.with_worn_rails([Some(&uniform), Some(&uniform)]).unwrap();
-    let (a, b) = (m.search(&WheelsetPose::default()).unwrap(), worn.search(&WheelsetPose::default()).unwrap());
+    let (a, b) = (
+        m.search(&WheelsetPose::default()).unwrap(),
+        worn.search(&WheelsetPose::default()).unwrap(),
+    );
     let drop = b.height - a.height;
     assert!((drop - w0 * (1.0 + lambda * lambda).sqrt()).abs() < 1e-9, "drop {drop}");
     let sampled = crate::profile::SampledWear { y0: -0.06, dy: 1e-3, depth: vec![w0; 121] };
@@ -532,9 +641,14 @@ fn second_contact_gap_grid() {
     let w = sol.geometry.wheels[RIGHT];
     assert_eq!(w.count, 2);
     let sep = w.points[1].separation;
-    let grid = m.gap_grid_of(&sol, RIGHT, 1, &GridSpec { nx: 21, ny: 21, dx: 0.8e-3, dy: 0.8e-3 }, None).unwrap();
+    let grid = m
+        .gap_grid_of(&sol, RIGHT, 1, &GridSpec { nx: 21, ny: 21, dx: 0.8e-3, dy: 0.8e-3 }, None)
+        .unwrap();
     assert!((grid.h[10 * 21 + 10] - sep).abs() < 1e-8, "{} vs {sep}", grid.h[220]);
-    let min = (8..13).flat_map(|j| (8..13).map(move |i| (i, j))).map(|(i, j)| grid.h[j * 21 + i]).fold(f64::MAX, f64::min);
+    let min = (8..13)
+        .flat_map(|j| (8..13).map(move |i| (i, j)))
+        .map(|(i, j)| grid.h[j * 21 + i])
+        .fold(f64::MAX, f64::min);
     assert!(min >= sep - 1e-8, "min {min} vs separation {sep}");
 }
 
@@ -574,8 +688,10 @@ fn gap_grid_for_known_geometry() {
     for side in [LEFT, RIGHT] {
         let direct = m.gap_grid(&pose, side, 0, 21, 21, 0.8e-3, 0.8e-3, None).unwrap();
         for geo in [&g, &gt] {
-            let rebuilt = m.gap_grid_for(&pose, geo, (side, 0), &GridSpec::default(), None).unwrap();
-            let worst = direct.h.iter().zip(&rebuilt.h).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let rebuilt =
+                m.gap_grid_for(&pose, geo, (side, 0), &GridSpec::default(), None).unwrap();
+            let worst =
+                direct.h.iter().zip(&rebuilt.h).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
             assert!(worst < 1e-12, "side {side}: {worst}");
         }
     }
@@ -591,9 +707,13 @@ fn gap_grid_for_known_geometry() {
 #[test]
 fn cant_matches_pre_inclined_rail_file() {
     let Some(dir) = crate::profile::tests::reference_dir() else { return };
-    let file = crate::profile::readers::read_profile(&dir.join("MBench_UIC60_v3.prr"), ProfileKind::Rail).unwrap();
+    let file =
+        crate::profile::readers::read_profile(&dir.join("MBench_UIC60_v3.prr"), ProfileKind::Rail)
+            .unwrap();
     let ours = standard_model(40.0);
-    let theirs = WheelsetGeometryModel::new(s1002(), file, TrackPlacement::default().with_cant_ratio(0.0)).unwrap();
+    let theirs =
+        WheelsetGeometryModel::new(s1002(), file, TrackPlacement::default().with_cant_ratio(0.0))
+            .unwrap();
     let mut compared = 0;
     for k in -60..=60 {
         let y = k as f64 * 1e-4;
@@ -601,10 +721,16 @@ fn cant_matches_pre_inclined_rail_file() {
             continue;
         }
         let (a, b) = (at(&ours, y), at(&theirs, y));
-        let dr = |g: &WheelsetGeometry| g.wheels[RIGHT].points[0].rolling_radius - g.wheels[LEFT].points[0].rolling_radius;
+        let dr = |g: &WheelsetGeometry| {
+            g.wheels[RIGHT].points[0].rolling_radius - g.wheels[LEFT].points[0].rolling_radius
+        };
         assert!((dr(&a) - dr(&b)).abs() < 2e-6, "y {y}: {} vs {}", dr(&a), dr(&b));
         for s in [LEFT, RIGHT] {
-            assert!((a.wheels[s].points[0].contact_angle - b.wheels[s].points[0].contact_angle).abs() < 2e-3, "y {y} side {s}");
+            assert!(
+                (a.wheels[s].points[0].contact_angle - b.wheels[s].points[0].contact_angle).abs()
+                    < 2e-3,
+                "y {y} side {s}"
+            );
         }
         compared += 1;
     }
@@ -618,16 +744,27 @@ fn cant_matches_pre_inclined_rail_file() {
 fn pruned_search_equals_full_search() {
     let pruned = standard_model(40.0);
     let settings = SearchSettings { prune_verification: false, ..Default::default() };
-    let full = WheelsetGeometryModel::with_sides([s1002(), s1002()], [rail_60e1(), rail_60e1()], pruned.placement, settings).unwrap();
+    let full = WheelsetGeometryModel::with_sides(
+        [s1002(), s1002()],
+        [rail_60e1(), rail_60e1()],
+        pruned.placement,
+        settings,
+    )
+    .unwrap();
     for i in 0..60 {
-        let pose = WheelsetPose { lateral: -8.5e-3 + 17e-3 * (i as f64 + 0.3) / 60.0, yaw: 1e-3 * ((i % 5) as f64 - 2.0), ..Default::default() };
+        let pose = WheelsetPose {
+            lateral: -8.5e-3 + 17e-3 * (i as f64 + 0.3) / 60.0,
+            yaw: 1e-3 * ((i % 5) as f64 - 2.0),
+            ..Default::default()
+        };
         let (a, b) = (pruned.search(&pose).unwrap(), full.search(&pose).unwrap());
         assert!((a.roll - b.roll).abs() < 1e-12 && (a.height - b.height).abs() < 1e-12, "{pose:?}");
         for s in [LEFT, RIGHT] {
             assert_eq!(a.wheels[s].count, b.wheels[s].count, "{pose:?}");
             for (p, q) in a.wheels[s].valid().iter().zip(b.wheels[s].valid()) {
                 assert!(
-                    (p.wheel_y - q.wheel_y).abs() < 1e-12 && (p.contact_angle - q.contact_angle).abs() < 1e-12,
+                    (p.wheel_y - q.wheel_y).abs() < 1e-12
+                        && (p.contact_angle - q.contact_angle).abs() < 1e-12,
                     "{pose:?} side {s}: pruned {p:?}, full {q:?}"
                 );
                 assert!((p.rolling_radius - q.rolling_radius).abs() < 1e-12);
@@ -667,7 +804,11 @@ pub(crate) fn largest_relative_step(values: &[f64]) -> (f64, usize) {
     if top <= 0.0 {
         return (f64::NAN, 0);
     }
-    values.windows(2).enumerate().map(|(j, s)| ((s[1] - s[0]).abs() / top, j)).fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
+    values
+        .windows(2)
+        .enumerate()
+        .map(|(j, s)| ((s[1] - s[0]).abs() / top, j))
+        .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a })
 }
 
 /// The largest of [`approaches`]: 0 at the rigid touching pose of the direct search.
@@ -690,22 +831,34 @@ fn largest_approach(g: &WheelsetGeometry, z: f64, phi: f64, side: usize) -> f64 
 fn vertical_support_is_continuous_across_the_flange_jump() {
     let m = standard_model(40.0);
     let t = ContactTable::build(&m, (-8e-3, -4e-3), 41, &[-8e-3, -4e-3, 0.0]).unwrap();
-    let at = |y: f64, psi: f64| t.evaluate(&WheelsetPose { lateral: y, yaw: psi, ..Default::default() });
+    let at =
+        |y: f64, psi: f64| t.evaluate(&WheelsetPose { lateral: y, yaw: psi, ..Default::default() });
     for psi in [0.0, -6e-3] {
         let on_flange = |y: f64| at(y, psi).wheels[LEFT].points[0].contact_angle > 1.0;
-        let k = (0..600).find(|&k| on_flange(-6.6e-3 + k as f64 * 1e-6) && !on_flange(-6.6e-3 + (k + 1) as f64 * 1e-6)).expect("a switch from the flange");
+        let k = (0..600)
+            .find(|&k| {
+                on_flange(-6.6e-3 + k as f64 * 1e-6) && !on_flange(-6.6e-3 + (k + 1) as f64 * 1e-6)
+            })
+            .expect("a switch from the flange");
         let ys = -6.6e-3 + k as f64 * 1e-6;
         let g0 = at(ys, psi);
         let (z, phi) = (g0.height + 60e-6, g0.roll);
         let support: Vec<f64> = (0..=400)
             .map(|j| {
                 let g = at(ys - 10e-6 + j as f64 * 0.05e-6, psi);
-                approaches(&g, z, phi, LEFT).iter().map(|&(a, delta)| a.max(0.0).powf(1.5) * delta.cos()).sum()
+                approaches(&g, z, phi, LEFT)
+                    .iter()
+                    .map(|&(a, delta)| a.max(0.0).powf(1.5) * delta.cos())
+                    .sum()
             })
             .collect();
         let top = support.iter().cloned().fold(0.0, f64::max);
         let step = support.windows(2).map(|w| (w[1] - w[0]).abs()).fold(0.0, f64::max);
-        println!("psi {psi}: switch at y = {:.3} mm; largest step {:.2} % of the largest support", ys * 1e3, 100.0 * step / top);
+        println!(
+            "psi {psi}: switch at y = {:.3} mm; largest step {:.2} % of the largest support",
+            ys * 1e3,
+            100.0 * step / top
+        );
         assert!(top > 0.0 && step < 0.02 * top, "psi {psi}: support step {step} against {top}");
     }
 }
@@ -726,15 +879,20 @@ fn vertical_support_is_continuous_across_the_flange_jump() {
 fn vertical_support_is_continuous_over_the_flange_region() {
     for cant in [30.0, 40.0] {
         let m = standard_model(cant);
-        let t = ContactTable::build(&m, (-8e-3, -4e-3), 41, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap();
-        let at = |y: f64, psi: f64| t.evaluate(&WheelsetPose { lateral: y, yaw: psi, ..Default::default() });
+        let t =
+            ContactTable::build(&m, (-8e-3, -4e-3), 41, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap();
+        let at = |y: f64, psi: f64| {
+            t.evaluate(&WheelsetPose { lateral: y, yaw: psi, ..Default::default() })
+        };
         for psi in [0.0, 5.6e-3] {
             let mut worst = (0.0f64, 0.0);
             for w in 0..150 {
                 let y0 = -7.5e-3 + w as f64 * 20e-6;
                 let g0 = at(y0 + 10e-6, psi);
                 let (z, phi) = (g0.height + 0.25e-3, g0.roll);
-                let support: Vec<f64> = (0..=200).map(|j| vertical_support(&at(y0 + j as f64 * 0.1e-6, psi), z, phi, LEFT)).collect();
+                let support: Vec<f64> = (0..=200)
+                    .map(|j| vertical_support(&at(y0 + j as f64 * 0.1e-6, psi), z, phi, LEFT))
+                    .collect();
                 let (step, at_j) = largest_relative_step(&support);
                 assert!(step.is_finite(), "cant 1:{cant}, psi {psi}: no support near y = {y0}");
                 if step > worst.0 {
@@ -742,7 +900,12 @@ fn vertical_support_is_continuous_over_the_flange_region() {
                 }
             }
             println!("cant 1:{cant}, psi {psi}: largest step {:.2} % of the window's largest support, at y = {:.4} mm", 100.0 * worst.0, worst.1 * 1e3);
-            assert!(worst.0 < 0.02, "cant 1:{cant}, psi {psi}: support step {:.3} at y = {}", worst.0, worst.1);
+            assert!(
+                worst.0 < 0.02,
+                "cant 1:{cant}, psi {psi}: support step {:.3} at y = {}",
+                worst.0,
+                worst.1
+            );
         }
     }
 }

@@ -45,11 +45,9 @@ fn variable_row(v: &Variable) -> String {
         None => "(computed)".to_string(),
     };
     let range = match (v.min, v.max) {
-        (Some(a), Some(b)) => format!(
-            "[{}, {}]",
-            super::variables::format_real(a),
-            super::variables::format_real(b)
-        ),
+        (Some(a), Some(b)) => {
+            format!("[{}, {}]", super::variables::format_real(a), super::variables::format_real(b))
+        }
         _ => String::new(),
     };
     format!(
@@ -139,18 +137,11 @@ mod tests {
         let t = table();
         let html = index_html(&t);
         for v in &t {
-            assert!(
-                html.contains(&format!("<code>{}</code>", escape_html(&v.name))),
-                "{}",
-                v.name
-            );
+            assert!(html.contains(&format!("<code>{}</code>", escape_html(&v.name))), "{}", v.name);
         }
         assert!(html.contains("Tribology International 42 (2009)"));
         // speed start shown in km/h: 100 km/h (27.777.. m/s x 3.6, rounding allowed).
-        assert!(
-            html.contains(" km/h)"),
-            "speed start also shown in its display unit"
-        );
+        assert!(html.contains(" km/h)"), "speed start also shown in its display unit");
     }
 
     #[test]

@@ -230,7 +230,8 @@ impl Params {
             if file.is_file() {
                 let text = std::fs::read_to_string(&file)
                     .map_err(|e| format!("{}: {e}", file.display()))?;
-                c.dynamics = crate::dynamics::Params::from_json(&text, &file.display().to_string(), &[])?;
+                c.dynamics =
+                    crate::dynamics::Params::from_json(&text, &file.display().to_string(), &[])?;
             }
         }
         c.dynamics.solver.speed = self.speed;
@@ -387,7 +388,8 @@ impl Model {
             .map_or(Ok(()), |v| v.check(&Value::Real(self.params.speed)))
             .map_err(|e| format!("do_step: speed: {e}"))?;
         let dir = self.resources_dir.clone();
-        let (params, wheel, rail) = (&self.params, &self.wheel_profile_file, &self.rail_profile_file);
+        let (params, wheel, rail) =
+            (&self.params, &self.wheel_profile_file, &self.rail_profile_file);
         let make = || params.curving_params(dir.as_deref(), wheel.as_deref(), rail.as_deref());
         let run = self.run.live(self.params.speed, make, dir.as_deref())?;
         run.step(dt)?;
@@ -549,10 +551,7 @@ mod tests {
         let mut m = Model::new(Params::default());
         m.set_resources_dir(Some(dir.clone()));
         m.initialize().unwrap();
-        assert_eq!(
-            m.wheel_profile_file,
-            Some(dir.join("profiles").join("S1002.prw"))
-        );
+        assert_eq!(m.wheel_profile_file, Some(dir.join("profiles").join("S1002.prw")));
         assert_eq!(m.rail_profile_file, None, "60E1 absent: left unresolved");
         std::fs::remove_dir_all(&dir).unwrap();
     }

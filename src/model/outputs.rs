@@ -16,7 +16,9 @@
 //! "analysis" values are the rolling-contact sample nearest the analysis section (the middle of
 //! the circle, the paper's Fig. 15) in the current pass, held after it.
 
-use super::variables::{per_index, real_output, Causality, Getter, Initial, Value, VarType, Variability, Variable};
+use super::variables::{
+    per_index, real_output, Causality, Getter, Initial, Value, VarType, Variability, Variable,
+};
 use super::Model;
 use crate::coupling::{CurvingOutputs, WheelSample};
 use crate::dynamics::{WheelOutput, WheelsetOutput};
@@ -120,30 +122,90 @@ fn wheelset_rows() -> Vec<Row> {
 
 fn body_rows() -> Vec<Variable> {
     let rows: [(&str, u32, &str, Option<&'static str>, &str, Getter); 8] = [
-        ("carbody.lateral", 101, "m", Some("mm"), "Half carbody lateral displacement (+right), track frame", |m, _| Value::Real(m.dynamics.carbody[0])),
-        ("carbody.vertical", 102, "m", Some("mm"), "Half carbody vertical displacement (+down), track frame", |m, _| Value::Real(m.dynamics.carbody[1])),
-        ("carbody.roll", 103, "rad", Some("deg"), "Half carbody roll angle, track frame", |m, _| Value::Real(m.dynamics.carbody[2])),
-        ("bogie.lateral", 104, "m", Some("mm"), "Bogie frame lateral displacement (+right), track frame", |m, _| Value::Real(m.dynamics.bogie[0])),
-        ("bogie.vertical", 105, "m", Some("mm"), "Bogie frame vertical displacement (+down), track frame", |m, _| Value::Real(m.dynamics.bogie[1])),
-        ("bogie.roll", 106, "rad", Some("deg"), "Bogie frame roll angle", |m, _| Value::Real(m.dynamics.bogie[2])),
-        ("bogie.pitch", 107, "rad", Some("deg"), "Bogie frame pitch angle", |m, _| Value::Real(m.dynamics.bogie[3])),
-        ("bogie.yaw", 108, "rad", Some("deg"), "Bogie frame yaw angle relative to the local tangent", |m, _| Value::Real(m.dynamics.bogie[4])),
+        (
+            "carbody.lateral",
+            101,
+            "m",
+            Some("mm"),
+            "Half carbody lateral displacement (+right), track frame",
+            |m, _| Value::Real(m.dynamics.carbody[0]),
+        ),
+        (
+            "carbody.vertical",
+            102,
+            "m",
+            Some("mm"),
+            "Half carbody vertical displacement (+down), track frame",
+            |m, _| Value::Real(m.dynamics.carbody[1]),
+        ),
+        (
+            "carbody.roll",
+            103,
+            "rad",
+            Some("deg"),
+            "Half carbody roll angle, track frame",
+            |m, _| Value::Real(m.dynamics.carbody[2]),
+        ),
+        (
+            "bogie.lateral",
+            104,
+            "m",
+            Some("mm"),
+            "Bogie frame lateral displacement (+right), track frame",
+            |m, _| Value::Real(m.dynamics.bogie[0]),
+        ),
+        (
+            "bogie.vertical",
+            105,
+            "m",
+            Some("mm"),
+            "Bogie frame vertical displacement (+down), track frame",
+            |m, _| Value::Real(m.dynamics.bogie[1]),
+        ),
+        ("bogie.roll", 106, "rad", Some("deg"), "Bogie frame roll angle", |m, _| {
+            Value::Real(m.dynamics.bogie[2])
+        }),
+        ("bogie.pitch", 107, "rad", Some("deg"), "Bogie frame pitch angle", |m, _| {
+            Value::Real(m.dynamics.bogie[3])
+        }),
+        (
+            "bogie.yaw",
+            108,
+            "rad",
+            Some("deg"),
+            "Bogie frame yaw angle relative to the local tangent",
+            |m, _| Value::Real(m.dynamics.bogie[4]),
+        ),
     ];
     let mut out: Vec<Variable> = rows
         .into_iter()
-        .map(|(name, vr, unit, du, d, g)| real_output(name.to_string(), vr, unit, du, d.to_string(), 0, g))
+        .map(|(name, vr, unit, du, d, g)| {
+            real_output(name.to_string(), vr, unit, du, d.to_string(), 0, g)
+        })
         .collect();
     out.push(Variable {
         ty: VarType::Integer,
         variability: Variability::Discrete,
-        ..real_output("wear.pass_count".into(), 110, "1", None,
-            "Simulated passes completed".into(), 0,
-            |m, _| Value::Integer(run_out(m).map_or(0, |o| o.passes.min(i32::MAX as usize) as i32)))
+        ..real_output(
+            "wear.pass_count".into(),
+            110,
+            "1",
+            None,
+            "Simulated passes completed".into(),
+            0,
+            |m, _| Value::Integer(run_out(m).map_or(0, |o| o.passes.min(i32::MAX as usize) as i32)),
+        )
     });
     out.last_mut().expect("pushed").unit = None;
-    out.push(real_output("wear.real_passes".into(), 111, "1", None,
-        "Real passes the completed simulated passes stand for (sum of the committed scales)".into(), 0,
-        |m, _| Value::Real(run_out(m).map_or(0.0, |o| o.real_passes))));
+    out.push(real_output(
+        "wear.real_passes".into(),
+        111,
+        "1",
+        None,
+        "Real passes the completed simulated passes stand for (sum of the committed scales)".into(),
+        0,
+        |m, _| Value::Real(run_out(m).map_or(0.0, |o| o.real_passes)),
+    ));
     out
 }
 

@@ -74,7 +74,8 @@ impl RunSlot {
             };
             let mut state = parked.state.clone();
             state.sim.speed = speed;
-            let run = CurvingRun::from_state_shared(params, resources, state, parked.shared.as_ref())?;
+            let run =
+                CurvingRun::from_state_shared(params, resources, state, parked.shared.as_ref())?;
             *self = RunSlot::Live(Box::new(run));
         }
         match self {
@@ -111,7 +112,10 @@ impl Clone for RunSlot {
     fn clone(&self) -> Self {
         match self.state() {
             None => RunSlot::Empty,
-            Some(s) => RunSlot::Parked(Box::new(ParkedRun { state: s.clone(), shared: self.shared_geometry().cloned() })),
+            Some(s) => RunSlot::Parked(Box::new(ParkedRun {
+                state: s.clone(),
+                shared: self.shared_geometry().cloned(),
+            })),
         }
     }
 }
@@ -200,7 +204,10 @@ mod tests {
         assert!(!Arc::ptr_eq(&g, &geometry_of(&full)));
         let reference = snapshot::encode(&full).unwrap();
         for (name, m) in [("live", &a), ("clone", &clone), ("deserialized + shared", &shared)] {
-            assert!(snapshot::encode(m).unwrap() == reference, "{name}: differs from the full rebuild");
+            assert!(
+                snapshot::encode(m).unwrap() == reference,
+                "{name}: differs from the full rebuild"
+            );
         }
         assert_eq!(a.run.state().unwrap().sim.speed, 110.0 / 3.6);
     }

@@ -26,7 +26,12 @@ fn every_parameter_reaches_the_coupled_run() {
     p.rail_cant = 1.0 / 20.0;
     p.friction_coefficient = 0.25;
     p.wear_coefficient = 2e-6;
-    p.curve = CurveParams { radius: 600.0, circle_length: 100.0, transition_length: 80.0, tangent_length: 20.0 };
+    p.curve = CurveParams {
+        radius: 600.0,
+        circle_length: 100.0,
+        transition_length: 80.0,
+        tangent_length: 20.0,
+    };
     p.wear = WearSettings { passes: 3, scale: 50.0, window: 10.0 };
     p.track = TrackSettings { modes: 60, flexible: false };
     p.contact = ContactSettings {
@@ -43,13 +48,22 @@ fn every_parameter_reaches_the_coupled_run() {
     p.fields_wheel = 3;
     let c = p.curving_params(None, None, None).unwrap();
     let r = &c.dynamics.route;
-    assert_eq!((r.radius, r.circle, r.transition_in, r.transition_out, r.tangent_in, r.tangent_out), (600.0, 100.0, 80.0, 80.0, 20.0, 20.0));
+    assert_eq!(
+        (r.radius, r.circle, r.transition_in, r.transition_out, r.tangent_in, r.tangent_out),
+        (600.0, 100.0, 80.0, 80.0, 20.0, 20.0)
+    );
     assert_eq!(r.superelevation, 0.12);
     assert_eq!(c.placement.cant, (1.0f64 / 20.0).atan());
     assert_eq!(c.table.y_count, 61);
-    assert_eq!((c.dynamics.contact.friction, c.contact.friction_static, c.contact.friction_kinetic), (0.25, 0.25, 0.25));
+    assert_eq!(
+        (c.dynamics.contact.friction, c.contact.friction_static, c.contact.friction_kinetic),
+        (0.25, 0.25, 0.25)
+    );
     assert_eq!((c.wear.coefficient, c.wear.passes, c.wear.scale), (2e-6, 3, 50.0));
-    assert_eq!((c.wear.map.s_begin, c.wear.map.s_end), (20.0 + 80.0 + 50.0 - 5.0, 20.0 + 80.0 + 50.0 + 5.0));
+    assert_eq!(
+        (c.wear.map.s_begin, c.wear.map.s_end),
+        (20.0 + 80.0 + 50.0 - 5.0, 20.0 + 80.0 + 50.0 + 5.0)
+    );
     assert_eq!((c.track.mode_count, c.flexible_track), (60, false));
     assert_eq!((c.contact.nx, c.contact.ny, c.contact.dx, c.contact.dy), (31, 25, 0.6e-3, 0.6e-3));
     assert_eq!((c.sampling.spacing, c.sampling.analysis_spacing), (0.2, 0.05));
@@ -109,7 +123,10 @@ fn model_steps_exactly_as_the_direct_run() {
     assert_eq!(get("wheel[1].normal_load"), Value::Real(w.normal_load));
     assert_eq!(get("wheel[1].vertical_load"), Value::Real(w.vertical_load));
     assert_eq!(get("wheel[3].max_pressure"), Value::Real(direct.outputs().wheels[2].max_pressure));
-    assert_eq!(get("wheelset[2].attack_angle"), Value::Real(direct.simulation().outputs().wheelsets[1].attack_angle));
+    assert_eq!(
+        get("wheelset[2].attack_angle"),
+        Value::Real(direct.simulation().outputs().wheelsets[1].attack_angle)
+    );
     assert_eq!(get("position"), Value::Real(direct.simulation().state().s));
 }
 
@@ -153,4 +170,3 @@ fn wear_profile_points_are_fixed_and_interpolated() {
     assert_eq!(outputs::depth_at(&ys, &d, 0.05), 0.0);
     assert_eq!(outputs::depth_at(&[], &[], 0.0), 0.0);
 }
-

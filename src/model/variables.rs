@@ -180,10 +180,7 @@ impl Variable {
     /// The start value: what the getter reports on a model with default parameters.
     pub fn start(&self) -> Option<Value> {
         if self.has_start() {
-            Some((self.get)(
-                &Model::new(super::Params::default()),
-                self.index,
-            ))
+            Some((self.get)(&Model::new(super::Params::default()), self.index))
         } else {
             None
         }
@@ -248,8 +245,7 @@ impl Variable {
         let set = self
             .set
             .ok_or_else(|| format!("variable '{}' (vr {}) cannot be set", self.name, self.vr))?;
-        self.check(value)
-            .map_err(|e| format!("variable '{}' (vr {}): {e}", self.name, self.vr))?;
+        self.check(value).map_err(|e| format!("variable '{}' (vr {}): {e}", self.name, self.vr))?;
         set(model, self.index, value);
         Ok(())
     }
@@ -266,71 +262,19 @@ pub struct UnitDef {
 
 /// Every unit the FMU declares, with the display units users see.
 pub const UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "m",
-        base: [0, 1, 0, 0, 0, 0, 0, 0],
-        display: &[("mm", 1000.0)],
-    },
-    UnitDef {
-        name: "m/s",
-        base: [0, 1, -1, 0, 0, 0, 0, 0],
-        display: &[("km/h", 3.6)],
-    },
-    UnitDef {
-        name: "s",
-        base: [0, 0, 1, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "N",
-        base: [1, 1, -2, 0, 0, 0, 0, 0],
-        display: &[("kN", 1e-3)],
-    },
-    UnitDef {
-        name: "Pa",
-        base: [1, -1, -2, 0, 0, 0, 0, 0],
-        display: &[("MPa", 1e-6)],
-    },
-    UnitDef {
-        name: "m2",
-        base: [0, 2, 0, 0, 0, 0, 0, 0],
-        display: &[("mm2", 1e6)],
-    },
-    UnitDef {
-        name: "m3/m",
-        base: [0, 2, 0, 0, 0, 0, 0, 0],
-        display: &[("mm3/mm", 1e6)],
-    },
-    UnitDef {
-        name: "m3",
-        base: [0, 3, 0, 0, 0, 0, 0, 0],
-        display: &[("mm3", 1e9)],
-    },
-    UnitDef {
-        name: "1/m",
-        base: [0, -1, 0, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "rad",
-        base: [0, 0, 0, 0, 0, 0, 0, 1],
-        display: &[("deg", 57.29577951308232)],
-    },
-    UnitDef {
-        name: "s/m",
-        base: [0, -1, 1, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "kg/J",
-        base: [0, -2, 2, 0, 0, 0, 0, 0],
-        display: &[],
-    },
-    UnitDef {
-        name: "1",
-        base: [0, 0, 0, 0, 0, 0, 0, 0],
-        display: &[],
-    },
+    UnitDef { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], display: &[("mm", 1000.0)] },
+    UnitDef { name: "m/s", base: [0, 1, -1, 0, 0, 0, 0, 0], display: &[("km/h", 3.6)] },
+    UnitDef { name: "s", base: [0, 0, 1, 0, 0, 0, 0, 0], display: &[] },
+    UnitDef { name: "N", base: [1, 1, -2, 0, 0, 0, 0, 0], display: &[("kN", 1e-3)] },
+    UnitDef { name: "Pa", base: [1, -1, -2, 0, 0, 0, 0, 0], display: &[("MPa", 1e-6)] },
+    UnitDef { name: "m2", base: [0, 2, 0, 0, 0, 0, 0, 0], display: &[("mm2", 1e6)] },
+    UnitDef { name: "m3/m", base: [0, 2, 0, 0, 0, 0, 0, 0], display: &[("mm3/mm", 1e6)] },
+    UnitDef { name: "m3", base: [0, 3, 0, 0, 0, 0, 0, 0], display: &[("mm3", 1e9)] },
+    UnitDef { name: "1/m", base: [0, -1, 0, 0, 0, 0, 0, 0], display: &[] },
+    UnitDef { name: "rad", base: [0, 0, 0, 0, 0, 0, 0, 1], display: &[("deg", 57.29577951308232)] },
+    UnitDef { name: "s/m", base: [0, -1, 1, 0, 0, 0, 0, 0], display: &[] },
+    UnitDef { name: "kg/J", base: [0, -2, 2, 0, 0, 0, 0, 0], display: &[] },
+    UnitDef { name: "1", base: [0, 0, 0, 0, 0, 0, 0, 0], display: &[] },
 ];
 
 /// A Real parameter row.
@@ -663,11 +607,7 @@ mod tests {
                 let mut c = base.chars();
                 let first = c.next().unwrap();
                 assert!(first.is_ascii_alphabetic() || first == '_', "{}", v.name);
-                assert!(
-                    c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_'),
-                    "{}",
-                    v.name
-                );
+                assert!(c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_'), "{}", v.name);
             }
         }
         VariableTable::new(t).unwrap();
@@ -681,10 +621,9 @@ mod tests {
                 Causality::Parameter | Causality::CalculatedParameter => {
                     matches!(v.variability, Variability::Fixed | Variability::Tunable)
                 }
-                Causality::Input => matches!(
-                    v.variability,
-                    Variability::Discrete | Variability::Continuous
-                ),
+                Causality::Input => {
+                    matches!(v.variability, Variability::Discrete | Variability::Continuous)
+                }
                 Causality::Output => matches!(
                     v.variability,
                     Variability::Constant | Variability::Discrete | Variability::Continuous
@@ -712,14 +651,8 @@ mod tests {
     fn start_values_are_the_defaults_and_within_range() {
         let p = Params::default();
         let t = VariableTable::default();
-        assert_eq!(
-            t.find(VarType::Real, 1).unwrap().start(),
-            Some(Value::Real(p.speed))
-        );
-        assert_eq!(
-            t.find(VarType::String, 2).unwrap().start(),
-            Some(Value::String("60E1".into()))
-        );
+        assert_eq!(t.find(VarType::Real, 1).unwrap().start(), Some(Value::Real(p.speed)));
+        assert_eq!(t.find(VarType::String, 2).unwrap().start(), Some(Value::String("60E1".into())));
         for v in &t.vars {
             if let Some(s) = v.start() {
                 v.check(&s).unwrap_or_else(|e| panic!("{}: {e}", v.name));
@@ -756,16 +689,7 @@ mod tests {
 
     #[test]
     fn real_text_round_trips() {
-        for x in [
-            100.0 / 3.6,
-            1e-6,
-            0.025,
-            57.29577951308232,
-            1e-300,
-            12345678.9,
-            0.0,
-            -3.5e20,
-        ] {
+        for x in [100.0 / 3.6, 1e-6, 0.025, 57.29577951308232, 1e-300, 12345678.9, 0.0, -3.5e20] {
             let s = format_real(x);
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{s}");
         }
@@ -773,16 +697,10 @@ mod tests {
 
     #[test]
     fn per_index_rows_are_numbered_and_read_their_index() {
-        let rows = per_index(
-            "wheel",
-            "normal_load",
-            4,
-            1000,
-            "N",
-            Some("kN"),
-            "Normal load",
-            |_, k| Value::Real(k as f64),
-        );
+        let rows =
+            per_index("wheel", "normal_load", 4, 1000, "N", Some("kN"), "Normal load", |_, k| {
+                Value::Real(k as f64)
+            });
         let m = Model::new(Params::default());
         assert_eq!(rows.len(), 4);
         assert_eq!(rows[2].name, "wheel[3].normal_load");

@@ -21,14 +21,8 @@ pub const DEFAULT_STEP: f64 = 0.01;
 pub const LOG_CATEGORIES: [(&str, &str); 5] = [
     ("logEvents", "Mode changes and the calls that make them"),
     ("logStatusWarning", "Calls that return fmi2Warning"),
-    (
-        "logStatusError",
-        "Calls that return fmi2Error or fmi2Fatal, with the reason",
-    ),
-    (
-        "logAll",
-        "Everything, including every value set and resolved resource",
-    ),
+    ("logStatusError", "Calls that return fmi2Error or fmi2Fatal, with the reason"),
+    ("logAll", "Everything, including every value set and resolved resource"),
     ("logProgress", "Progress of doStep along the route"),
 ];
 
@@ -129,32 +123,28 @@ fn co_simulation(w: &mut W) -> io::Result<()> {
 
 fn unit_definitions(w: &mut W) -> io::Result<()> {
     const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
-    w.create_element("UnitDefinitions")
-        .write_inner_content(|w| {
-            for u in UNITS {
-                let exps: Vec<(&str, String)> = BASE
-                    .iter()
-                    .zip(u.base)
-                    .filter(|(_, e)| *e != 0)
-                    .map(|(n, e)| (*n, e.to_string()))
-                    .collect();
-                w.create_element("Unit")
-                    .with_attribute(("name", u.name))
-                    .write_inner_content(|w| {
-                        let base = w.create_element("BaseUnit");
-                        base.with_attributes(exps.iter().map(|(n, e)| (*n, e.as_str())))
-                            .write_empty()?;
-                        for (name, factor) in u.display {
-                            let f = format_real(*factor);
-                            w.create_element("DisplayUnit")
-                                .with_attributes([("name", *name), ("factor", f.as_str())])
-                                .write_empty()?;
-                        }
-                        Ok(())
-                    })?;
-            }
-            Ok(())
-        })?;
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for u in UNITS {
+            let exps: Vec<(&str, String)> = BASE
+                .iter()
+                .zip(u.base)
+                .filter(|(_, e)| *e != 0)
+                .map(|(n, e)| (*n, e.to_string()))
+                .collect();
+            w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
+                let base = w.create_element("BaseUnit");
+                base.with_attributes(exps.iter().map(|(n, e)| (*n, e.as_str()))).write_empty()?;
+                for (name, factor) in u.display {
+                    let f = format_real(*factor);
+                    w.create_element("DisplayUnit")
+                        .with_attributes([("name", *name), ("factor", f.as_str())])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 
@@ -192,17 +182,16 @@ fn default_experiment(w: &mut W) -> io::Result<()> {
 }
 
 fn model_variables(w: &mut W, vars: &[Variable]) -> io::Result<()> {
-    w.create_element("ModelVariables")
-        .write_inner_content(|w| {
-            for (i, v) in vars.iter().enumerate() {
-                w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
-                    " index {} ",
-                    i + 1
-                ))))?;
-                scalar_variable(w, v)?;
-            }
-            Ok(())
-        })?;
+    w.create_element("ModelVariables").write_inner_content(|w| {
+        for (i, v) in vars.iter().enumerate() {
+            w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(
+                " index {} ",
+                i + 1
+            ))))?;
+            scalar_variable(w, v)?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 
@@ -237,14 +226,10 @@ fn scalar_variable(w: &mut W, v: &Variable) -> io::Result<()> {
     if let Some(s) = &start {
         type_attrs.push(("start", s));
     }
-    w.create_element("ScalarVariable")
-        .with_attributes(attrs)
-        .write_inner_content(|w| {
-            w.create_element(v.ty.xml_name())
-                .with_attributes(type_attrs)
-                .write_empty()?;
-            Ok(())
-        })?;
+    w.create_element("ScalarVariable").with_attributes(attrs).write_inner_content(|w| {
+        w.create_element(v.ty.xml_name()).with_attributes(type_attrs).write_empty()?;
+        Ok(())
+    })?;
     Ok(())
 }
 
@@ -270,25 +255,24 @@ pub fn structure_indices(vars: &[Variable]) -> (Vec<usize>, Vec<usize>) {
 
 fn model_structure(w: &mut W, vars: &[Variable]) -> io::Result<()> {
     let (outputs, initial) = structure_indices(vars);
-    w.create_element("ModelStructure")
-        .write_inner_content(|w| {
-            // No dependencies attribute: each unknown depends on all knowns (always correct).
-            for (tag, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
-                if list.is_empty() {
-                    continue;
-                }
-                w.create_element(tag).write_inner_content(|w| {
-                    for i in list {
-                        let s = i.to_string();
-                        w.create_element("Unknown")
-                            .with_attribute(("index", s.as_str()))
-                            .write_empty()?;
-                    }
-                    Ok(())
-                })?;
+    w.create_element("ModelStructure").write_inner_content(|w| {
+        // No dependencies attribute: each unknown depends on all knowns (always correct).
+        for (tag, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
+            if list.is_empty() {
+                continue;
             }
-            Ok(())
-        })?;
+            w.create_element(tag).write_inner_content(|w| {
+                for i in list {
+                    let s = i.to_string();
+                    w.create_element("Unknown")
+                        .with_attribute(("index", s.as_str()))
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
+        Ok(())
+    })?;
     Ok(())
 }
 
@@ -303,10 +287,7 @@ mod tests {
         let path =
             Path::new(env!("CARGO_MANIFEST_DIR")).join("modelDescription/modelDescription.xml");
         let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-            panic!(
-                "{}: {e}; run `cargo run -p fmubuild --release`",
-                path.display()
-            )
+            panic!("{}: {e}; run `cargo run -p fmubuild --release`", path.display())
         });
         let generated = model_description(&table());
         assert!(
@@ -331,20 +312,11 @@ mod tests {
     fn structure_lists_every_output_once() {
         let t = table();
         let (outputs, initial) = structure_indices(&t);
-        let n_out = t
-            .iter()
-            .filter(|v| v.causality == Causality::Output)
-            .count();
+        let n_out = t.iter().filter(|v| v.causality == Causality::Output).count();
         assert_eq!(outputs.len(), n_out);
-        assert!(
-            initial.windows(2).all(|w| w[0] < w[1]),
-            "sorted, no duplicates"
-        );
+        assert!(initial.windows(2).all(|w| w[0] < w[1]), "sorted, no duplicates");
         let xml = model_description(&t);
-        assert_eq!(
-            xml.matches("<Unknown ").count(),
-            outputs.len() + initial.len()
-        );
+        assert_eq!(xml.matches("<Unknown ").count(), outputs.len() + initial.len());
         let pos = t.iter().position(|v| v.name == "position").unwrap() + 1;
         assert!(outputs.contains(&pos) && initial.contains(&pos));
     }

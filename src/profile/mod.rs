@@ -331,7 +331,11 @@ fn validate_points(name: &str, y: &[f64], z: &[f64], lines: &[usize]) -> Result<
     }
     for i in 0..y.len() {
         if !y[i].is_finite() || !z[i].is_finite() {
-            return Err(ProfileError::new(name, line(i), format!("not a finite number: y = {}, z = {}", y[i], z[i])));
+            return Err(ProfileError::new(
+                name,
+                line(i),
+                format!("not a finite number: y = {}, z = {}", y[i], z[i]),
+            ));
         }
     }
     for i in 1..y.len() {
@@ -340,7 +344,10 @@ fn validate_points(name: &str, y: &[f64], z: &[f64], lines: &[usize]) -> Result<
             return Err(ProfileError::new(
                 name,
                 line(i),
-                format!("duplicate point (closer than {} um to the previous one)", DUPLICATE_DISTANCE * 1e6),
+                format!(
+                    "duplicate point (closer than {} um to the previous one)",
+                    DUPLICATE_DISTANCE * 1e6
+                ),
             ));
         }
         if i >= 2 {
@@ -378,11 +385,16 @@ pub fn resolve(name: &str, kind: ProfileKind) -> Result<Profile, ProfileError> {
     match (name.to_ascii_uppercase().as_str(), kind) {
         ("S1002", ProfileKind::Wheel) => Ok(standard::s1002()),
         ("60E1" | "UIC60", ProfileKind::Rail) => Ok(standard::rail_60e1()),
-        ("S1002", ProfileKind::Rail) | ("60E1" | "UIC60", ProfileKind::Wheel) => Err(ProfileError::new(
-            name,
-            None,
-            format!("'{name}' is a built-in {} profile, not a {kind:?} profile", if kind == ProfileKind::Rail { "wheel" } else { "rail" }),
-        )),
+        ("S1002", ProfileKind::Rail) | ("60E1" | "UIC60", ProfileKind::Wheel) => {
+            Err(ProfileError::new(
+                name,
+                None,
+                format!(
+                    "'{name}' is a built-in {} profile, not a {kind:?} profile",
+                    if kind == ProfileKind::Rail { "wheel" } else { "rail" }
+                ),
+            ))
+        }
         _ => readers::read_profile(std::path::Path::new(name), kind),
     }
 }

@@ -38,7 +38,11 @@ pub fn read_profile(path: &Path, kind: ProfileKind) -> Result<Profile, ProfileEr
 /// Like [`read_profile`]; with `repair`, points that duplicate the previous one or fold back
 /// (turn by more than 90 degrees, typical glitches of measured profiles) are dropped instead,
 /// and their source lines are returned.
-pub fn read_profile_with(path: &Path, kind: ProfileKind, repair: bool) -> Result<(Profile, Vec<usize>), ProfileError> {
+pub fn read_profile_with(
+    path: &Path,
+    kind: ProfileKind,
+    repair: bool,
+) -> Result<(Profile, Vec<usize>), ProfileError> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| ProfileError::new(&name, None, format!("cannot read the file: {e}")))?;
@@ -65,7 +69,9 @@ pub fn read_profile_with(path: &Path, kind: ProfileKind, repair: bool) -> Result
 fn check_shape(name: &str, p: &Profile) -> Result<(), ProfileError> {
     let n = p.z.len();
     let (ymin, ymax) = (p.y[0].min(p.y[n - 1]), p.y[0].max(p.y[n - 1]));
-    let wrong = |why: String| Err(ProfileError::new(name, None, format!("not a {:?} profile: {why}", p.kind)));
+    let wrong = |why: String| {
+        Err(ProfileError::new(name, None, format!("not a {:?} profile: {why}", p.kind)))
+    };
     match p.kind {
         ProfileKind::Wheel => {
             // The tread's level: the median z (most of a wheel profile is tread).
@@ -83,7 +89,8 @@ fn check_shape(name: &str, p: &Profile) -> Result<(), ProfileError> {
         }
         ProfileKind::Rail => {
             let top = (0..n).min_by(|&a, &b| p.z[a].total_cmp(&p.z[b])).unwrap_or(0);
-            let margin = (p.y[top] - ymin).min(ymax - p.y[top]) / (ymax - ymin).max(f64::MIN_POSITIVE);
+            let margin =
+                (p.y[top] - ymin).min(ymax - p.y[top]) / (ymax - ymin).max(f64::MIN_POSITIVE);
             if margin < 0.15 {
                 return wrong(format!("the head top lies {:.0} % of the width from an end (a rail head's top is inside it: 15 % or more)", margin * 100.0));
             }
@@ -105,7 +112,9 @@ fn drop_glitches(raw: RawPoints) -> (RawPoints, Vec<usize>) {
         } else {
             let (dy, dz) = (raw.y[i] - kept.y[n - 1], raw.z[i] - kept.z[n - 1]);
             let far = (dy * dy + dz * dz).sqrt() >= super::DUPLICATE_DISTANCE;
-            let forward = n < 2 || (kept.y[n - 1] - kept.y[n - 2]) * dy + (kept.z[n - 1] - kept.z[n - 2]) * dz >= 0.0;
+            let forward = n < 2
+                || (kept.y[n - 1] - kept.y[n - 2]) * dy + (kept.z[n - 1] - kept.z[n - 2]) * dz
+                    >= 0.0;
             far && forward
         };
         if ok {
@@ -129,10 +138,15 @@ struct RawPoints {
 
 /// Guess the side from a name such as `..._r.whl`, `...(R)...`, `..._left...`.
 fn side_from_name(name: &str) -> ProfileSide {
-    let stem = Path::new(name).file_stem().and_then(|s| s.to_str()).unwrap_or("").to_ascii_lowercase();
-    if stem.ends_with('r') && stem.chars().rev().nth(1).is_some_and(|c| c.is_ascii_digit()) || stem.contains("right") {
+    let stem =
+        Path::new(name).file_stem().and_then(|s| s.to_str()).unwrap_or("").to_ascii_lowercase();
+    if stem.ends_with('r') && stem.chars().rev().nth(1).is_some_and(|c| c.is_ascii_digit())
+        || stem.contains("right")
+    {
         ProfileSide::Right
-    } else if stem.ends_with('l') && stem.chars().rev().nth(1).is_some_and(|c| c.is_ascii_digit()) || stem.contains("left") {
+    } else if stem.ends_with('l') && stem.chars().rev().nth(1).is_some_and(|c| c.is_ascii_digit())
+        || stem.contains("left")
+    {
         ProfileSide::Left
     } else {
         ProfileSide::Either
@@ -141,7 +155,8 @@ fn side_from_name(name: &str) -> ProfileSide {
 
 /// Parse a row of two (or more) numbers; Err with a reason if the row is not numeric.
 fn parse_row(row: &str) -> Result<(f64, f64), String> {
-    let mut it = row.split(|c: char| c.is_whitespace() || c == ',' || c == ';').filter(|t| !t.is_empty());
+    let mut it =
+        row.split(|c: char| c.is_whitespace() || c == ',' || c == ';').filter(|t| !t.is_empty());
     let a = it.next().ok_or("empty row")?;
     let b = it.next().ok_or_else(|| format!("one column '{a}': expected two numbers 'y z'"))?;
     let y: f64 = a.parse().map_err(|_| format!("'{a}' is not a number"))?;
@@ -230,13 +245,23 @@ fn parse_simpack(name: &str, text: &str) -> Result<RawPoints, ProfileError> {
         if let Some((key, value)) = t.split_once('=') {
             let value = value.trim().trim_matches('\'');
             let number = || -> Result<f64, ProfileError> {
-                value.parse::<f64>().map_err(|_| ProfileError::new(name, Some(k + 1), format!("{}: '{value}' is not a number", key.trim())))
+                value.parse::<f64>().map_err(|_| {
+                    ProfileError::new(
+                        name,
+                        Some(k + 1),
+                        format!("{}: '{value}' is not a number", key.trim()),
+                    )
+                })
             };
             match key.trim() {
                 "units.len.f" => {
                     factor = number()?;
                     if !(factor > 0.0 && factor.is_finite()) {
-                        return Err(ProfileError::new(name, Some(k + 1), format!("units.len.f = {factor}: accepted > 0 (1000 for mm)")));
+                        return Err(ProfileError::new(
+                            name,
+                            Some(k + 1),
+                            format!("units.len.f = {factor}: accepted > 0 (1000 for mm)"),
+                        ));
                     }
                 }
                 "mirror.y" => mirror_y = number()? != 0.0,

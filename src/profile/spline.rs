@@ -65,8 +65,8 @@ impl Cubic {
             + m1 * t * t * t / (6.0 * h)
             + (v0 / h - m0 * h / 6.0) * a
             + (v1 / h - m1 * h / 6.0) * t;
-        let first = -m0 * a * a / (2.0 * h) + m1 * t * t / (2.0 * h) + (v1 - v0) / h
-            - (m1 - m0) * h / 6.0;
+        let first =
+            -m0 * a * a / (2.0 * h) + m1 * t * t / (2.0 * h) + (v1 - v0) / h - (m1 - m0) * h / 6.0;
         let second = (m0 * a + m1 * t) / h;
         [value, first, second]
     }
@@ -153,7 +153,10 @@ impl ParametricSpline {
     /// The spline of knots and per-coordinate cubics, with its evaluation tables.
     fn assemble(s: Vec<f64>, y: Cubic, z: Cubic) -> ParametricSpline {
         let intervals = s.len().saturating_sub(1);
-        let ok = y.value.len() == s.len() && y.second.len() == s.len() && z.value.len() == s.len() && z.second.len() == s.len();
+        let ok = y.value.len() == s.len()
+            && y.second.len() == s.len()
+            && z.value.len() == s.len()
+            && z.second.len() == s.len();
         let coef: Vec<[f64; 8]> = if ok {
             (0..intervals)
                 .map(|i| {
@@ -171,7 +174,8 @@ impl ParametricSpline {
             // Two buckets per interval on average: most look-ups land on their interval at once.
             let count = 2 * intervals;
             let scale = count as f64 / length;
-            let start = (0..count).map(|b| interval_by_bisection(&s, b as f64 / scale) as u32).collect();
+            let start =
+                (0..count).map(|b| interval_by_bisection(&s, b as f64 / scale) as u32).collect();
             (scale, start)
         } else {
             (0.0, vec![])
@@ -226,7 +230,10 @@ impl ParametricSpline {
 
     /// The curve of fewer than two points: its point (or the origin) with zero derivatives.
     fn single_point(&self) -> CurvePoint {
-        let (y, z) = (self.y.value.first().copied().unwrap_or(0.0), self.z.value.first().copied().unwrap_or(0.0));
+        let (y, z) = (
+            self.y.value.first().copied().unwrap_or(0.0),
+            self.z.value.first().copied().unwrap_or(0.0),
+        );
         CurvePoint { y, z, dy: 0.0, dz: 0.0, ddy: 0.0, ddz: 0.0 }
     }
 
@@ -238,7 +245,11 @@ impl ParametricSpline {
             return self.single_point();
         }
         let s = s.clamp(0.0, self.length());
-        let i = if self.bucket_start.is_empty() { interval_by_bisection(&self.s, s) } else { self.locate(s) };
+        let i = if self.bucket_start.is_empty() {
+            interval_by_bisection(&self.s, s)
+        } else {
+            self.locate(s)
+        };
         let t = s - self.s[i];
         let c = &self.coef[i];
         // Horner in t; derivatives of the same polynomial.
@@ -325,11 +336,16 @@ mod tests {
     /// derivatives, at any parameter.
     #[test]
     fn single_point_and_empty_splines() {
-        for (y, z, at) in [(vec![0.002], vec![-0.001], [0.002, -0.001]), (vec![], vec![], [0.0, 0.0])] {
+        for (y, z, at) in
+            [(vec![0.002], vec![-0.001], [0.002, -0.001]), (vec![], vec![], [0.0, 0.0])]
+        {
             let sp = ParametricSpline::new(&y, &z);
             for s in [-1.0, 0.0, 0.5] {
                 for p in [sp.eval(s), sp.eval_reference(s)] {
-                    assert_eq!([p.y, p.z, p.dy, p.dz, p.ddy, p.ddz], [at[0], at[1], 0.0, 0.0, 0.0, 0.0]);
+                    assert_eq!(
+                        [p.y, p.z, p.dy, p.dz, p.ddy, p.ddz],
+                        [at[0], at[1], 0.0, 0.0, 0.0, 0.0]
+                    );
                 }
             }
         }
@@ -341,7 +357,11 @@ mod tests {
         let k = sp.knots();
         let mut out = vec![];
         for (i, &s) in k.iter().enumerate() {
-            out.extend([s, f64::from_bits(s.to_bits().saturating_sub(1)).max(0.0), f64::from_bits(s.to_bits() + 1)]);
+            out.extend([
+                s,
+                f64::from_bits(s.to_bits().saturating_sub(1)).max(0.0),
+                f64::from_bits(s.to_bits() + 1),
+            ]);
             if i + 1 < k.len() {
                 out.extend((1..8).map(|j| s + (k[i + 1] - s) * j as f64 / 8.0));
             }
@@ -363,7 +383,14 @@ mod tests {
     fn interval_lookup_equals_bisection() {
         for sp in standard_splines() {
             let mut params = test_parameters(&sp);
-            params.extend([-1.0, -1e-300, 0.0, sp.length() * 2.0, f64::INFINITY, f64::NEG_INFINITY]);
+            params.extend([
+                -1.0,
+                -1e-300,
+                0.0,
+                sp.length() * 2.0,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            ]);
             for s in params {
                 assert_eq!(sp.interval(s), interval_by_bisection(sp.knots(), s), "s = {s:e}");
             }
@@ -399,7 +426,10 @@ mod tests {
     fn deserialized_spline_evaluates_identically() {
         for sp in standard_splines() {
             let text = serde_json::to_string(&sp).unwrap();
-            assert!(!text.contains("coef") && !text.contains("bucket"), "evaluation tables are not serialized");
+            assert!(
+                !text.contains("coef") && !text.contains("bucket"),
+                "evaluation tables are not serialized"
+            );
             let back: ParametricSpline = serde_json::from_str(&text).unwrap();
             for s in test_parameters(&sp) {
                 assert_eq!(sp.eval(s), back.eval(s), "s = {s:e}");

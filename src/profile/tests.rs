@@ -94,7 +94,11 @@ fn rail_60e1_matches_manchester_benchmark() {
             .map(|(y, z)| {
                 let d = ours.distance_to(y, z);
                 let zc = ours.z_at(y).unwrap_or(z);
-                if z < zc { -d } else { d }
+                if z < zc {
+                    -d
+                } else {
+                    d
+                }
             })
             .collect()
     };
@@ -160,7 +164,10 @@ fn rail_60e1_head_width() {
     let r = rail_60e1();
     let s_at = |target: f64, gauge: bool| {
         let idx: Vec<usize> = (0..r.y.len()).filter(|&i| (r.y[i] < 0.0) == gauge).collect();
-        let i = idx.iter().min_by(|&&a, &&b| (r.z[a] - target).abs().total_cmp(&(r.z[b] - target).abs())).unwrap();
+        let i = idx
+            .iter()
+            .min_by(|&&a, &&b| (r.z[a] - target).abs().total_cmp(&(r.z[b] - target).abs()))
+            .unwrap();
         r.y[*i]
     };
     let w = s_at(14.26e-3, false) - s_at(14.26e-3, true);
@@ -176,7 +183,9 @@ fn rail_60e1_head_width() {
 fn reference_files_load() {
     let Some(dir) = reference_dir() else { return };
     let prr = read_profile(&dir.join("MBench_UIC60_v3.prr"), ProfileKind::Rail).unwrap();
-    let ban = read_profile(&dir.join("MBench_UIC60_v3.ban"), ProfileKind::Rail).unwrap().flipped(true, false);
+    let ban = read_profile(&dir.join("MBench_UIC60_v3.ban"), ProfileKind::Rail)
+        .unwrap()
+        .flipped(true, false);
     let worst = ban.y.iter().zip(&ban.z).map(|(&y, &z)| prr.distance_to(y, z)).fold(0.0, f64::max);
     assert!(worst < 1e-9, "ban vs prr {worst}");
 
@@ -188,15 +197,20 @@ fn reference_files_load() {
     // The measured MiniProf wheel folds back at its flange tip (line 223 returns 0.6 mm in y)
     // and the measured rail at line 136 (0.01 mm back): measurement glitches. The strict
     // reader must say so, naming the line; the repairing reader drops those few points.
-    for (file, kind, line) in [("Car7216_0001r.whl", ProfileKind::Wheel, 223), ("avg_HR.BAN", ProfileKind::Rail, 136)] {
+    for (file, kind, line) in
+        [("Car7216_0001r.whl", ProfileKind::Wheel, 223), ("avg_HR.BAN", ProfileKind::Rail, 136)]
+    {
         let err = read_profile(&dir.join(file), kind).unwrap_err();
         assert_eq!(err.line, Some(line), "{err}");
         assert!(err.reason.contains("folded"), "{err}");
         let (_, dropped) = super::readers::read_profile_with(&dir.join(file), kind, true).unwrap();
         assert!(dropped.contains(&line) && dropped.len() <= 3, "{file}: dropped {dropped:?}");
     }
-    for (file, hmin, hmax) in [("worn_high_mileage.prw", 0.025, 0.045), ("Car7216_0001r.whl", 0.025, 0.040)] {
-        let w = super::readers::read_profile_with(&dir.join(file), ProfileKind::Wheel, true).unwrap().0;
+    for (file, hmin, hmax) in
+        [("worn_high_mileage.prw", 0.025, 0.045), ("Car7216_0001r.whl", 0.025, 0.040)]
+    {
+        let w =
+            super::readers::read_profile_with(&dir.join(file), ProfileKind::Wheel, true).unwrap().0;
         let zmax = w.z.iter().cloned().fold(f64::MIN, f64::max);
         let zmed = {
             let mut s = w.z.clone();
@@ -204,7 +218,11 @@ fn reference_files_load() {
             s[s.len() / 2]
         };
         let h = zmax - zmed;
-        println!("{file}: {} points, flange stands {:.2} mm out from the median tread", w.y.len(), h * 1e3);
+        println!(
+            "{file}: {} points, flange stands {:.2} mm out from the median tread",
+            w.y.len(),
+            h * 1e3
+        );
         assert!((hmin..hmax).contains(&h), "{file}: flange height {h}");
     }
     let ours = s1002();
@@ -214,15 +232,23 @@ fn reference_files_load() {
         // varies the tread: on the flange within 0.05 mm (observed: 0.044 mm on the nearly
         // vertical flange back near S = -68.5, below 1 um from S = -65 mm on). Its last 1 mm
         // of flange back (S < -69 mm) departs by up to 0.12 mm: not compared.
-        let worst = w
-            .y
-            .iter()
-            .zip(&w.z)
-            .filter(|(&y, _)| (-0.069..-0.040).contains(&y))
-            .map(|(&y, &z)| ours.distance_to(y, z))
-            .fold(0.0, f64::max);
-        let iw = (0..w.y.len()).filter(|&i| (-0.069..-0.040).contains(&w.y[i])).max_by(|&a, &b| ours.distance_to(w.y[a], w.z[a]).total_cmp(&ours.distance_to(w.y[b], w.z[b]))).unwrap();
-        println!("{f}: flange vs S1002 max distance {:.4} mm at y = {:.3} mm", worst * 1e3, w.y[iw] * 1e3);
+        let worst =
+            w.y.iter()
+                .zip(&w.z)
+                .filter(|(&y, _)| (-0.069..-0.040).contains(&y))
+                .map(|(&y, &z)| ours.distance_to(y, z))
+                .fold(0.0, f64::max);
+        let iw = (0..w.y.len())
+            .filter(|&i| (-0.069..-0.040).contains(&w.y[i]))
+            .max_by(|&a, &b| {
+                ours.distance_to(w.y[a], w.z[a]).total_cmp(&ours.distance_to(w.y[b], w.z[b]))
+            })
+            .unwrap();
+        println!(
+            "{f}: flange vs S1002 max distance {:.4} mm at y = {:.3} mm",
+            worst * 1e3,
+            w.y[iw] * 1e3
+        );
         assert!(worst < 0.05e-3, "{f}: {worst}");
     }
     for f in ["SUIC519A.dat", "avg_HR.BAN"] {
@@ -231,14 +257,18 @@ fn reference_files_load() {
         let ztop = r.z.iter().cloned().fold(f64::MAX, f64::min);
         // The head top is interior and at least one end (the measured gauge face) lies more
         // than 10 mm below it (avg_HR.BAN covers only part of the field side).
-        assert!(r.z[0] > ztop && r.z[n - 1] > ztop && r.z[0].max(r.z[n - 1]) > ztop + 10e-3, "{f}: head top not above the ends");
+        assert!(
+            r.z[0] > ztop && r.z[n - 1] > ztop && r.z[0].max(r.z[n - 1]) > ztop + 10e-3,
+            "{f}: head top not above the ends"
+        );
     }
 }
 
 /// Malformed files give errors naming the file, the line and the reason.
 #[test]
 fn malformed_files_are_rejected() {
-    let good: String = (0..12).map(|i| format!("{} {}\n", i as f64 * 2.0, 0.01 * i as f64)).collect();
+    let good: String =
+        (0..12).map(|i| format!("{} {}\n", i as f64 * 2.0, 0.01 * i as f64)).collect();
     let cases: Vec<(&str, String, Option<usize>, &str)> = vec![
         ("none.txt", "# nothing\n\n".into(), None, "no numbers"),
         ("few.txt", "0 0\n1 0\n2 0\n".into(), None, "at least 10"),
@@ -247,7 +277,12 @@ fn malformed_files_are_rejected() {
         ("dup.txt", good.replace("6 0.03\n", "6 0.03\n6 0.03\n"), Some(5), "duplicate"),
         ("fold.txt", good.replace("8 0.04", "3 0.04"), Some(5), "folded"),
         ("metres.txt", format!("# units: m\n{good}"), None, "wrong units"),
-        ("micro.txt", (0..12).map(|i| format!("{} 0\n", i as f64 * 1e-3)).collect(), None, "wrong units"),
+        (
+            "micro.txt",
+            (0..12).map(|i| format!("{} 0\n", i as f64 * 1e-3)).collect(),
+            None,
+            "wrong units",
+        ),
     ];
     for (name, text, line, reason) in cases {
         let path = temp_file(name, &text);
@@ -298,7 +333,8 @@ fn resolve_names_and_orientation() {
 fn worn_profile_offsets_along_normal() {
     let y: Vec<f64> = (0..201).map(|i| -0.02 + 0.0002 * i as f64).collect();
     let z: Vec<f64> = y.iter().map(|&v| 0.3 - (0.09 - v * v).sqrt()).collect();
-    let rail = Profile::from_points("crown", ProfileKind::Rail, ProfileSide::Either, y, z, &[]).unwrap();
+    let rail =
+        Profile::from_points("crown", ProfileKind::Rail, ProfileSide::Either, y, z, &[]).unwrap();
     let worn = rail.worn(&|_y: f64| 1e-3).unwrap();
     let s = worn.param_at_y(0.0).unwrap();
     let p = worn.at(s);

@@ -10,12 +10,7 @@ const WHEEL_LOAD: f64 = 56_050.0;
 
 fn single_load(vertical: f64, lateral: f64, offset: f64) -> WheelForces {
     let mut f = WheelForces::default();
-    f[0][0] = WheelRailForce {
-        vertical,
-        lateral,
-        contact_offset: offset,
-        roll_moment: 0.0,
-    };
+    f[0][0] = WheelRailForce { vertical, lateral, contact_offset: offset, roll_moment: 0.0 };
     f
 }
 
@@ -23,9 +18,7 @@ fn single_load(vertical: f64, lateral: f64, offset: f64) -> WheelForces {
 fn deflection_under_wheel(p: TrackParams) -> f64 {
     let t = FlexibleTrack::centred(p, 1.25).unwrap();
     let q = static_deflection(&t, &single_load(WHEEL_LOAD, 0.0, 0.0)).unwrap();
-    t.rail_under_wheels(&q, &vec![0.0; q.len()])[0][0]
-        .offset
-        .vertical
+    t.rail_under_wheels(&q, &vec![0.0; q.len()])[0][0].offset.vertical
 }
 
 /// Winkler beam: w0 = P beta / (2 k), beta = (k / 4 EI)^(1/4) (Hetenyi 1946; Timoshenko).
@@ -52,25 +45,16 @@ fn static_deflection_matches_winkler_beam_within_10_percent() {
     let p = TrackParams::default();
     let w = deflection_under_wheel(p.clone());
     let w_ref = winkler_deflection(&p, WHEEL_LOAD);
-    println!(
-        "default track: w0 = {w:.4e} m, Winkler {w_ref:.4e} m, ratio {:.4}",
-        w / w_ref
-    );
+    println!("default track: w0 = {w:.4e} m, Winkler {w_ref:.4e} m, ratio {:.4}", w / w_ref);
     // The ballast shear springs spread the load (Winkler ignores them): about -6 %.
     assert!((w / w_ref - 1.0).abs() < 0.10, "w0 {w} vs Winkler {w_ref}");
     // Without the shear coupling the discrete supports are a Winkler foundation: the
     // deflection agrees to within 2 % (discrete 0.6 m supports against a continuous one).
-    let p0 = TrackParams {
-        ballast_shear_stiffness: 0.0,
-        ..TrackParams::default()
-    };
+    let p0 = TrackParams { ballast_shear_stiffness: 0.0, ..TrackParams::default() };
     let w0 = deflection_under_wheel(p0.clone());
     let w0_ref = winkler_deflection(&p0, WHEEL_LOAD);
     println!("no shear springs: w0 = {w0:.4e} m, Winkler {w0_ref:.4e} m");
-    assert!(
-        (w0 / w0_ref - 1.0).abs() < 0.02,
-        "w0 {w0} vs Winkler {w0_ref}"
-    );
+    assert!((w0 / w0_ref - 1.0).abs() < 0.02, "w0 {w0} vs Winkler {w0_ref}");
 }
 
 #[test]
@@ -81,32 +65,21 @@ fn static_deflection_converges_with_mode_count() {
     // terms fall as 1/k^2): doubling the modes changes them by < 3 % (measured 1.2 % and
     // 2.1 %; see `torsion_modal_convergence_study`).
     let w120 = deflection_under_wheel(TrackParams::default());
-    let w240 = deflection_under_wheel(TrackParams {
-        mode_count: 240,
-        ..TrackParams::default()
-    });
+    let w240 = deflection_under_wheel(TrackParams { mode_count: 240, ..TrackParams::default() });
     let change = (w240 / w120 - 1.0).abs();
     println!("w0(120 modes) = {w120:.6e}, w0(240) = {w240:.6e}, change {change:.2e}");
     assert!(change < 0.01);
     let head = |modes: usize| {
         let t = FlexibleTrack::centred(
-            TrackParams {
-                mode_count: modes,
-                ..TrackParams::default()
-            },
+            TrackParams { mode_count: modes, ..TrackParams::default() },
             1.25,
         )
         .unwrap();
-        let q = t
-            .static_deflection(&single_load(WHEEL_LOAD, 20_000.0, 0.012))
-            .unwrap();
+        let q = t.static_deflection(&single_load(WHEEL_LOAD, 20_000.0, 0.012)).unwrap();
         t.rail_under_wheels(&q, &vec![0.0; q.len()])[0][0].offset
     };
     let (a, b) = (head(120), head(240));
-    let (dl, dr) = (
-        (b.lateral / a.lateral - 1.0).abs(),
-        (b.roll / a.roll - 1.0).abs(),
-    );
+    let (dl, dr) = ((b.lateral / a.lateral - 1.0).abs(), (b.roll / a.roll - 1.0).abs());
     println!("combined load: lateral change {dl:.3e}, roll change {dr:.3e}");
     assert!(dl < 0.03 && dr < 0.03);
 }
@@ -159,40 +132,21 @@ fn receptance_shows_the_pinned_pinned_resonance() {
     let seat_x = t.sleeper_positions()[29];
     let mid = vertical_receptance(&t, seat_x + 0.5 * p.sleeper_spacing, &freqs).unwrap();
     let seat = vertical_receptance(&t, seat_x, &freqs).unwrap();
-    let peak = (0..freqs.len())
-        .max_by(|&a, &b| mid[a].abs().total_cmp(&mid[b].abs()))
-        .unwrap();
-    println!(
-        "pinned-pinned: analytic {f_pp:.1} Hz, mid-span peak {} Hz",
-        freqs[peak]
-    );
+    let peak = (0..freqs.len()).max_by(|&a, &b| mid[a].abs().total_cmp(&mid[b].abs())).unwrap();
+    println!("pinned-pinned: analytic {f_pp:.1} Hz, mid-span peak {} Hz", freqs[peak]);
     for (i, f) in freqs.iter().enumerate() {
-        println!(
-            "{f:7.1} Hz  mid {:.3e}  seat {:.3e} m/N",
-            mid[i].abs(),
-            seat[i].abs()
-        );
+        println!("{f:7.1} Hz  mid {:.3e}  seat {:.3e} m/N", mid[i].abs(), seat[i].abs());
     }
     // The peak between sleepers lies within 2 % of the analytic value (grid step 25 Hz).
     assert!((freqs[peak] / f_pp - 1.0).abs() < 0.02);
     // It is a resonance: at least 3 times the receptance 200 Hz below it.
-    let below = freqs
-        .iter()
-        .position(|&f| f >= freqs[peak] - 200.0)
-        .unwrap();
+    let below = freqs.iter().position(|&f| f >= freqs[peak] - 200.0).unwrap();
     assert!(mid[peak].abs() > 3.0 * mid[below].abs());
     // Above a rail seat the mode has a node: no peak there, the seat receptance is at least 3
     // times smaller than mid-span's at the resonance.
     assert!(seat[peak].abs() * 3.0 < mid[peak].abs());
     // With too few modes (N = 50 < 60) the resonance is absent from the band.
-    let t50 = FlexibleTrack::centred(
-        TrackParams {
-            mode_count: 50,
-            ..p
-        },
-        1.25,
-    )
-    .unwrap();
+    let t50 = FlexibleTrack::centred(TrackParams { mode_count: 50, ..p }, 1.25).unwrap();
     let mid50 = vertical_receptance(&t50, seat_x + 0.3, &freqs).unwrap();
     let peak50 = mid50.iter().map(|z| z.abs()).fold(0.0, f64::max);
     assert!(peak50 < 0.5 * mid[peak].abs());
@@ -209,14 +163,9 @@ fn receptance_at_zero_frequency_is_the_static_deflection() {
     f[1][0].vertical = 1.0;
     f[1][1].vertical = 1.0;
     let q = static_deflection(&t, &f).unwrap();
-    let w = t.rail_under_wheels(&q, &vec![0.0; q.len()])[1][0]
-        .offset
-        .vertical;
+    let w = t.rail_under_wheels(&q, &vec![0.0; q.len()])[1][0].offset.vertical;
     let r = vertical_receptance(&t, x, &[0.0]).unwrap()[0];
-    println!(
-        "static {w:.6e} m/N, receptance(0) {:.6e} {:.1e}i m/N",
-        r.re, r.im
-    );
+    println!("static {w:.6e} m/N, receptance(0) {:.6e} {:.1e}i m/N", r.re, r.im);
     assert!((r.re / w - 1.0).abs() < 1e-6 && r.im.abs() < 1e-9 * w);
 }
 
@@ -277,14 +226,7 @@ fn highest_frequency_bounds_the_top_rail_mode() {
     );
     assert!(w >= top * (1.0 - 1e-12) && w < 1.01 * top);
     // Halving the modes lowers it (not hard-coded): by (60/120)^2 within 5 %.
-    let t60 = FlexibleTrack::centred(
-        TrackParams {
-            mode_count: 60,
-            ..p
-        },
-        1.25,
-    )
-    .unwrap();
+    let t60 = FlexibleTrack::centred(TrackParams { mode_count: 60, ..p }, 1.25).unwrap();
     let r = t60.max_circular_frequency() / w;
     assert!((r / 0.25 - 1.0).abs() < 0.05, "ratio {r}");
 }
@@ -295,12 +237,8 @@ fn rail_velocity_under_wheels_is_the_rate_of_the_offset() {
     // exactly (to rounding, 1e-9 relative), for every wheel and component.
     let t = FlexibleTrack::new(TrackParams::default(), [[19.3, 19.25], [16.8, 16.75]]).unwrap();
     let n = t.dof();
-    let q: Vec<f64> = (0..n)
-        .map(|i| 1e-5 * (((i * 37) % 101) as f64 - 50.0) / 50.0)
-        .collect();
-    let v: Vec<f64> = (0..n)
-        .map(|i| 1e-3 * (((i * 53) % 97) as f64 - 48.0) / 48.0)
-        .collect();
+    let q: Vec<f64> = (0..n).map(|i| 1e-5 * (((i * 37) % 101) as f64 - 50.0) / 50.0).collect();
+    let v: Vec<f64> = (0..n).map(|i| 1e-3 * (((i * 53) % 97) as f64 - 48.0) / 48.0).collect();
     let h = 1e-3;
     let q2: Vec<f64> = q.iter().zip(&v).map(|(q, v)| q + h * v).collect();
     let (a, b) = (t.rail_under_wheels(&q, &v), t.rail_under_wheels(&q2, &v));
@@ -312,11 +250,7 @@ fn rail_velocity_under_wheels_is_the_rate_of_the_offset() {
                 (m2.offset.vertical - m.offset.vertical, m.velocity.vertical),
                 (m2.offset.roll - m.offset.roll, m.velocity.roll),
             ] {
-                assert!(
-                    (d - h * r).abs() <= 1e-9 * (h * r).abs().max(1e-12),
-                    "{d} vs {}",
-                    h * r
-                );
+                assert!((d - h * r).abs() <= 1e-9 * (h * r).abs().max(1e-12), "{d} vs {}", h * r);
             }
         }
     }
@@ -325,11 +259,7 @@ fn rail_velocity_under_wheels_is_the_rate_of_the_offset() {
 #[test]
 fn bad_wheel_positions_are_refused() {
     let e = FlexibleTrack::new(TrackParams::default(), [[18.0, 36.5], [16.0, 16.0]]).unwrap_err();
-    assert!(
-        e.message.contains("wheelset 0") && e.message.contains("36.5"),
-        "{}",
-        e.message
-    );
+    assert!(e.message.contains("wheelset 0") && e.message.contains("36.5"), "{}", e.message);
     let e = FlexibleTrack::new(TrackParams::default(), [[f64::NAN, 1.0], [1.0, 1.0]]).unwrap_err();
     assert!(e.message.contains("NaN"));
     // State vectors of the wrong length give NaN accelerations instead of a panic.
@@ -337,14 +267,8 @@ fn bad_wheel_positions_are_refused() {
     let mut acc = vec![0.0; 10];
     t.accelerations(&[0.0; 10], &[0.0; 10], &WheelForces::default(), &mut acc);
     assert!(acc.iter().all(|a| a.is_nan()));
-    let p = TrackParams {
-        rail_mass_per_length: 0.0,
-        ..TrackParams::default()
-    };
-    assert!(FlexibleTrack::centred(p, 1.25)
-        .unwrap_err()
-        .message
-        .contains("rail_mass_per_length"));
+    let p = TrackParams { rail_mass_per_length: 0.0, ..TrackParams::default() };
+    assert!(FlexibleTrack::centred(p, 1.25).unwrap_err().message.contains("rail_mass_per_length"));
 }
 
 #[test]
@@ -359,20 +283,13 @@ fn lateral_and_torsion_deflections_match_elastic_foundation_solutions() {
     // ballast, is neglected), and the torsion bar on a rotational Winkler foundation gives
     // theta0 = M / (2 sqrt(GK k_theta)) (the same differential equation, second order).
     // Tolerance 10 % (discrete supports: the torsional decay length is only about 1 m).
-    let p = TrackParams {
-        shear_centre_height: 0.0,
-        ..TrackParams::default()
-    };
+    let p = TrackParams { shear_centre_height: 0.0, ..TrackParams::default() };
     let t = FlexibleTrack::centred(p.clone(), 1.25).unwrap();
     let h = t.head_lever();
     let fy = 20_000.0;
     let mut f = WheelForces::default();
     for wheel in f[0].iter_mut() {
-        *wheel = WheelRailForce {
-            lateral: fy,
-            roll_moment: -h * fy,
-            ..Default::default()
-        };
+        *wheel = WheelRailForce { lateral: fy, roll_moment: -h * fy, ..Default::default() };
     }
     let q = static_deflection(&t, &f).unwrap();
     let m = t.rail_under_wheels(&q, &vec![0.0; q.len()])[0][0].offset;
@@ -387,10 +304,7 @@ fn lateral_and_torsion_deflections_match_elastic_foundation_solutions() {
         m.roll
     );
     assert!((y / y_ref - 1.0).abs() < 0.10);
-    assert!(
-        m.roll.abs() < 1e-3 * y.abs() / h,
-        "pure lateral load must not roll the rail"
-    );
+    assert!(m.roll.abs() < 1e-3 * y.abs() / h, "pure lateral load must not roll the rail");
 
     let moment = 2_000.0;
     let f = {
@@ -418,18 +332,12 @@ fn torsion_modal_convergence_study() {
     let mut last = 0.0;
     let mut th_ref = 0.0;
     for n in [120, 240, 480, 960] {
-        let p = TrackParams {
-            shear_centre_height: 0.0,
-            mode_count: n,
-            ..TrackParams::default()
-        };
+        let p = TrackParams { shear_centre_height: 0.0, mode_count: n, ..TrackParams::default() };
         let t = FlexibleTrack::centred(p.clone(), 1.25).unwrap();
         let mut f = WheelForces::default();
         f[0][0].roll_moment = 2000.0;
         let q = static_deflection(&t, &f).unwrap();
-        let th = t.rail_under_wheels(&q, &vec![0.0; q.len()])[0][0]
-            .offset
-            .roll;
+        let th = t.rail_under_wheels(&q, &vec![0.0; q.len()])[0][0].offset.roll;
         let k_theta =
             p.fastening_vertical_stiffness * p.pad_spring_offset.powi(2) / p.sleeper_spacing;
         th_ref = 2000.0 / (2.0 * (p.torsional_stiffness * k_theta).sqrt());
@@ -437,10 +345,7 @@ fn torsion_modal_convergence_study() {
             "N = {n:4}: theta0 = {th:.5e} rad, analytic {th_ref:.5e}, ratio {:.4}",
             th / th_ref
         );
-        assert!(
-            th > last,
-            "the rotation grows monotonically with the mode count"
-        );
+        assert!(th > last, "the rotation grows monotonically with the mode count");
         last = th;
     }
     // With 960 modes within 3 % of the continuous-foundation solution.
@@ -499,9 +404,7 @@ fn track_and_parameters_round_trip_through_serde() {
     // An out-of-range value in a file is refused with its name.
     let bad = json.replace("\"sleeper_mass\":251.0", "\"sleeper_mass\":-5.0");
     assert_ne!(bad, json);
-    let e = serde_json::from_str::<FlexibleTrack>(&bad)
-        .unwrap_err()
-        .to_string();
+    let e = serde_json::from_str::<FlexibleTrack>(&bad).unwrap_err().to_string();
     assert!(e.contains("sleeper_mass"), "{e}");
     // A parameter file may give only the values it changes; unknown names are refused.
     let p: TrackParams = serde_json::from_str("{\"mode_count\": 60}").unwrap();
@@ -549,7 +452,6 @@ fn zhai_scheme_energy_error_is_bounded_without_drift() {
     assert!((last - first).abs() < 5e-4);
     assert!(max < 1e-2);
 }
-
 
 /// The track's damping rate for the step (`TrackModel::max_damping_rate`, Lanczos) against the
 /// largest eigenvalue of the dense M^-1/2 C M^-1/2 (20 modes, 415 DOFs): not below it, and above

@@ -30,8 +30,8 @@
 
 use std::sync::{Mutex, OnceLock};
 
-use super::params::{TrackError, TrackParams};
 use super::kernels::{dots6, dots_wheels, padded_len, slot, SupportBasis, FIELDS, WHEELS};
+use super::params::{TrackError, TrackParams};
 use super::{RailMotion, TrackModel, WheelForces};
 use crate::geometry::RailOffset;
 
@@ -125,10 +125,7 @@ impl TryFrom<TrackSetup> for FlexibleTrack {
 
 impl From<FlexibleTrack> for TrackSetup {
     fn from(t: FlexibleTrack) -> Self {
-        TrackSetup {
-            params: t.params,
-            wheel_positions: t.wheel_x,
-        }
+        TrackSetup { params: t.params, wheel_positions: t.wheel_x }
     }
 }
 
@@ -205,17 +202,11 @@ impl FlexibleTrack {
             }
         }
         let n = params.mode_count;
-        let layout = DofLayout {
-            modes: n,
-            sleepers: params.sleeper_count,
-        };
+        let layout = DofLayout { modes: n, sleepers: params.sleeper_count };
         let sleeper_x = params.sleeper_positions();
         let basis = SupportBasis::new(&sleeper_x, l, n);
-        let phi_wheel: Vec<f64> = wheel_x
-            .iter()
-            .flatten()
-            .flat_map(|&x| mode_row(x, l, n))
-            .collect();
+        let phi_wheel: Vec<f64> =
+            wheel_x.iter().flatten().flat_map(|&x| mode_row(x, l, n)).collect();
 
         let half_l = 0.5 * l;
         let mut modal_stiffness = vec![0.0; 3 * n];
@@ -447,7 +438,8 @@ impl FlexibleTrack {
                     // at the head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
                     let moment =
                         f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
-                    for (m, g) in [(VERTICAL, f.vertical), (LATERAL, f.lateral), (TORSION, moment)] {
+                    for (m, g) in [(VERTICAL, f.vertical), (LATERAL, f.lateral), (TORSION, moment)]
+                    {
                         axpy(row, g, &mut out[(b + m) * n..(b + m + 1) * n]);
                     }
                 }
@@ -594,9 +586,7 @@ impl TrackModel for FlexibleTrack {
     /// then cached): at least the true highest natural frequency, which for the defaults is
     /// the top vertical bending mode, sqrt(EI/m) (N pi / L)^2 (about 5.8 kHz for N = 120).
     fn max_circular_frequency(&self) -> f64 {
-        *self
-            .omega_max
-            .get_or_init(|| self.gershgorin_bound(false).sqrt())
+        *self.omega_max.get_or_init(|| self.gershgorin_bound(false).sqrt())
     }
 
     /// A Gershgorin bound of the largest eigenvalue of M^-1/2 C M^-1/2 (computed on first use,

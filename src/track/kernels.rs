@@ -70,7 +70,9 @@ fn dots6_portable(row: &[f64], f: &[f64]) -> [f64; FIELDS] {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn dots6_avx(row: &[f64], f: &[f64]) -> [f64; FIELDS] {
-    use std::arch::x86_64::{_mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+    use std::arch::x86_64::{
+        _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd,
+    };
     let mut acc = [_mm256_setzero_pd(); FIELDS];
     for (r, g) in row.chunks_exact(LANES).zip(f.chunks_exact(LANES * FIELDS)) {
         // SAFETY: `r` holds 4 and `g` 24 doubles (chunks_exact), so every load is in bounds.
@@ -141,7 +143,9 @@ fn dots_wheels_portable(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS]; 2
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
 unsafe fn dots_wheels_avx(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS]; 2] {
-    use std::arch::x86_64::{_mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+    use std::arch::x86_64::{
+        _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd,
+    };
     let n = a.len();
     assert!(rows.len() >= WHEELS * n && c.len() >= n, "dots_wheels: rows or c too short");
     let mut acc = [[_mm256_setzero_pd(); WHEELS]; 2];
@@ -260,11 +264,13 @@ mod tests {
     #[test]
     fn avx_and_portable_kernels_agree_bit_for_bit() {
         let row: Vec<f64> = (0..64).map(|i| ((i * 31 % 17) as f64 - 8.3).sin()).collect();
-        let f: Vec<f64> = (0..64 * FIELDS).map(|i| ((i * 13 % 29) as f64 * 0.37).cos() * 1e3).collect();
+        let f: Vec<f64> =
+            (0..64 * FIELDS).map(|i| ((i * 13 % 29) as f64 * 0.37).cos() * 1e3).collect();
         let portable = dots6_portable(&row, &f);
         assert_eq!(dots6(&row, &f).map(f64::to_bits), portable.map(f64::to_bits));
         for n in [120, 7] {
-            let rows: Vec<f64> = (0..WHEELS * n).map(|i| ((i * 7 % 23) as f64 * 0.11).sin()).collect();
+            let rows: Vec<f64> =
+                (0..WHEELS * n).map(|i| ((i * 7 % 23) as f64 * 0.11).sin()).collect();
             let (a, c) = (&f[..n], &f[n..2 * n]);
             let bits = |x: [[f64; WHEELS]; 2]| x.map(|r| r.map(f64::to_bits));
             assert_eq!(bits(dots_wheels(&rows, a, c)), bits(dots_wheels_portable(&rows, a, c)));
@@ -302,9 +308,15 @@ mod tests {
             for (i, &xi) in x.iter().enumerate() {
                 let got = dots6(basis.support_row(i), &folded);
                 for (b, g) in got.iter().enumerate() {
-                    let terms = (0..modes).map(|k| (((k + 1) as f64 * std::f64::consts::PI * xi / l).sin(), field(k, b)));
-                    let (want, scale) = terms.fold((0.0, 0.0), |(s, m), (sn, f)| (s + sn * f, m + f.abs()));
-                    assert!((g - want).abs() <= 1e-12 * scale, "support {i} field {b}: {g} vs {want}");
+                    let terms = (0..modes).map(|k| {
+                        (((k + 1) as f64 * std::f64::consts::PI * xi / l).sin(), field(k, b))
+                    });
+                    let (want, scale) =
+                        terms.fold((0.0, 0.0), |(s, m), (sn, f)| (s + sn * f, m + f.abs()));
+                    assert!(
+                        (g - want).abs() <= 1e-12 * scale,
+                        "support {i} field {b}: {g} vs {want}"
+                    );
                 }
             }
             // Projection: sum_i sin(k pi x_i / L) g_i for every mode k.
@@ -315,13 +327,20 @@ mod tests {
                     seats[slot(i, b)] = load(i, b);
                 }
             }
-            let reduced: Vec<[f64; FIELDS]> = (0..basis.cols).map(|c| dots6(basis.column_row(c), &seats)).collect();
+            let reduced: Vec<[f64; FIELDS]> =
+                (0..basis.cols).map(|c| dots6(basis.column_row(c), &seats)).collect();
             for (k, &(c, sg)) in basis.fold.iter().enumerate() {
                 for (b, r) in reduced[c].iter().enumerate() {
                     let got = sg * r;
-                    let terms = x.iter().enumerate().map(|(i, &xi)| (((k + 1) as f64 * std::f64::consts::PI * xi / l).sin(), load(i, b)));
-                    let (want, scale) = terms.fold((0.0, 0.0), |(s, m), (sn, f)| (s + sn * f, m + f.abs()));
-                    assert!((got - want).abs() <= 1e-12 * scale, "mode {k} field {b}: {got} vs {want}");
+                    let terms = x.iter().enumerate().map(|(i, &xi)| {
+                        (((k + 1) as f64 * std::f64::consts::PI * xi / l).sin(), load(i, b))
+                    });
+                    let (want, scale) =
+                        terms.fold((0.0, 0.0), |(s, m), (sn, f)| (s + sn * f, m + f.abs()));
+                    assert!(
+                        (got - want).abs() <= 1e-12 * scale,
+                        "mode {k} field {b}: {got} vs {want}"
+                    );
                 }
             }
         }

@@ -24,10 +24,10 @@
 //! near the middle of the 36 m beams; the track moves with the vehicle.
 
 pub mod flexible;
+mod kernels;
 pub mod params;
 pub mod route;
 pub mod solve;
-mod kernels;
 
 pub use flexible::{DofLayout, FlexibleTrack};
 pub use params::{TrackError, TrackParams};

@@ -13,9 +13,7 @@ pub struct TrackError {
 
 impl TrackError {
     pub(crate) fn new(message: impl Into<String>) -> Self {
-        Self {
-            message: message.into(),
-        }
+        Self { message: message.into() }
     }
 }
 
@@ -154,9 +152,7 @@ fn check_range(name: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<(
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
     } else {
-        Err(TrackError::new(format!(
-            "{name} = {value} {unit} is out of range [{lo}, {hi}] {unit}"
-        )))
+        Err(TrackError::new(format!("{name} = {value} {unit} is out of range [{lo}, {hi}] {unit}")))
     }
 }
 
@@ -179,61 +175,28 @@ impl TrackParams {
         let positive: [(&str, f64, f64, f64, &str); 13] = [
             ("beam_length", self.beam_length, 1.0, 1000.0, "m"),
             ("youngs_modulus", self.youngs_modulus, 1e9, 1e12, "Pa"),
-            (
-                "rail_mass_per_length",
-                self.rail_mass_per_length,
-                1.0,
-                1000.0,
-                "kg/m",
-            ),
+            ("rail_mass_per_length", self.rail_mass_per_length, 1.0, 1000.0, "kg/m"),
             ("inertia_vertical", self.inertia_vertical, 1e-8, 1e-2, "m^4"),
             ("inertia_lateral", self.inertia_lateral, 1e-8, 1e-2, "m^4"),
-            (
-                "torsional_stiffness",
-                self.torsional_stiffness,
-                1e2,
-                1e9,
-                "N m^2",
-            ),
+            ("torsional_stiffness", self.torsional_stiffness, 1e2, 1e9, "N m^2"),
             ("polar_inertia", self.polar_inertia, 1e-8, 1e-2, "m^4"),
             ("rail_density", self.rail_density, 1000.0, 20000.0, "kg/m^3"),
             ("rail_height", self.rail_height, 0.05, 0.5, "m"),
             ("sleeper_spacing", self.sleeper_spacing, 0.1, 5.0, "m"),
             ("sleeper_mass", self.sleeper_mass, 1.0, 10000.0, "kg"),
-            (
-                "sleeper_roll_inertia",
-                self.sleeper_roll_inertia,
-                0.01,
-                1e5,
-                "kg m^2",
-            ),
+            ("sleeper_roll_inertia", self.sleeper_roll_inertia, 0.01, 1e5, "kg m^2"),
             ("ballast_mass", self.ballast_mass, 1.0, 1e5, "kg"),
         ];
         for (name, v, lo, hi, unit) in positive {
             check_range(name, v, lo, hi, unit)?;
         }
-        check_range(
-            "shear_centre_height",
-            self.shear_centre_height,
-            0.0,
-            self.rail_height,
-            "m",
-        )?;
+        check_range("shear_centre_height", self.shear_centre_height, 0.0, self.rail_height, "m")?;
         check_range("pad_spring_offset", self.pad_spring_offset, 0.0, 0.5, "m")?;
         check_range("rail_half_spacing", self.rail_half_spacing, 0.3, 2.0, "m")?;
         let springs: [(&str, f64); 12] = [
-            (
-                "fastening_vertical_stiffness",
-                self.fastening_vertical_stiffness,
-            ),
-            (
-                "fastening_vertical_damping",
-                self.fastening_vertical_damping,
-            ),
-            (
-                "fastening_lateral_stiffness",
-                self.fastening_lateral_stiffness,
-            ),
+            ("fastening_vertical_stiffness", self.fastening_vertical_stiffness),
+            ("fastening_vertical_damping", self.fastening_vertical_damping),
+            ("fastening_lateral_stiffness", self.fastening_lateral_stiffness),
             ("fastening_lateral_damping", self.fastening_lateral_damping),
             ("sleeper_lateral_stiffness", self.sleeper_lateral_stiffness),
             ("sleeper_lateral_damping", self.sleeper_lateral_damping),
@@ -245,11 +208,7 @@ impl TrackParams {
             ("ballast_shear_damping", self.ballast_shear_damping),
         ];
         for (name, v) in springs {
-            let unit = if name.ends_with("damping") {
-                "N s/m"
-            } else {
-                "N/m"
-            };
+            let unit = if name.ends_with("damping") { "N s/m" } else { "N/m" };
             check_range(name, v, 0.0, 1e12, unit)?;
         }
         // The sleepers must lie strictly inside the hinged beam.
@@ -269,9 +228,7 @@ impl TrackParams {
     pub fn sleeper_positions(&self) -> Vec<f64> {
         let span = (self.sleeper_count - 1) as f64 * self.sleeper_spacing;
         let first = 0.5 * (self.beam_length - span);
-        (0..self.sleeper_count)
-            .map(|i| first + i as f64 * self.sleeper_spacing)
-            .collect()
+        (0..self.sleeper_count).map(|i| first + i as f64 * self.sleeper_spacing).collect()
     }
 
     /// Equivalent vertical support stiffness per length of rail (N/m^2): pad, ballast and
@@ -302,33 +259,15 @@ mod tests {
 
     #[test]
     fn out_of_range_values_are_refused_with_name_and_range() {
-        let p = TrackParams {
-            ballast_stiffness: -1.0,
-            ..TrackParams::default()
-        };
+        let p = TrackParams { ballast_stiffness: -1.0, ..TrackParams::default() };
         let e = p.validate().unwrap_err().message;
-        assert!(
-            e.contains("ballast_stiffness") && e.contains("-1") && e.contains("[0"),
-            "{e}"
-        );
-        let p = TrackParams {
-            sleeper_count: 61,
-            ..TrackParams::default()
-        };
+        assert!(e.contains("ballast_stiffness") && e.contains("-1") && e.contains("[0"), "{e}");
+        let p = TrackParams { sleeper_count: 61, ..TrackParams::default() };
         let e = p.validate().unwrap_err().message;
-        assert!(
-            e.contains("sleeper_count") && e.contains("beam_length"),
-            "{e}"
-        );
-        let p = TrackParams {
-            mode_count: 0,
-            ..TrackParams::default()
-        };
+        assert!(e.contains("sleeper_count") && e.contains("beam_length"), "{e}");
+        let p = TrackParams { mode_count: 0, ..TrackParams::default() };
         assert!(p.validate().unwrap_err().message.contains("mode_count"));
-        let p = TrackParams {
-            youngs_modulus: f64::NAN,
-            ..TrackParams::default()
-        };
+        let p = TrackParams { youngs_modulus: f64::NAN, ..TrackParams::default() };
         assert!(p.validate().unwrap_err().message.contains("youngs_modulus"));
     }
 }

@@ -108,16 +108,10 @@ pub struct Complex {
 
 impl Complex {
     fn mul(self, o: Complex) -> Complex {
-        Complex {
-            re: self.re * o.re - self.im * o.im,
-            im: self.re * o.im + self.im * o.re,
-        }
+        Complex { re: self.re * o.re - self.im * o.im, im: self.re * o.im + self.im * o.re }
     }
     fn sub(self, o: Complex) -> Complex {
-        Complex {
-            re: self.re - o.re,
-            im: self.im - o.im,
-        }
+        Complex { re: self.re - o.re, im: self.im - o.im }
     }
     fn div(self, o: Complex) -> Complex {
         let d = o.re * o.re + o.im * o.im;
@@ -135,13 +129,10 @@ impl Complex {
 /// Solve A x = b in place (A row-major n x n, overwritten) by LU with partial pivoting.
 fn complex_solve(a: &mut [Complex], b: &mut [Complex], n: usize) -> Result<(), TrackError> {
     for c in 0..n {
-        let piv = (c..n)
-            .max_by(|&i, &j| a[i * n + c].abs().total_cmp(&a[j * n + c].abs()))
-            .unwrap_or(c);
+        let piv =
+            (c..n).max_by(|&i, &j| a[i * n + c].abs().total_cmp(&a[j * n + c].abs())).unwrap_or(c);
         if a[piv * n + c].abs() == 0.0 {
-            return Err(TrackError::new(
-                "receptance: singular dynamic stiffness matrix",
-            ));
+            return Err(TrackError::new("receptance: singular dynamic stiffness matrix"));
         }
         if piv != c {
             for k in 0..n {
@@ -186,9 +177,7 @@ pub fn vertical_receptance(
 ) -> Result<Vec<Complex>, TrackError> {
     let l = track.params().beam_length;
     if !(x.is_finite() && x > 0.0 && x < l) {
-        return Err(TrackError::new(format!(
-            "receptance: x = {x} m is out of range (0, {l}) m"
-        )));
+        return Err(TrackError::new(format!("receptance: x = {x} m is out of range (0, {l}) m")));
     }
     let lay = track.layout();
     let n = lay.modes;
@@ -239,25 +228,19 @@ pub fn vertical_receptance(
             e[i] = 0.0;
         }
     }
-    let shape: Vec<f64> = (1..=n)
-        .map(|k| (k as f64 * std::f64::consts::PI * x / l).sin())
-        .collect();
+    let shape: Vec<f64> =
+        (1..=n).map(|k| (k as f64 * std::f64::consts::PI * x / l).sin()).collect();
     let mut out = Vec::with_capacity(freqs_hz.len());
     let mut a = vec![Complex::default(); nred * nred];
     let mut b = vec![Complex::default(); nred];
     for &f in freqs_hz {
         if !(f.is_finite() && f >= 0.0) {
-            return Err(TrackError::new(format!(
-                "receptance: frequency {f} Hz must be >= 0"
-            )));
+            return Err(TrackError::new(format!("receptance: frequency {f} Hz must be >= 0")));
         }
         let w = 2.0 * std::f64::consts::PI * f;
         for i in 0..nred {
             for j in 0..nred {
-                a[i * nred + j] = Complex {
-                    re: kr[i * nred + j],
-                    im: w * cr[i * nred + j],
-                };
+                a[i * nred + j] = Complex { re: kr[i * nred + j], im: w * cr[i * nred + j] };
             }
             a[i * nred + i].re -= w * w * mr[i];
         }

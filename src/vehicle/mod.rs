@@ -143,23 +143,13 @@ impl FrameOffset {
 /// `u` = (lateral, vertical, roll, pitch, yaw) of the body; returns (x, y, z).
 fn point_motion(u: &[f64; 5], r: [f64; 3]) -> [f64; 3] {
     let (roll, pitch, yaw) = (u[2], u[3], u[4]);
-    [
-        pitch * r[2] - yaw * r[1],
-        u[0] + yaw * r[0] - roll * r[2],
-        u[1] + roll * r[1] - pitch * r[0],
-    ]
+    [pitch * r[2] - yaw * r[1], u[0] + yaw * r[0] - roll * r[2], u[1] + roll * r[1] - pitch * r[0]]
 }
 
 /// Generalised forces (lateral, vertical, roll, pitch, yaw) of a force F at offset r:
 /// (F_y, F_z, r x F).
 pub fn generalised(f: [f64; 3], r: [f64; 3]) -> [f64; 5] {
-    [
-        f[1],
-        f[2],
-        r[1] * f[2] - r[2] * f[1],
-        r[2] * f[0] - r[0] * f[2],
-        r[0] * f[1] - r[1] * f[0],
-    ]
+    [f[1], f[2], r[1] * f[2] - r[2] * f[1], r[2] * f[0] - r[0] * f[2], r[0] * f[1] - r[1] * f[0]]
 }
 
 /// A spring-damper joining a point of an upper body A to a point of a lower body B, with a

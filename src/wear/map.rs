@@ -38,11 +38,11 @@
 //! paper's element width): see [`super::remap`]. Smoothing each deposit (a linear operation)
 //! rather than the accumulated profile keeps N passes at scale 2s equal to 2N passes at scale s.
 
-use std::sync::{Mutex, MutexGuard};
 use super::remap::{add_strips, LateralGrid, StripDepths};
 use super::{
     check_finite, check_non_negative, check_positive, check_rail, invalid, WearError, RAILS,
 };
+use std::sync::{Mutex, MutexGuard};
 
 /// Parameters of the map (SI).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -95,11 +95,7 @@ impl WearMapParams {
         )?;
         check_non_negative("smoothing_width", self.smoothing_width)?;
         if self.max_step_depth.is_nan() || self.max_step_depth <= 0.0 {
-            return Err(invalid(
-                "max_step_depth",
-                self.max_step_depth,
-                "> 0 (infinity disables)",
-            ));
+            return Err(invalid("max_step_depth", self.max_step_depth, "> 0 (infinity disables)"));
         }
         let sections = self.count(self.s_end - self.s_begin, self.section_length);
         let lateral = self.count(self.y_max - self.y_min, self.lateral_step);
@@ -133,11 +129,7 @@ fn check_axis(begin: (&str, f64), end: (&str, f64), step: (&str, f64)) -> Result
     check_finite(begin.0, begin.1)?;
     check_finite(end.0, end.1)?;
     if end.1 <= begin.1 {
-        return Err(invalid(
-            end.0,
-            end.1,
-            &format!("> {} = {}", begin.0, begin.1),
-        ));
+        return Err(invalid(end.0, end.1, &format!("> {} = {}", begin.0, begin.1)));
     }
     check_positive(step.0, step.1)?;
     Ok(())
@@ -370,11 +362,7 @@ impl RailWearMap {
     }
 
     fn grid(&self) -> LateralGrid {
-        LateralGrid {
-            y0: self.params.y_min,
-            dy: self.params.lateral_step,
-            n: self.lateral,
-        }
+        LateralGrid { y0: self.params.y_min, dy: self.params.lateral_step, n: self.lateral }
     }
 
     /// Lateral cell centres (m): the y values of [`Self::depth_profile`].
@@ -413,11 +401,7 @@ impl RailWearMap {
         if i < self.sections {
             Ok(i)
         } else {
-            Err(invalid(
-                "section index",
-                i as f64,
-                &format!("0 .. {}", self.sections - 1),
-            ))
+            Err(invalid("section index", i as f64, &format!("0 .. {}", self.sections - 1)))
         }
     }
 
@@ -524,22 +508,15 @@ impl RailWearMap {
     /// The section-average depth increment (cell averages, m) of `strips` times `factor`.
     fn increment(&self, strips: &StripDepths, factor: f64) -> Result<Vec<f64>, WearError> {
         let mut inc = vec![0.0; self.lateral];
-        add_strips(
-            &self.grid(),
-            strips,
-            self.params.smoothing_width,
-            factor,
-            &mut inc,
-        )?;
+        add_strips(&self.grid(), strips, self.params.smoothing_width, factor, &mut inc)?;
         Ok(inc)
     }
 
     /// Largest value of `inc` and its cell index.
     fn max_of(inc: &[f64]) -> (f64, usize) {
-        inc.iter().enumerate().fold(
-            (0.0, 0),
-            |(m, km), (k, &v)| if v > m { (v, k) } else { (m, km) },
-        )
+        inc.iter()
+            .enumerate()
+            .fold((0.0, 0), |(m, km), (k, &v)| if v > m { (v, k) } else { (m, km) })
     }
 
     /// Number of equal sub-steps (>= 1) into which an update whose largest increment is
@@ -652,9 +629,7 @@ impl RailWearMap {
 
     /// Whether a pass is staged and not yet committed.
     pub fn has_pending(&self) -> bool {
-        self.pending_cover
-            .iter()
-            .any(|c| c.iter().any(|&x| x > 0.0))
+        self.pending_cover.iter().any(|c| c.iter().any(|&x| x > 0.0))
     }
 
     /// Drops the staged pass.
@@ -668,9 +643,7 @@ impl RailWearMap {
     /// The (rail, section) pairs with a staged sample.
     fn staged_sections(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
         (0..RAILS).flat_map(move |r| {
-            (0..self.sections)
-                .filter(move |&i| self.pending_cover[r][i] > 0.0)
-                .map(move |i| (r, i))
+            (0..self.sections).filter(move |&i| self.pending_cover[r][i] > 0.0).map(move |i| (r, i))
         })
     }
 
@@ -712,9 +685,8 @@ impl RailWearMap {
             let n = self.lateral;
             let range = section * n..(section + 1) * n;
             let mut sum = 0.0;
-            for (d, p) in self.depth[rail][range.clone()]
-                .iter_mut()
-                .zip(&mut self.pending[rail][range])
+            for (d, p) in
+                self.depth[rail][range.clone()].iter_mut().zip(&mut self.pending[rail][range])
             {
                 *d += scale * *p;
                 sum += scale * *p;
@@ -777,13 +749,22 @@ impl RailWearMap {
         if scale == 0.0 {
             return self.depth[rail][range].to_vec();
         }
-        self.depth[rail][range.clone()].iter().zip(&self.pending[rail][range]).map(|(d, p)| d + scale * p).collect()
+        self.depth[rail][range.clone()]
+            .iter()
+            .zip(&self.pending[rail][range])
+            .map(|(d, p)| d + scale * p)
+            .collect()
     }
 
     /// [`Self::section_figures`] as they would be were the staged pass committed now at `scale`
     /// ("this pass so far": the figures a user stepping through a pass sees grow; `scale` 0:
     /// the committed map alone). Lookups of the gap and U_wk still see only committed wear.
-    pub fn section_figures_with_staged(&self, rail: usize, s: f64, scale: f64) -> Result<SectionFigures, WearError> {
+    pub fn section_figures_with_staged(
+        &self,
+        rail: usize,
+        s: f64,
+        scale: f64,
+    ) -> Result<SectionFigures, WearError> {
         let rail = check_rail(rail)?;
         check_non_negative(format_args!("wear scale of the staged pass"), scale)?;
         let section = self.section_index(s)?;
@@ -798,7 +779,8 @@ impl RailWearMap {
             worn_area: depth.iter().sum::<f64>() * self.params.lateral_step,
             max_depth,
             y_of_max: self.grid().centre(k),
-            wheel_passes: self.wheel_passes[rail][section] + scale * self.pending_cover[rail][section],
+            wheel_passes: self.wheel_passes[rail][section]
+                + scale * self.pending_cover[rail][section],
             y: self.lateral_centres(),
             depth,
         })
@@ -844,9 +826,7 @@ mod tests {
 
     /// A realistic pass: 21 strips of 0.8 mm with a parabolic depth profile of peak `peak`.
     fn pass(offset: f64, peak: f64) -> StripDepths {
-        let y: Vec<f64> = (0..21)
-            .map(|j| offset + (j as f64 - 10.0) * 0.8e-3)
-            .collect();
+        let y: Vec<f64> = (0..21).map(|j| offset + (j as f64 - 10.0) * 0.8e-3).collect();
         let depth = (0..21)
             .map(|j| {
                 let u = (j as f64 - 10.0) / 8.0;
@@ -857,11 +837,7 @@ mod tests {
                 }
             })
             .collect();
-        StripDepths {
-            y,
-            depth,
-            width: 0.8e-3,
-        }
+        StripDepths { y, depth, width: 0.8e-3 }
     }
 
     /// Grid sizes: 20 sections of 0.5 m over 10 m, 400 cells of 0.2 mm over 80 mm; s_end in the
@@ -884,11 +860,7 @@ mod tests {
     #[test]
     fn n_passes_at_double_scale_equal_2n_passes() {
         let (mut a, mut b) = (map(), map());
-        let strips = [
-            pass(0.0, 0.3e-6),
-            pass(1.37e-3, 0.2e-6),
-            pass(-2.9e-3, 0.1e-6),
-        ];
+        let strips = [pass(0.0, 0.3e-6), pass(1.37e-3, 0.2e-6), pass(-2.9e-3, 0.1e-6)];
         let s = 1.5;
         for n in 0..30 {
             let st = &strips[n % 3];
@@ -896,19 +868,13 @@ mod tests {
             b.deposit(0, 104.1, st, s).unwrap();
             b.deposit(0, 104.1, st, s).unwrap();
         }
-        let (pa, pb) = (
-            a.section_profile(0, 8).unwrap(),
-            b.section_profile(0, 8).unwrap(),
-        );
+        let (pa, pb) = (a.section_profile(0, 8).unwrap(), b.section_profile(0, 8).unwrap());
         let max = pa.iter().cloned().fold(0.0, f64::max);
         assert!(max > 0.0);
         for (x, y) in pa.iter().zip(pb) {
             assert!((x - y).abs() <= 1e-12 * max, "{x:e} vs {y:e}");
         }
-        let (fa, fb) = (
-            a.section_figures(0, 104.1).unwrap(),
-            b.section_figures(0, 104.1).unwrap(),
-        );
+        let (fa, fb) = (a.section_figures(0, 104.1).unwrap(), b.section_figures(0, 104.1).unwrap());
         assert!((fa.worn_area - fb.worn_area).abs() <= 1e-12 * fa.worn_area);
         assert_eq!((fa.wheel_passes, fb.wheel_passes), (90.0, 90.0));
         assert_eq!((a.update_count(), b.update_count()), (30, 60));
@@ -939,10 +905,7 @@ mod tests {
             }
         }
         assert!(!a.has_pending());
-        let max = (0..2)
-            .flat_map(|r| a.depth[r].iter())
-            .cloned()
-            .fold(0.0, f64::max);
+        let max = (0..2).flat_map(|r| a.depth[r].iter()).cloned().fold(0.0, f64::max);
         assert!(max > 1e-7);
         for rail in 0..2 {
             for (x, y) in a.depth[rail].iter().zip(&b.depth[rail]) {
@@ -952,18 +915,12 @@ mod tests {
         // samples at s = 101.05 + 0.1 i: rail 0 gets the even i, 10 samples in sections 2..5,
         // i.e. 0.2 m of each 0.5 m section per pass (fraction 0.4 or 0.6 as they fall)
         let total: f64 = (0..20).map(|sec| a.wheel_passes(0, sec).unwrap()).sum();
-        assert!(
-            (total - 6.0 * 4.0 * 10.0 * 0.1 / 0.5).abs() < 1e-12,
-            "{total}"
-        );
+        assert!((total - 6.0 * 4.0 * 10.0 * 0.1 / 0.5).abs() < 1e-12, "{total}");
         // staged but not committed: lookups unchanged, discard drops it
         let before = a.clone();
         stage_pass(&mut a, 0);
         assert!(a.has_pending());
-        assert_eq!(
-            a.depth_profile(1, 101.3).unwrap(),
-            before.depth_profile(1, 101.3).unwrap()
-        );
+        assert_eq!(a.depth_profile(1, 101.3).unwrap(), before.depth_profile(1, 101.3).unwrap());
         a.discard_pass();
         assert!(a == before, "discard_pass did not restore the state");
     }
@@ -1018,19 +975,13 @@ mod tests {
         for k in 0..2000 {
             let y = yc[0] + (yc[399] - yc[0]) * k as f64 / 1999.0;
             let d = m.depth_at(1, s3, y).unwrap();
-            assert!(
-                (d - (alpha + beta * y)).abs() <= 1e-15 * alpha * 2.0,
-                "y {y}: {d:e}"
-            );
+            assert!((d - (alpha + beta * y)).abs() <= 1e-15 * alpha * 2.0, "y {y}: {d:e}");
         }
         assert_eq!(m.depth_at(1, s3, 0.05).unwrap(), 0.0);
         assert_eq!(m.depth_at(1, s3, -0.0401).unwrap(), 0.0);
         assert_eq!(m.depth_at(0, s3, 0.0).unwrap(), 0.0);
         // piecewise constant in s: same value anywhere in the section
-        assert_eq!(
-            m.depth_at(1, 101.5, 0.001).unwrap(),
-            m.depth_at(1, 101.99, 0.001).unwrap()
-        );
+        assert_eq!(m.depth_at(1, 101.5, 0.001).unwrap(), m.depth_at(1, 101.99, 0.001).unwrap());
         // smooth in s: the centre of section 3 (101.75) gives section 3, of 4 (102.25) section 4,
         // half way the mean
         let at = |s: f64| m.depth_at_smooth_s(1, s, 0.001).unwrap();
@@ -1057,26 +1008,15 @@ mod tests {
         .unwrap();
         let mut probe = free.clone();
         let max = probe.deposit(1, 2.0, &strips, 7.0).unwrap().max_increment;
-        let at_limit = WearMapParams {
-            max_step_depth: max,
-            ..free.params().clone()
-        };
+        let at_limit = WearMapParams { max_step_depth: max, ..free.params().clone() };
         let mut m = RailWearMap::new(at_limit.clone()).unwrap();
         assert!(m.deposit(1, 2.0, &strips, 7.0).is_ok());
         assert_eq!(m.sub_steps_needed(&strips, 7.0).unwrap(), 1);
         let below = f64::from_bits(max.to_bits() - 1);
-        let mut m = RailWearMap::new(WearMapParams {
-            max_step_depth: below,
-            ..at_limit
-        })
-        .unwrap();
+        let mut m = RailWearMap::new(WearMapParams { max_step_depth: below, ..at_limit }).unwrap();
         let before = m.clone();
         match m.deposit(1, 2.0, &strips, 7.0) {
-            Err(WearError::StepTooLarge {
-                sub_steps,
-                increment,
-                ..
-            }) => {
+            Err(WearError::StepTooLarge { sub_steps, increment, .. }) => {
                 assert_eq!(sub_steps, 2);
                 assert_eq!(increment, max);
             }
@@ -1084,11 +1024,9 @@ mod tests {
         }
         assert!(m == before, "a refused deposit changed the map");
         // a 3.5x too large update needs 4 sub-steps, which all pass
-        let mut m = RailWearMap::new(WearMapParams {
-            max_step_depth: max / 3.5,
-            ..free.params().clone()
-        })
-        .unwrap();
+        let mut m =
+            RailWearMap::new(WearMapParams { max_step_depth: max / 3.5, ..free.params().clone() })
+                .unwrap();
         let n = m.sub_steps_needed(&strips, 7.0).unwrap();
         assert_eq!(n, 4);
         for _ in 0..n {
@@ -1101,14 +1039,8 @@ mod tests {
     /// Smoothing preserves the worn area exactly (relative 1e-12) and lowers the maximum depth.
     #[test]
     fn smoothing_preserves_area_and_lowers_maximum() {
-        let raw = WearMapParams {
-            smoothing_width: 0.0,
-            ..WearMapParams::over(0.0, 5.0)
-        };
-        let (mut a, mut b) = (
-            RailWearMap::new(raw.clone()).unwrap(),
-            map_with(raw, 0.8e-3),
-        );
+        let raw = WearMapParams { smoothing_width: 0.0, ..WearMapParams::over(0.0, 5.0) };
+        let (mut a, mut b) = (RailWearMap::new(raw.clone()).unwrap(), map_with(raw, 0.8e-3));
         // a spiky pass: one strip much deeper than its neighbours
         let mut strips = pass(0.31e-3, 0.5e-6);
         strips.depth[12] = 3e-6;
@@ -1137,9 +1069,7 @@ mod tests {
         v["depth"][1][5] = serde_json::json!(0.0);
         assert!(serde_json::from_value::<RailWearMap>(v.clone()).is_ok());
         v["depth"][0].as_array_mut().unwrap().pop();
-        let e = serde_json::from_value::<RailWearMap>(v.clone())
-            .unwrap_err()
-            .to_string();
+        let e = serde_json::from_value::<RailWearMap>(v.clone()).unwrap_err().to_string();
         assert!(e.contains("depth[0] length"), "{e}");
         let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
         v["params"]["lateral_step"] = serde_json::json!(0.0);
@@ -1147,11 +1077,7 @@ mod tests {
     }
 
     fn map_with(p: WearMapParams, w: f64) -> RailWearMap {
-        RailWearMap::new(WearMapParams {
-            smoothing_width: w,
-            ..p
-        })
-        .unwrap()
+        RailWearMap::new(WearMapParams { smoothing_width: w, ..p }).unwrap()
     }
 
     /// Bad parameters and inputs give errors, not panics.
@@ -1159,50 +1085,17 @@ mod tests {
     fn bad_parameters_are_errors() {
         let p = WearMapParams::over(0.0, 10.0);
         let bad = [
-            WearMapParams {
-                section_length: 0.0,
-                ..p.clone()
-            },
-            WearMapParams {
-                section_length: -0.5,
-                ..p.clone()
-            },
-            WearMapParams {
-                lateral_step: 0.0,
-                ..p.clone()
-            },
-            WearMapParams {
-                lateral_step: f64::NAN,
-                ..p.clone()
-            },
-            WearMapParams {
-                s_end: 0.0,
-                ..p.clone()
-            },
-            WearMapParams {
-                s_begin: f64::NAN,
-                ..p.clone()
-            },
-            WearMapParams {
-                y_max: -0.05,
-                ..p.clone()
-            },
-            WearMapParams {
-                smoothing_width: -1e-3,
-                ..p.clone()
-            },
-            WearMapParams {
-                max_step_depth: 0.0,
-                ..p.clone()
-            },
-            WearMapParams {
-                max_step_depth: f64::NAN,
-                ..p.clone()
-            },
-            WearMapParams {
-                lateral_step: 1e-12,
-                ..p.clone()
-            },
+            WearMapParams { section_length: 0.0, ..p.clone() },
+            WearMapParams { section_length: -0.5, ..p.clone() },
+            WearMapParams { lateral_step: 0.0, ..p.clone() },
+            WearMapParams { lateral_step: f64::NAN, ..p.clone() },
+            WearMapParams { s_end: 0.0, ..p.clone() },
+            WearMapParams { s_begin: f64::NAN, ..p.clone() },
+            WearMapParams { y_max: -0.05, ..p.clone() },
+            WearMapParams { smoothing_width: -1e-3, ..p.clone() },
+            WearMapParams { max_step_depth: 0.0, ..p.clone() },
+            WearMapParams { max_step_depth: f64::NAN, ..p.clone() },
+            WearMapParams { lateral_step: 1e-12, ..p.clone() },
         ];
         for b in bad {
             assert!(RailWearMap::new(b.clone()).is_err(), "{b:?}");
@@ -1240,11 +1133,17 @@ mod tests {
         for i in 0..10 {
             m.stage(i % 2, 104.025 + 0.05 * i as f64, &st, 0.05).unwrap();
             let a = m.section_figures_with_staged(i % 2, 104.2, 3.0).unwrap().worn_area;
-            assert!(a > last[i % 2], "sample {i}: staged worn area {a} did not grow from {}", last[i % 2]);
+            assert!(
+                a > last[i % 2],
+                "sample {i}: staged worn area {a} did not grow from {}",
+                last[i % 2]
+            );
             last[i % 2] = a;
         }
-        let staged: Vec<_> = (0..2).map(|r| m.section_figures_with_staged(r, 104.2, 3.0).unwrap()).collect();
-        let volumes: Vec<f64> = (0..2).map(|r| m.total_volume_with_staged(r, 3.0).unwrap()).collect();
+        let staged: Vec<_> =
+            (0..2).map(|r| m.section_figures_with_staged(r, 104.2, 3.0).unwrap()).collect();
+        let volumes: Vec<f64> =
+            (0..2).map(|r| m.total_volume_with_staged(r, 3.0).unwrap()).collect();
         let before: Vec<_> = (0..2).map(|r| m.section_figures(r, 104.2).unwrap()).collect();
         assert_eq!(before[0], m.section_figures_with_staged(0, 104.2, 0.0).unwrap());
         assert!(before[0].worn_area < staged[0].worn_area);
@@ -1263,17 +1162,29 @@ mod tests {
     #[test]
     fn row_cache_gives_the_figures_of_a_fresh_scan() {
         let mut m = map();
-        let fresh = |m: &RailWearMap| RailWearMap::try_from(RailWearMapData::from(m.clone())).unwrap();
+        let fresh =
+            |m: &RailWearMap| RailWearMap::try_from(RailWearMapData::from(m.clone())).unwrap();
         let check = |m: &RailWearMap, what: &str| {
             for _ in 0..2 {
                 let f = fresh(m);
                 for scale in [0.0, 3.0, 7.5] {
                     for r in 0..2 {
-                        let (a, b) = (m.total_volume_with_staged(r, scale).unwrap(), f.total_volume_with_staged(r, scale).unwrap());
-                        assert_eq!(a.to_bits(), b.to_bits(), "{what}: rail {r}, scale {scale}: {a} vs {b}");
+                        let (a, b) = (
+                            m.total_volume_with_staged(r, scale).unwrap(),
+                            f.total_volume_with_staged(r, scale).unwrap(),
+                        );
+                        assert_eq!(
+                            a.to_bits(),
+                            b.to_bits(),
+                            "{what}: rail {r}, scale {scale}: {a} vs {b}"
+                        );
                     }
                     if scale > 0.0 {
-                        assert_eq!(m.pass_sub_steps_needed(scale).unwrap(), f.pass_sub_steps_needed(scale).unwrap(), "{what}");
+                        assert_eq!(
+                            m.pass_sub_steps_needed(scale).unwrap(),
+                            f.pass_sub_steps_needed(scale).unwrap(),
+                            "{what}"
+                        );
                         assert_eq!(m.pending_max(scale), f.pending_max(scale), "{what}");
                     }
                 }
@@ -1297,5 +1208,4 @@ mod tests {
         check(&m, "profile replaced");
         assert!(m.total_volume_with_staged(1, 0.0).unwrap() > 0.0);
     }
-
 }

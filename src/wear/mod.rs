@@ -86,25 +86,10 @@ pub enum WearError {
 impl fmt::Display for WearError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            WearError::InvalidInput {
-                what,
-                value,
-                accepted,
-            } => {
-                write!(
-                    f,
-                    "wear: invalid {what} = {}; accepted: {accepted}",
-                    Num(*value)
-                )
+            WearError::InvalidInput { what, value, accepted } => {
+                write!(f, "wear: invalid {what} = {}; accepted: {accepted}", Num(*value))
             }
-            WearError::StepTooLarge {
-                rail,
-                section,
-                y,
-                increment,
-                limit,
-                sub_steps,
-            } => write!(
+            WearError::StepTooLarge { rail, section, y, increment, limit, sub_steps } => write!(
                 f,
                 "wear: one update would add {increment:e} m of depth on rail {rail}, section \
                  {section}, at y = {y:e} m, above max_step_depth = {limit:e} m; split it into \
@@ -138,11 +123,7 @@ impl fmt::Display for Num {
 
 /// An `InvalidInput` error.
 pub(crate) fn invalid(what: impl Into<String>, value: f64, accepted: &str) -> WearError {
-    WearError::InvalidInput {
-        what: what.into(),
-        value,
-        accepted: accepted.to_string(),
-    }
+    WearError::InvalidInput { what: what.into(), value, accepted: accepted.to_string() }
 }
 
 /// Checks that `value` is finite and strictly positive; `what` (e.g. `format_args!`) is only
@@ -178,10 +159,6 @@ pub(crate) fn check_rail(rail: usize) -> Result<usize, WearError> {
     if rail < RAILS {
         Ok(rail)
     } else {
-        Err(invalid(
-            "rail",
-            rail as f64,
-            "0 (left, high) or 1 (right, low)",
-        ))
+        Err(invalid("rail", rail as f64, "0 (left, high) or 1 (right, low)"))
     }
 }

@@ -65,11 +65,7 @@ fn tangents(points: &[P]) -> Vec<P> {
 /// Checks the points: at least two, finite, no repeated consecutive point.
 fn check_points(points: &[P]) -> Result<(), WearError> {
     if points.len() < 2 {
-        return Err(invalid(
-            "rail profile point count",
-            points.len() as f64,
-            "at least 2",
-        ));
+        return Err(invalid("rail profile point count", points.len() as f64, "at least 2"));
     }
     for (i, &(y, z)) in points.iter().enumerate() {
         check_finite(format_args!("rail profile point[{i}].y"), y)?;
@@ -91,15 +87,8 @@ fn check_points(points: &[P]) -> Result<(), WearError> {
 /// The inward unit normal (into the rail, z down) at each profile point.
 pub fn inward_normals(points: &[P]) -> Result<Vec<P>, WearError> {
     check_points(points)?;
-    let sign = if points[points.len() - 1].0 >= points[0].0 {
-        1.0
-    } else {
-        -1.0
-    };
-    Ok(tangents(points)
-        .into_iter()
-        .map(|(ty, tz)| (-sign * tz, sign * ty))
-        .collect())
+    let sign = if points[points.len() - 1].0 >= points[0].0 { 1.0 } else { -1.0 };
+    Ok(tangents(points).into_iter().map(|(ty, tz)| (-sign * tz, sign * ty)).collect())
 }
 
 /// The worn profile: point i moved by `depths[i]` (m, >= 0) along the inward normal. Errors on
@@ -124,11 +113,7 @@ pub fn worn_profile(points: &[P], depths: &[f64]) -> Result<Vec<P>, WearError> {
         .collect();
     for i in 0..points.len() - 1 {
         if dot(sub(worn[i + 1], worn[i]), sub(points[i + 1], points[i])) <= 0.0 {
-            return Err(WearError::ProfileFold {
-                index: i,
-                y: points[i].0,
-                depth: depths[i],
-            });
+            return Err(WearError::ProfileFold { index: i, y: points[i].0, depth: depths[i] });
         }
     }
     Ok(worn)
@@ -160,10 +145,7 @@ mod tests {
     /// (+z) axis... measured so that angle 0 is the top (smallest z) when the centre is below.
     fn arc(r: f64, zc: f64, angles: &[f64], up: bool) -> Vec<P> {
         let s = if up { -1.0 } else { 1.0 };
-        angles
-            .iter()
-            .map(|&a| (r * a.sin(), zc + s * r * a.cos()))
-            .collect()
+        angles.iter().map(|&a| (r * a.sin(), zc + s * r * a.cos())).collect()
     }
 
     /// Uneven angles over +-0.15 rad (a crown +-45 mm wide at R = 300 mm).
@@ -211,9 +193,7 @@ mod tests {
     /// points unchanged (bit for bit).
     #[test]
     fn straight_line_and_zero_depth() {
-        let pts: Vec<P> = (0..10)
-            .map(|i| (i as f64 * 1e-3, 0.05 * i as f64 * 1e-3))
-            .collect();
+        let pts: Vec<P> = (0..10).map(|i| (i as f64 * 1e-3, 0.05 * i as f64 * 1e-3)).collect();
         let n = inward_normals(&pts).unwrap();
         let len = (1.0f64 + 0.0025).sqrt();
         for v in &n {
@@ -235,13 +215,8 @@ mod tests {
         let (a, b, d) = (0.03, 0.01, 1e-3);
         let mut errs = vec![];
         for n in [41usize, 81] {
-            let ts: Vec<f64> = (0..n)
-                .map(|i| -1.0 + 2.0 * i as f64 / (n - 1) as f64)
-                .collect();
-            let pts: Vec<P> = ts
-                .iter()
-                .map(|&t| (a * t.sin(), b * (1.0 - t.cos())))
-                .collect();
+            let ts: Vec<f64> = (0..n).map(|i| -1.0 + 2.0 * i as f64 / (n - 1) as f64).collect();
+            let pts: Vec<P> = ts.iter().map(|&t| (a * t.sin(), b * (1.0 - t.cos()))).collect();
             let worn = worn_profile(&pts, &vec![d; n]).unwrap();
             let mut e = 0.0f64;
             for ((&t, p), q) in ts.iter().zip(&pts).zip(&worn) {
@@ -300,10 +275,7 @@ mod tests {
             } else if line.starts_with("point.end") {
                 break;
             } else if inside && !line.starts_with('!') && !line.is_empty() {
-                let v: Vec<f64> = line
-                    .split_whitespace()
-                    .filter_map(|x| x.parse().ok())
-                    .collect();
+                let v: Vec<f64> = line.split_whitespace().filter_map(|x| x.parse().ok()).collect();
                 pts.push((v[0] * 1e-3, v[1] * 1e-3));
             }
         }
@@ -324,9 +296,7 @@ mod tests {
         let Some(pts) = reference_rail() else { return };
         assert!(pts.len() > 400);
         let mut map = RailWearMap::new(crate::wear::WearMapParams::over(0.0, 1.0)).unwrap();
-        let y: Vec<f64> = (0..21)
-            .map(|j| -2.0e-3 + (j as f64 - 10.0) * 0.8e-3)
-            .collect();
+        let y: Vec<f64> = (0..21).map(|j| -2.0e-3 + (j as f64 - 10.0) * 0.8e-3).collect();
         let depth = (0..21)
             .map(|j| {
                 let u = (j as f64 - 10.0) / 7.0;
@@ -337,17 +307,10 @@ mod tests {
                 }
             })
             .collect();
-        let strips = crate::wear::StripDepths {
-            y,
-            depth,
-            width: 0.8e-3,
-        };
+        let strips = crate::wear::StripDepths { y, depth, width: 0.8e-3 };
         map.deposit(0, 0.3, &strips, 1.0).unwrap();
         let worn = map.worn_rail_profile(0, 0.3, &pts).unwrap();
-        let depths: Vec<f64> = pts
-            .iter()
-            .map(|p| map.depth_at(0, 0.3, p.0).unwrap())
-            .collect();
+        let depths: Vec<f64> = pts.iter().map(|p| map.depth_at(0, 0.3, p.0).unwrap()).collect();
         let mut ring: Vec<P> = pts.clone();
         ring.extend(worn.iter().rev());
         let shoelace = 0.5
@@ -365,14 +328,8 @@ mod tests {
             })
             .sum();
         let map_area = map.worn_area(0, 0).unwrap();
-        assert!(
-            (shoelace - along_arc).abs() < 1e-4 * along_arc,
-            "{shoelace:e} vs {along_arc:e}"
-        );
-        assert!(
-            (shoelace - map_area).abs() < 1e-3 * map_area,
-            "{shoelace:e} vs map {map_area:e}"
-        );
+        assert!((shoelace - along_arc).abs() < 1e-4 * along_arc, "{shoelace:e} vs {along_arc:e}");
+        assert!((shoelace - map_area).abs() < 1e-3 * map_area, "{shoelace:e} vs map {map_area:e}");
         for (p, q) in pts.iter().zip(&worn) {
             assert!(q.1 >= p.1, "a worn point moved up at y = {}", p.0);
         }

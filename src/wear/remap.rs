@@ -125,10 +125,7 @@ pub fn add_strips(
                      {lo:e} .. {hi:e} m)"
                 ),
                 c,
-                &format!(
-                    "strips inside the map's lateral range {:e} .. {y_end:e} m",
-                    grid.y0
-                ),
+                &format!("strips inside the map's lateral range {:e} .. {y_end:e} m", grid.y0),
             ));
         }
     }
@@ -170,11 +167,7 @@ mod tests {
     use super::*;
 
     fn grid() -> LateralGrid {
-        LateralGrid {
-            y0: -0.04,
-            dy: 0.2e-3,
-            n: 400,
-        }
+        LateralGrid { y0: -0.04, dy: 0.2e-3, n: 400 }
     }
 
     fn area(g: &LateralGrid, cells: &[f64]) -> f64 {
@@ -188,24 +181,14 @@ mod tests {
         let g = grid();
         for &smoothing in &[0.0, 0.8e-3, 1.3e-3] {
             for &offset in &[0.0, 1.0e-4 * std::f64::consts::PI, -7.77e-3 * 2f64.sqrt()] {
-                let y: Vec<f64> = (0..21)
-                    .map(|j| offset + (j as f64 - 10.0) * 0.8e-3)
-                    .collect();
-                let depth: Vec<f64> = (0..21)
-                    .map(|j| 1e-6 * (1.0 + (j as f64 * 0.7).sin()))
-                    .collect();
-                let strips = StripDepths {
-                    y,
-                    depth,
-                    width: 0.8e-3,
-                };
+                let y: Vec<f64> = (0..21).map(|j| offset + (j as f64 - 10.0) * 0.8e-3).collect();
+                let depth: Vec<f64> =
+                    (0..21).map(|j| 1e-6 * (1.0 + (j as f64 * 0.7).sin())).collect();
+                let strips = StripDepths { y, depth, width: 0.8e-3 };
                 let mut cells = vec![0.0; g.n];
                 add_strips(&g, &strips, smoothing, 1.0, &mut cells).unwrap();
                 let rel = (area(&g, &cells) - strips.area()).abs() / strips.area();
-                assert!(
-                    rel < 1e-12,
-                    "smoothing {smoothing}, offset {offset}: rel error {rel:e}"
-                );
+                assert!(rel < 1e-12, "smoothing {smoothing}, offset {offset}: rel error {rel:e}");
             }
         }
     }
@@ -214,23 +197,12 @@ mod tests {
     /// strip shifted by a quarter cell gives the overlap fractions (analytic cell averages).
     #[test]
     fn remap_without_smoothing_gives_overlap_weights() {
-        let g = LateralGrid {
-            y0: 0.0,
-            dy: 0.25,
-            n: 8,
-        };
-        let strips = StripDepths {
-            y: vec![1.0],
-            depth: vec![2.0],
-            width: 0.5,
-        };
+        let g = LateralGrid { y0: 0.0, dy: 0.25, n: 8 };
+        let strips = StripDepths { y: vec![1.0], depth: vec![2.0], width: 0.5 };
         let mut cells = vec![0.0; g.n];
         add_strips(&g, &strips, 0.0, 1.0, &mut cells).unwrap();
         assert_eq!(cells, vec![0.0, 0.0, 0.0, 2.0, 2.0, 0.0, 0.0, 0.0]);
-        let shifted = StripDepths {
-            y: vec![1.0625],
-            ..strips
-        };
+        let shifted = StripDepths { y: vec![1.0625], ..strips };
         let mut cells = vec![0.0; g.n];
         add_strips(&g, &shifted, 0.0, 1.0, &mut cells).unwrap();
         // strip [0.8125, 1.3125]: cells [0.75,1] 3/4 covered, [1,1.25] full, [1.25,1.5] 1/4.
@@ -247,18 +219,10 @@ mod tests {
     #[test]
     fn smoothing_with_strip_width_gives_linear_interpolant() {
         let w = 0.8e-3;
-        let g = LateralGrid {
-            y0: -0.01,
-            dy: w / 64.0,
-            n: 64 * 25,
-        };
+        let g = LateralGrid { y0: -0.01, dy: w / 64.0, n: 64 * 25 };
         let y: Vec<f64> = (0..5).map(|j| (j as f64 - 2.0) * w).collect();
         let depth = vec![1.0, 3.0, 2.0, 5.0, 4.0];
-        let strips = StripDepths {
-            y: y.clone(),
-            depth: depth.clone(),
-            width: w,
-        };
+        let strips = StripDepths { y: y.clone(), depth: depth.clone(), width: w };
         let mut cells = vec![0.0; g.n];
         add_strips(&g, &strips, w, 1.0, &mut cells).unwrap();
         for (k, &cell) in cells.iter().enumerate() {
@@ -269,16 +233,10 @@ mod tests {
             let j = (((yc - y[0]) / w).floor() as usize).min(3);
             let t = (yc - y[j]) / w;
             let interp = depth[j] * (1.0 - t) + depth[j + 1] * t;
-            assert!(
-                (cell - interp).abs() < 1e-12 * 5.0,
-                "y {yc}: {cell} vs {interp}"
-            );
+            assert!((cell - interp).abs() < 1e-12 * 5.0, "y {yc}: {cell} vs {interp}");
         }
         let max = cells.iter().cloned().fold(0.0, f64::max);
-        assert!(
-            max < 5.0,
-            "smoothing must lower the peak strip depth 5.0, got {max}"
-        );
+        assert!(max < 5.0, "smoothing must lower the peak strip depth 5.0, got {max}");
     }
 
     /// Bad inputs are errors, not panics; nothing is added on error.
@@ -286,52 +244,22 @@ mod tests {
     fn bad_strips_are_errors() {
         let g = grid();
         let mut cells = vec![0.0; g.n];
-        let ok = StripDepths {
-            y: vec![0.0],
-            depth: vec![1e-6],
-            width: 0.8e-3,
-        };
+        let ok = StripDepths { y: vec![0.0], depth: vec![1e-6], width: 0.8e-3 };
         let cases = [
-            StripDepths {
-                width: 0.0,
-                ..ok.clone()
-            },
-            StripDepths {
-                width: -1.0,
-                ..ok.clone()
-            },
-            StripDepths {
-                width: f64::NAN,
-                ..ok.clone()
-            },
-            StripDepths {
-                y: vec![f64::NAN],
-                ..ok.clone()
-            },
-            StripDepths {
-                depth: vec![-1e-6],
-                ..ok.clone()
-            },
-            StripDepths {
-                depth: vec![1e-6, 1e-6],
-                ..ok.clone()
-            },
-            StripDepths {
-                y: vec![0.0, 0.0399],
-                depth: vec![1e-6, 1e-6],
-                ..ok.clone()
-            },
+            StripDepths { width: 0.0, ..ok.clone() },
+            StripDepths { width: -1.0, ..ok.clone() },
+            StripDepths { width: f64::NAN, ..ok.clone() },
+            StripDepths { y: vec![f64::NAN], ..ok.clone() },
+            StripDepths { depth: vec![-1e-6], ..ok.clone() },
+            StripDepths { depth: vec![1e-6, 1e-6], ..ok.clone() },
+            StripDepths { y: vec![0.0, 0.0399], depth: vec![1e-6, 1e-6], ..ok.clone() },
         ];
         for s in &cases {
             assert!(add_strips(&g, s, 0.8e-3, 1.0, &mut cells).is_err(), "{s:?}");
         }
         assert!(cells.iter().all(|&c| c == 0.0));
         // a zero-depth strip outside the range is fine
-        let outside = StripDepths {
-            y: vec![0.0, 0.1],
-            depth: vec![1e-6, 0.0],
-            width: 0.8e-3,
-        };
+        let outside = StripDepths { y: vec![0.0, 0.1], depth: vec![1e-6, 0.0], width: 0.8e-3 };
         assert!(add_strips(&g, &outside, 0.8e-3, 1.0, &mut cells).is_ok());
         assert!(add_strips(&g, &ok, -1.0, 1.0, &mut cells).is_err());
         assert!(add_strips(&g, &ok, 0.0, f64::NAN, &mut cells).is_err());
@@ -349,10 +277,15 @@ mod tests {
             x = (x * 3.987 + 0.123).fract();
             x
         };
-        let offsets: Vec<f64> = (0..400).map(|k| -0.02 + 1e-4 * k as f64).chain((0..400).map(|_| -0.02 + 0.04 * next())).collect();
+        let offsets: Vec<f64> = (0..400)
+            .map(|k| -0.02 + 1e-4 * k as f64)
+            .chain((0..400).map(|_| -0.02 + 0.04 * next()))
+            .collect();
         for offset in offsets {
             let y: Vec<f64> = (0..21).map(|j| offset + (j as f64 - 10.0) * 0.8e-3).collect();
-            let depth: Vec<f64> = (0..21).map(|j| 1e-7 * (1.0 - ((j as f64 - 10.0) / 8.0).powi(2)).max(0.0)).collect();
+            let depth: Vec<f64> = (0..21)
+                .map(|j| 1e-7 * (1.0 - ((j as f64 - 10.0) / 8.0).powi(2)).max(0.0))
+                .collect();
             let total: f64 = depth.iter().sum::<f64>() * 0.8e-3;
             let strips = StripDepths { y, depth, width: 0.8e-3 };
             let mut cells = vec![0.0; g.n];

@@ -35,10 +35,7 @@ pub struct WearMaterial {
 
 impl Default for WearMaterial {
     fn default() -> Self {
-        WearMaterial {
-            wear_coefficient: 1.0e-6,
-            density: 7800.0,
-        }
+        WearMaterial { wear_coefficient: 1.0e-6, density: 7800.0 }
     }
 }
 
@@ -71,14 +68,7 @@ pub struct ContactGridSpec {
 impl ContactGridSpec {
     /// The paper's grid: 21 x 21 elements of 0.8 mm, flat (angle 0), centred at `y_offset`.
     pub fn paper(y_offset: f64) -> Self {
-        ContactGridSpec {
-            nx: 21,
-            ny: 21,
-            dx: 0.8e-3,
-            dy: 0.8e-3,
-            y_offset,
-            contact_angle: 0.0,
-        }
+        ContactGridSpec { nx: 21, ny: 21, dx: 0.8e-3, dy: 0.8e-3, y_offset, contact_angle: 0.0 }
     }
 
     pub fn validate(&self) -> Result<(), WearError> {
@@ -94,11 +84,7 @@ impl ContactGridSpec {
         check_finite("contact grid y_offset", self.y_offset)?;
         let a = check_finite("contact angle", self.contact_angle)?;
         if a.abs() >= 1.5 {
-            return Err(invalid(
-                "contact angle (rad)",
-                a,
-                "|angle| < 1.5 rad (about 86 deg)",
-            ));
+            return Err(invalid("contact angle (rad)", a, "|angle| < 1.5 rad (about 86 deg)"));
         }
         Ok(())
     }
@@ -135,10 +121,7 @@ pub fn strip_work_from_step_work(
     step_work: &[f64],
 ) -> Result<Vec<f64>, WearError> {
     grid.check_field("frictional work density", step_work)?;
-    Ok(step_work
-        .chunks(grid.nx)
-        .map(|row| row.iter().sum())
-        .collect())
+    Ok(step_work.chunks(grid.nx).map(|row| row.iter().sum()).collect())
 }
 
 /// Frictional work per unit area received in one passage by each lateral strip (J/m^2), from a
@@ -151,10 +134,7 @@ pub fn strip_work_from_power(
 ) -> Result<Vec<f64>, WearError> {
     grid.check_field("frictional power density", power)?;
     let v = check_positive("rolling speed V (m/s)", speed)?;
-    Ok(power
-        .chunks(grid.nx)
-        .map(|row| row.iter().sum::<f64>() * grid.dx / v)
-        .collect())
+    Ok(power.chunks(grid.nx).map(|row| row.iter().sum::<f64>() * grid.dx / v).collect())
 }
 
 /// Frictional work per metre of rail of one passage (J/m): sum_j W_j dy (dy in the contact plane).
@@ -184,14 +164,8 @@ pub fn strip_depths(
         check_non_negative(format_args!("strip work[{j}]"), w)?;
         depth.push(material.wear_coefficient * w / material.density);
     }
-    let y = (0..grid.ny)
-        .map(|j| grid.y_offset + grid.strip_centre(j) * c)
-        .collect();
-    Ok(StripDepths {
-        y,
-        depth,
-        width: grid.dy * c,
-    })
+    let y = (0..grid.ny).map(|j| grid.y_offset + grid.strip_centre(j) * c).collect();
+    Ok(StripDepths { y, depth, width: grid.dy * c })
 }
 
 impl RailWearMap {
@@ -253,36 +227,16 @@ mod tests {
         for refine in [1usize, 8] {
             let n = 21 * refine;
             let h = 0.8e-3 / refine as f64;
-            let g = ContactGridSpec {
-                nx: n,
-                ny: n,
-                dx: h,
-                dy: h,
-                y_offset: 0.0,
-                contact_angle: 0.0,
-            };
+            let g =
+                ContactGridSpec { nx: n, ny: n, dx: h, dy: h, y_offset: 0.0, contact_angle: 0.0 };
             let w = strip_work_from_power(&g, &elliptic_power(&g, a, b, p0), v).unwrap();
             centre_err.push(((w[n / 2] - exact_centre) / exact_centre).abs());
             total_err.push(((work_per_metre(&g, &w) - exact_total) / exact_total).abs());
         }
-        assert!(
-            centre_err[0] < 1e-2,
-            "paper grid centre strip error {:e}",
-            centre_err[0]
-        );
-        assert!(
-            total_err[0] < 2e-2,
-            "paper grid total work error {:e}",
-            total_err[0]
-        );
-        assert!(
-            centre_err[1] < centre_err[0] / 16.0,
-            "no convergence: {centre_err:?}"
-        );
-        assert!(
-            total_err[1] < total_err[0] / 16.0,
-            "no convergence: {total_err:?}"
-        );
+        assert!(centre_err[0] < 1e-2, "paper grid centre strip error {:e}", centre_err[0]);
+        assert!(total_err[0] < 2e-2, "paper grid total work error {:e}", total_err[0]);
+        assert!(centre_err[1] < centre_err[0] / 16.0, "no convergence: {centre_err:?}");
+        assert!(total_err[1] < total_err[0] / 16.0, "no convergence: {total_err:?}");
     }
 
     /// The transient (step work) and steady (power) routes agree when f_w = P dx / V (one step
@@ -311,9 +265,8 @@ mod tests {
         let (s0, s1) = map.section_bounds(section).unwrap();
         let length = s1 - s0;
         let mut total_work = 0.0; // J on the section
-        for (n, &(offset, scale)) in [(0.0, 1.0), (1.234e-3, 2.0), (-3.3e-3 * 2f64.sqrt(), 0.5)]
-            .iter()
-            .enumerate()
+        for (n, &(offset, scale)) in
+            [(0.0, 1.0), (1.234e-3, 2.0), (-3.3e-3 * 2f64.sqrt(), 0.5)].iter().enumerate()
         {
             let g = ContactGridSpec::paper(offset);
             let p = elliptic_power(&g, 6e-3, 4e-3, 3.0e7 * (n + 1) as f64);
@@ -343,13 +296,7 @@ mod tests {
             let p = elliptic_power(&g, 5e-3 + 2e-4 * n as f64, 4e-3, 2.0e7 * (1 + n % 2) as f64);
             let w = strip_work_from_power(&g, &p, 33.0).unwrap();
             work += work_per_metre(&g, &w) * 0.1;
-            map.stage(
-                1,
-                7.05 + 0.1 * n as f64,
-                &strip_depths(&g, &w, &mat).unwrap(),
-                0.1,
-            )
-            .unwrap();
+            map.stage(1, 7.05 + 0.1 * n as f64, &strip_depths(&g, &w, &mat).unwrap(), 0.1).unwrap();
         }
         let r = map.commit_pass(3.0).unwrap();
         let rhs = mat.wear_coefficient * 3.0 * work;
@@ -364,10 +311,7 @@ mod tests {
     #[test]
     fn inclined_contact_projects_strips() {
         let mat = WearMaterial::default();
-        let g = ContactGridSpec {
-            contact_angle: 0.6,
-            ..ContactGridSpec::paper(0.01)
-        };
+        let g = ContactGridSpec { contact_angle: 0.6, ..ContactGridSpec::paper(0.01) };
         let p = elliptic_power(&g, 6e-3, 4e-3, 1e9);
         let w = strip_work_from_power(&g, &p, 20.0).unwrap();
         let s = strip_depths(&g, &w, &mat).unwrap();
@@ -382,16 +326,9 @@ mod tests {
     #[test]
     fn wear_on_contact_grid_samples_the_section() {
         let mut map = RailWearMap::new(WearMapParams::over(0.0, 2.0)).unwrap();
-        let lin: Vec<f64> = map
-            .lateral_centres()
-            .iter()
-            .map(|y| 4e-6 + 1e-4 * y)
-            .collect();
+        let lin: Vec<f64> = map.lateral_centres().iter().map(|y| 4e-6 + 1e-4 * y).collect();
         map.set_section_profile(0, 1, &lin).unwrap();
-        let g = ContactGridSpec {
-            contact_angle: 0.3,
-            ..ContactGridSpec::paper(0.012)
-        };
+        let g = ContactGridSpec { contact_angle: 0.3, ..ContactGridSpec::paper(0.012) };
         let w = map.wear_on_contact_grid(0, 0.7, &g).unwrap();
         assert_eq!(w.len(), 441);
         for j in 0..21 {
@@ -401,9 +338,7 @@ mod tests {
             }
         }
         assert!(map.wear_on_contact_grid(0, 2.5, &g).is_err());
-        assert!(map
-            .wear_on_contact_grid(0, 0.7, &ContactGridSpec { dy: 0.0, ..g })
-            .is_err());
+        assert!(map.wear_on_contact_grid(0, 0.7, &ContactGridSpec { dy: 0.0, ..g }).is_err());
     }
 
     /// Bad inputs are errors with the field named.
@@ -424,28 +359,16 @@ mod tests {
             ContactGridSpec { dx: 0.0, ..g },
             ContactGridSpec { dy: -1.0, ..g },
             ContactGridSpec { nx: 0, ..g },
-            ContactGridSpec {
-                y_offset: f64::INFINITY,
-                ..g
-            },
-            ContactGridSpec {
-                contact_angle: 2.0,
-                ..g
-            },
+            ContactGridSpec { y_offset: f64::INFINITY, ..g },
+            ContactGridSpec { contact_angle: 2.0, ..g },
         ] {
             assert!(strip_work_from_step_work(&g, &good).is_err(), "{g:?}");
         }
         let w = vec![1.0; 21];
         assert!(strip_depths(&g, &w[..20], &WearMaterial::default()).is_err());
-        let m = WearMaterial {
-            wear_coefficient: -1.0,
-            ..Default::default()
-        };
+        let m = WearMaterial { wear_coefficient: -1.0, ..Default::default() };
         assert!(strip_depths(&g, &w, &m).is_err());
-        let m = WearMaterial {
-            density: 0.0,
-            ..Default::default()
-        };
+        let m = WearMaterial { density: 0.0, ..Default::default() };
         assert!(strip_depths(&g, &w, &m).is_err());
     }
 }

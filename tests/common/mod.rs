@@ -31,11 +31,7 @@ impl Importer {
     pub fn new() -> Importer {
         let sink: Box<Sink> = Box::new(Mutex::new(Vec::new()));
         let functions = railwear::fmi2::test_support::collecting(&sink);
-        Importer {
-            sink,
-            functions,
-            guid: guid(),
-        }
+        Importer { sink, functions, guid: guid() }
     }
 
     /// fmi2Instantiate (co-simulation, no resources) with the quick case's parameters set
@@ -97,7 +93,6 @@ impl Importer {
     }
 }
 
-
 pub unsafe fn get_real(c: Component, vr: u32) -> f64 {
     let mut v = f64::NAN;
     assert_eq!(fmi2GetReal(c, &vr, 1, &mut v), OK, "GetReal vr {vr}");
@@ -152,11 +147,7 @@ pub fn real_outputs() -> Vec<Variable> {
 
 /// The value reference of a variable by name.
 pub fn vr(name: &str) -> u32 {
-    table()
-        .into_iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .vr
+    table().into_iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).vr
 }
 
 /// A small deterministic PRNG (xorshift64*, Vigna 2016) for the randomized tests.
@@ -190,8 +181,5 @@ impl XorShift {
 
 /// An unsigned setting from the environment (test counts, timeouts), or `default`.
 pub fn env_u64(name: &str, default: u64) -> u64 {
-    std::env::var(name)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(default)
+    std::env::var(name).ok().and_then(|s| s.parse().ok()).unwrap_or(default)
 }

@@ -15,15 +15,8 @@ use zip::write::SimpleFileOptions;
 use zip::CompressionMethod;
 
 /// Shared libraries the FMU may need: the C runtime of any Linux system.
-const SYSTEM_LIBRARIES: [&str; 7] = [
-    "libc.so",
-    "libm.so",
-    "libgcc_s.so",
-    "ld-linux",
-    "libpthread.so",
-    "libdl.so",
-    "librt.so",
-];
+const SYSTEM_LIBRARIES: [&str; 7] =
+    ["libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libpthread.so", "libdl.so", "librt.so"];
 
 struct Options {
     xml_only: bool,
@@ -32,11 +25,7 @@ struct Options {
 }
 
 fn parse_args() -> Result<Options, String> {
-    let mut o = Options {
-        xml_only: false,
-        build: true,
-        out: None,
-    };
+    let mut o = Options { xml_only: false, build: true, out: None };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -95,10 +84,7 @@ fn run_tool(tool: &str, args: &[&str]) -> Result<String, String> {
         .output()
         .map_err(|e| format!("cannot run {tool} (binutils): {e}"))?;
     if !out.status.success() {
-        return Err(format!(
-            "{tool} {args:?} failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
+        return Err(format!("{tool} {args:?} failed: {}", String::from_utf8_lossy(&out.stderr)));
     }
     Ok(String::from_utf8_lossy(&out.stdout).into_owned())
 }
@@ -108,52 +94,30 @@ fn run_tool(tool: &str, args: &[&str]) -> Result<String, String> {
 fn check_library(so: &Path) -> Result<(), String> {
     let so_s = so.to_str().ok_or("library path is not UTF-8")?;
     let nm = run_tool("nm", &["-D", "--defined-only", so_s])?;
-    let defined: Vec<&str> = nm
-        .lines()
-        .filter_map(|l| l.split_whitespace().nth(2))
-        .collect();
-    let missing: Vec<&str> = EXPORTED_FUNCTIONS
-        .iter()
-        .copied()
-        .filter(|f| !defined.contains(f))
-        .collect();
+    let defined: Vec<&str> = nm.lines().filter_map(|l| l.split_whitespace().nth(2)).collect();
+    let missing: Vec<&str> =
+        EXPORTED_FUNCTIONS.iter().copied().filter(|f| !defined.contains(f)).collect();
     if !missing.is_empty() {
-        return Err(format!(
-            "{} does not export {}",
-            so.display(),
-            missing.join(", ")
-        ));
+        return Err(format!("{} does not export {}", so.display(), missing.join(", ")));
     }
     let extra: Vec<&&str> = defined
         .iter()
         .filter(|s| s.starts_with("fmi2") && !EXPORTED_FUNCTIONS.contains(s))
         .collect();
     if !extra.is_empty() {
-        return Err(format!(
-            "{} exports unexpected fmi2 symbols {extra:?}",
-            so.display()
-        ));
+        return Err(format!("{} exports unexpected fmi2 symbols {extra:?}", so.display()));
     }
     println!("exports all {} fmi2 functions", EXPORTED_FUNCTIONS.len());
     let dynamic = run_tool("readelf", &["-d", so_s])?;
     let needed: Vec<String> = dynamic
         .lines()
         .filter(|l| l.contains("(NEEDED)"))
-        .filter_map(|l| {
-            l.split('[')
-                .nth(1)
-                .map(|s| s.trim_end_matches(']').to_string())
-        })
+        .filter_map(|l| l.split('[').nth(1).map(|s| s.trim_end_matches(']').to_string()))
         .collect();
-    let foreign: Vec<&String> = needed
-        .iter()
-        .filter(|n| !SYSTEM_LIBRARIES.iter().any(|s| n.starts_with(s)))
-        .collect();
+    let foreign: Vec<&String> =
+        needed.iter().filter(|n| !SYSTEM_LIBRARIES.iter().any(|s| n.starts_with(s))).collect();
     if !foreign.is_empty() {
-        return Err(format!(
-            "{} needs non-system libraries {foreign:?}",
-            so.display()
-        ));
+        return Err(format!("{} needs non-system libraries {foreign:?}", so.display()));
     }
     println!("needs only system libraries: {}", needed.join(" "));
     Ok(())
@@ -164,10 +128,8 @@ fn check_library(so: &Path) -> Result<(), String> {
 fn strip_copy(so: &Path, staging: &Path) -> Result<PathBuf, String> {
     std::fs::create_dir_all(staging).map_err(|e| format!("{}: {e}", staging.display()))?;
     let out = staging.join(format!("{}.so", xml::MODEL_IDENTIFIER));
-    let (so_s, out_s) = (
-        so.to_str().ok_or("path is not UTF-8")?,
-        out.to_str().ok_or("path is not UTF-8")?,
-    );
+    let (so_s, out_s) =
+        (so.to_str().ok_or("path is not UTF-8")?, out.to_str().ok_or("path is not UTF-8")?);
     match run_tool("strip", &["--strip-unneeded", "-o", out_s, so_s]) {
         Ok(_) => Ok(out),
         Err(e) => {
@@ -217,18 +179,12 @@ fn write_fmu(
                data: &[u8],
                mode: u32|
      -> Result<(), String> {
-        zip.start_file(name, opts.unix_permissions(mode))
-            .map_err(|e| err(&e))?;
+        zip.start_file(name, opts.unix_permissions(mode)).map_err(|e| err(&e))?;
         zip.write_all(data).map_err(|e| err(&e))
     };
     put(&mut zip, "modelDescription.xml", xml_text.as_bytes(), 0o644)?;
     let lib = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    put(
-        &mut zip,
-        &format!("binaries/linux64/{}.so", xml::MODEL_IDENTIFIER),
-        &lib,
-        0o755,
-    )?;
+    put(&mut zip, &format!("binaries/linux64/{}.so", xml::MODEL_IDENTIFIER), &lib, 0o755)?;
     put(&mut zip, "documentation/index.html", html.as_bytes(), 0o644)?;
     let mut files = Vec::new();
     if resources.is_dir() {
@@ -256,11 +212,7 @@ fn run() -> Result<(), String> {
     let target = std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
-    let target = if target.is_absolute() {
-        target
-    } else {
-        root.join(target)
-    };
+    let target = if target.is_absolute() { target } else { root.join(target) };
     let so = target.join("release/librailwear.so");
     if !so.is_file() {
         return Err(format!(
@@ -273,18 +225,9 @@ fn run() -> Result<(), String> {
     let html = doc::index_html(&variables::table());
     let out = o.out.unwrap_or_else(|| root.join("dist/RailWear.fmu"));
     write_fmu(&out, &xml_text, &so, &root.join("resources"), &html)?;
-    let size = std::fs::metadata(&out)
-        .map_err(|e| format!("{}: {e}", out.display()))?
-        .len();
-    let so_size = std::fs::metadata(&so)
-        .map_err(|e| format!("{}: {e}", so.display()))?
-        .len();
-    println!(
-        "wrote {} ({} bytes; RailWear.so {} bytes)",
-        out.display(),
-        size,
-        so_size
-    );
+    let size = std::fs::metadata(&out).map_err(|e| format!("{}: {e}", out.display()))?.len();
+    let so_size = std::fs::metadata(&so).map_err(|e| format!("{}: {e}", so.display()))?.len();
+    println!("wrote {} ({} bytes; RailWear.so {} bytes)", out.display(), size, so_size);
     Ok(())
 }
 
