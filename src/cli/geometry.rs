@@ -14,8 +14,10 @@ Usage: railwear geometry [OPTIONS]
 
 Profiles (a built-in name or a file: .prw/.prr SIMPACK, .ban/.whl MiniProf, else two columns
 'y z' in mm with '#' comments; see the profile module docs for sign conventions):
-  --wheel NAME|FILE        wheel profile for both wheels (default S1002)
-  --rail NAME|FILE         rail profile for both rails (default 60E1)
+  --wheel NAME|FILE        wheel profile for both wheels (default S1002; built-in: S1002, LMA,
+                           LM = the paper's wheel, approximate)
+  --rail NAME|FILE         rail profile for both rails (default 60E1; built-in: 60E1, UIC60,
+                           CHN60 = the paper's rail)
   --rail-left NAME|FILE    left rail only (overrides --rail)
   --rail-right NAME|FILE   right rail only (overrides --rail)
   --wheel-shift DY,DZ      shift the wheel profile by DY, DZ mm (move its origin to the tread datum)
@@ -25,9 +27,11 @@ Profiles (a built-in name or a file: .prw/.prr SIMPACK, .ban/.whl MiniProf, else
                            the +y side (the project convention has it on -y)
 Track and wheelset (mm unless stated):
   --gauge MM               track gauge (default 1435)
-  --gauge-depth MM         depth of the gauge point below the rail top (default 14)
+  --gauge-depth MM         depth of the gauge point below the rail top (default: the rail's
+                           practice, 16 for CHN60, 14 for any other rail)
   --cant N                 rail cant 1:N (default 40; 0 = upright rails)
-  --back-to-back MM        wheel back-to-back distance (default 1360)
+  --back-to-back MM        wheel back-to-back distance (default: the wheel's practice, 1353 for
+                           LM and LMA, 1360 for any other wheel)
   --datum MM               back of flange to tread datum (default 70)
   --radius MM              nominal rolling radius (default 457.5)
 Sweep:
@@ -37,16 +41,24 @@ Sweep:
   --yaw MRAD               wheelset yaw angle (default 0)
   --amplitudes A1,A2,..    amplitudes in mm for the equivalent conicity (default 1,2,3,4,5,6)
 Other:
-  --write-standard DIR     write the generated S1002.txt and 60E1.txt into DIR and exit
+  --write-standard DIR     write every built-in profile (S1002, LMA, LM, 60E1, CHN60) as a
+                           two-column file NAME.txt into DIR and exit
   -h, --help               this text
 
 Output: CSV, one row per y: y_mm, delta_r_mm (right minus left rolling radius), roll_mrad,
 height_mm (+ down), then per wheel (left, right): n_contacts, contact_angle_rad,
 rolling_radius_mm, wheel_y_mm, rail_y_mm (primary contact, profile coordinates); rows where the
-search fails are reported as '# y_mm: error'. Then '# equivalent_conicity' lines for each
+search fails are reported as '# y_mm: error'. Then a '# placement' line (gauge depth and
+back-to-back used), a '# flange_contact_onset' line (the smallest |y| towards each rail at which
+that rail's wheel touches beyond the flange root, contact angle over 0.3 rad), and
+'# equivalent_conicity' lines for each
 amplitude: lambda_e by EN 15302 Annex B (integration of the kinematic motion, Klingel's
 formula; the standard's reference method) and, for comparison, the Annex C regression of
 delta_r over a harmonic oscillation.";
+
+/// Contact angle (rad) beyond which a wheel touches beyond its flange root: the geometry's
+/// own flange-root threshold.
+const FLANGE_ANGLE: f64 = crate::geometry::hybrid::FLANGE_CONTACT_ANGLE;
 
 /// Parsed options.
 #[derive(Clone, Debug, PartialEq)]
@@ -61,6 +73,9 @@ struct Options {
     yaw: f64,
     amplitudes: Vec<f64>,
     write_standard: Option<String>,
+    /// Gauge depth and back-to-back as given (m); None: the profile pair's.
+    gauge_depth: Option<f64>,
+    back_to_back: Option<f64>,
     repair: bool,
     rail_mirror: bool,
     help: bool,
@@ -91,6 +106,8 @@ fn parse(args: &[String]) -> Result<Options, String> {
         yaw: 0.0,
         amplitudes: vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0],
         write_standard: None,
+        gauge_depth: None,
+        back_to_back: None,
         repair: false,
         rail_mirror: false,
         help: false,
@@ -131,7 +148,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
                 o.wheel_shift = (n[0] * 1e-3, n[1] * 1e-3);
             }
             "--gauge" => p.gauge = number(opt, v)? * 1e-3,
-            "--gauge-depth" => p.gauge_depth = number(opt, v)? * 1e-3,
+            "--gauge-depth" => o.gauge_depth = Some(number(opt, v)? * 1e-3),
             "--cant" => {
                 let n = number(opt, v)?;
                 if n != 0.0 && n.abs() < 5.0 {
@@ -141,7 +158,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
                 }
                 *p = p.with_cant_ratio(n);
             }
-            "--back-to-back" => p.back_to_back = number(opt, v)? * 1e-3,
+            "--back-to-back" => o.back_to_back = Some(number(opt, v)? * 1e-3),
             "--datum" => p.flange_back_to_datum = number(opt, v)? * 1e-3,
             "--radius" => p.nominal_radius = number(opt, v)? * 1e-3,
             "--y-min" => o.y_min = number(opt, v)?,
@@ -168,6 +185,9 @@ fn parse(args: &[String]) -> Result<Options, String> {
     if o.amplitudes.iter().any(|&a| a <= 0.0) {
         return Err("--amplitudes must be positive (mm)".into());
     }
+    let pair = crate::geometry::placement::pair_defaults(&o.wheel, &o.rails[RIGHT]);
+    o.placement.gauge_depth = o.gauge_depth.unwrap_or(pair.gauge_depth);
+    o.placement.back_to_back = o.back_to_back.unwrap_or(pair.back_to_back);
     o.placement.validate()?;
     Ok(o)
 }
@@ -188,7 +208,7 @@ fn write_standard(dir: &str) -> Result<String, String> {
 /// The whole output for parsed options.
 /// Resolve a profile name or file; with `repair`, files are read repairing glitches.
 fn load(name: &str, kind: ProfileKind, repair: bool) -> Result<Profile, String> {
-    let builtin = ["S1002", "60E1", "UIC60"].contains(&name.to_ascii_uppercase().as_str());
+    let builtin = crate::profile::builtin(name).is_some();
     if !repair || builtin {
         return resolve(name, kind).map_err(|e| e.to_string());
     }
@@ -226,6 +246,8 @@ fn render(o: &Options) -> Result<String, String> {
     );
     let n = ((o.y_max - o.y_min) / o.y_step + 1e-9).floor() as usize;
     let (mut ys, mut drs) = (vec![], vec![]);
+    // (y, primary contact angle left and right) of every row that found its contacts.
+    let mut flange: Vec<(f64, [f64; 2])> = vec![];
     for k in 0..=n {
         let y = o.y_min + o.y_step * k as f64;
         let pose = WheelsetPose { lateral: y * 1e-3, yaw: o.yaw, ..Default::default() };
@@ -235,6 +257,7 @@ fn render(o: &Options) -> Result<String, String> {
                 let dr = r.rolling_radius - l.rolling_radius;
                 ys.push(y * 1e-3);
                 drs.push(dr);
+                flange.push((y * 1e-3, [l.contact_angle, r.contact_angle]));
                 out.push_str(&format!(
                     "{y:.4},{:.6},{:.6},{:.6}",
                     dr * 1e3,
@@ -256,6 +279,28 @@ fn render(o: &Options) -> Result<String, String> {
             Err(e) => out.push_str(&format!("# {y:.4}: {e}\n")),
         }
     }
+    let source = |given: bool| if given { "given" } else { "the profile pair's" };
+    out.push_str(&format!(
+        "# placement gauge_mm={:.1} gauge_depth_mm={:.1} ({}) back_to_back_mm={:.1} ({})\n",
+        o.placement.gauge * 1e3,
+        o.placement.gauge_depth * 1e3,
+        source(o.gauge_depth.is_some()),
+        o.placement.back_to_back * 1e3,
+        source(o.back_to_back.is_some())
+    ));
+    let onset = |side: usize| {
+        let mut rows: Vec<&(f64, [f64; 2])> =
+            flange.iter().filter(|(y, _)| (*y < 0.0) == (side == LEFT)).collect();
+        rows.sort_by(|a, b| a.0.abs().total_cmp(&b.0.abs()));
+        rows.iter()
+            .find(|(_, angle)| angle[side].abs() > FLANGE_ANGLE)
+            .map_or("none in the sweep".to_string(), |(y, _)| format!("{:.2}", y * 1e3))
+    };
+    out.push_str(&format!(
+        "# flange_contact_onset left_y_mm={} right_y_mm={}\n",
+        onset(LEFT),
+        onset(RIGHT)
+    ));
     for &a in &o.amplitudes {
         match (
             equivalent_conicity_klingel(&ys, &drs, a * 1e-3),

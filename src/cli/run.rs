@@ -24,6 +24,16 @@ Case (defaults: the paper's case 3.1 and resources/parameters/default.json):
   --analysis-spacing M     spacing in the analysis section (default 0.0008 m, one element)
   --transient              transient rolling (Fig. 13) at the analysis section
   --field-wheel K          wheel (1..4) whose contact fields are kept (default 1)
+  --friction F             friction coefficient f = f' (dynamics, rolling contact; default 0.3)
+  --wheel NAME|FILE        wheel profile (default S1002; built-in S1002, LMA, LM)
+  --rail NAME|FILE         rail profile (default 60E1; built-in 60E1, UIC60, CHN60)
+  --gauge-depth MM         gauge point below the rail top (default: the profile pair's, 14 or 16)
+  --back-to-back MM        wheel back-to-back (default: the profile pair's, 1360 or 1353)
+  --window M               wear loop and contact samples only over M metres around the
+                           analysis section (default: the whole route; --short: 4 m)
+  --set NAME=VALUE         override one value of the vehicle-track parameter set by its name
+                           in resources/parameters/default.json (SI), e.g.
+                           --set vehicle.primary_kx=5.84e6; repeatable
   --short                  the reduced test case (short route, rigid track, wear loop over
                            the 4 m around the analysis section)
 Output:
@@ -70,6 +80,24 @@ struct Options {
     analysis_spacing: Option<f64>,
     transient: bool,
     field_wheel: Option<usize>,
+    friction: Option<f64>,
+    wheel: Option<String>,
+    rail: Option<String>,
+    gauge_depth: Option<f64>,
+    back_to_back: Option<f64>,
+    window: Option<f64>,
+    set: Vec<(String, f64)>,
+}
+
+/// `NAME=VALUE` of `--set`.
+fn assignment(args: &[String], i: usize) -> Result<(String, f64), String> {
+    let v = value(args, i, "--set")?;
+    let (name, x) = v.split_once('=').ok_or_else(|| {
+        format!("run: --set '{v}': expected NAME=VALUE, e.g. vehicle.primary_kx=5.84e6")
+    })?;
+    let x: f64 =
+        x.trim().parse().map_err(|_| format!("run: --set {name}: '{x}' is not a number"))?;
+    Ok((name.trim().to_string(), x))
 }
 
 fn parse(args: &[String]) -> Result<Option<Options>, String> {
@@ -96,6 +124,13 @@ fn parse(args: &[String]) -> Result<Option<Options>, String> {
             "--spacing" => o.spacing = Some(number(args, i, a)?),
             "--analysis-spacing" => o.analysis_spacing = Some(number(args, i, a)?),
             "--field-wheel" => o.field_wheel = Some(count(args, i, a)?),
+            "--friction" => o.friction = Some(number(args, i, a)?),
+            "--wheel" => o.wheel = Some(value(args, i, a)?.to_string()),
+            "--rail" => o.rail = Some(value(args, i, a)?.to_string()),
+            "--gauge-depth" => o.gauge_depth = Some(number(args, i, a)? * 1e-3),
+            "--back-to-back" => o.back_to_back = Some(number(args, i, a)? * 1e-3),
+            "--window" => o.window = Some(number(args, i, a)?),
+            "--set" => o.set.push(assignment(args, i)?),
             other => return Err(format!("run: unknown option '{other}'\n\n{HELP}")),
         }
         i += skip;
@@ -118,6 +153,24 @@ fn params_of(o: &Options) -> Result<CurvingParams, String> {
     };
     if let Some(r) = o.radius {
         p.dynamics.route.radius = r;
+    }
+    if let Some(f) = o.friction {
+        p.dynamics.contact.friction = f;
+        p.contact.friction_static = f;
+        p.contact.friction_kinetic = f;
+    }
+    for (name, v) in &o.set {
+        p.dynamics.set(name, *v).map_err(|e| format!("run: --set {name}: {e}"))?;
+    }
+    let wheel = o.wheel.clone().unwrap_or_else(|| p.wheel_profile.clone());
+    let rail = o.rail.clone().unwrap_or_else(|| p.rail_profile.clone());
+    p.place_pair(&wheel, &rail, o.gauge_depth, o.back_to_back);
+    p.wheel_profile = wheel;
+    p.rail_profile = rail;
+    if let Some(w) = o.window {
+        let a = p.analysis_position();
+        p.wear.map.s_begin = a - 0.5 * w;
+        p.wear.map.s_end = a + 0.5 * w;
     }
     if let Some(n) = o.passes {
         p.wear.passes = n;

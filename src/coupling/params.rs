@@ -238,6 +238,24 @@ impl CurvingParams {
         Ok(p)
     }
 
+    /// Places the profiles named `wheel` and `rail` (built-in names or files): the gauge-point
+    /// depth and the back-to-back distance as given (Some), else the pair's own
+    /// ([`crate::geometry::placement::pair_defaults`]); the dynamics' contact distance follows
+    /// the tread datums (`back_to_back + 2 flange_back_to_datum`), as the dynamics' contact
+    /// arms require.
+    pub fn place_pair(
+        &mut self,
+        wheel: &str,
+        rail: &str,
+        gauge_depth: Option<f64>,
+        back_to_back: Option<f64>,
+    ) {
+        let pair = crate::geometry::placement::pair_defaults(wheel, rail);
+        self.placement.gauge_depth = gauge_depth.unwrap_or(pair.gauge_depth);
+        self.placement.back_to_back = back_to_back.unwrap_or(pair.back_to_back);
+        self.dynamics.route.contact_distance = 2.0 * self.placement.datum_offset();
+    }
+
     /// The analysis position (m along the route).
     pub fn analysis_position(&self) -> f64 {
         self.sampling.analysis_position.unwrap_or_else(|| self.dynamics.route.analysis_position())

@@ -303,6 +303,13 @@ impl Instance {
             };
             self.log(Status::OK, Category::All, &text);
         }
+        for (warning, text) in self.snap.model.initialization_notes() {
+            if warning {
+                self.log(Status::Warning, Category::Warning, &text);
+            } else {
+                self.log(Status::OK, Category::Events, &text);
+            }
+        }
         self.enter(MachineState::StepComplete)
     }
 

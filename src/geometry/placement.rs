@@ -95,6 +95,26 @@ impl TrackPlacement {
     }
 }
 
+/// The gauge-point depth and back-to-back distance (m) a profile pair brings when the user
+/// sets none: the gauge depth is the track's practice (CHN60 rails: 16 mm, Chinese practice;
+/// any other rail: 14 mm, EN 13848-1), the back-to-back the wheelset's (LM and LMA wheels:
+/// 1353 mm, Chinese practice; any other wheel: 1360 mm, EN 13260).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairDefaults {
+    pub gauge_depth: f64,
+    pub back_to_back: f64,
+}
+
+/// See [`PairDefaults`]; names are built-in profile names or files (files: EN practice).
+pub fn pair_defaults(wheel: &str, rail: &str) -> PairDefaults {
+    use crate::profile::{builtin, Practice};
+    let chinese = |name: &str| builtin(name).is_some_and(|b| b.practice == Practice::Chinese);
+    PairDefaults {
+        gauge_depth: if chinese(rail) { 0.016 } else { 0.014 },
+        back_to_back: if chinese(wheel) { 1.353 } else { 1.360 },
+    }
+}
+
 /// Side sign m: -1 left, +1 right.
 pub fn side_sign(side: usize) -> f64 {
     if side == super::LEFT {

@@ -60,6 +60,25 @@ pub struct WearSettings {
     pub window: f64,
 }
 
+/// Track gauge and wheelset back-to-back (m). A depth or distance of 0 takes the profile
+/// pair's own (EN practice 14 mm and 1360 mm; Chinese practice, CHN60 rails and LM or LMA
+/// wheels, 16 mm and 1353 mm).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlacementSettings {
+    /// Track gauge between the gauge points (`track.gauge`).
+    pub gauge: f64,
+    /// Depth of the gauge point below the rail top (`track.gauge_depth`); 0: the rail's own.
+    pub gauge_depth: f64,
+    /// Back-to-back distance of the wheels (`wheelset.back_to_back`); 0: the wheel's own.
+    pub back_to_back: f64,
+}
+
+impl Default for PlacementSettings {
+    fn default() -> Self {
+        PlacementSettings { gauge: 1.435, gauge_depth: 0.0, back_to_back: 0.0 }
+    }
+}
+
 /// The track model's settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TrackSettings {
@@ -128,6 +147,10 @@ pub struct Params {
     pub wear: WearSettings,
     /// Track model.
     pub track: TrackSettings,
+    /// Where rails and wheels sit: gauge, gauge-point depth, back-to-back (0: the profile
+    /// pair's own value, see [`crate::geometry::placement::pair_defaults`]).
+    #[serde(default)]
+    pub placement: PlacementSettings,
     /// Contact grid and sampling.
     pub contact: ContactSettings,
     /// Where to write the chosen wheel's pressure, traction and stick/slip fields at the analysis
@@ -155,6 +178,7 @@ impl Default for Params {
             rail_profile: "60E1".to_string(),
             wear: WearSettings { passes: 1, scale: 1.0, window: 0.0 },
             track: TrackSettings { modes: 120, flexible: true },
+            placement: PlacementSettings::default(),
             contact: ContactSettings {
                 nx: 21,
                 ny: 21,
@@ -171,9 +195,6 @@ impl Default for Params {
         }
     }
 }
-
-/// Names the coupled run resolves itself (built-in profiles).
-const BUILTIN_PROFILES: [&str; 3] = ["S1002", "60E1", "UIC60"];
 
 /// A count parameter (already range-checked by the table) as usize.
 fn count(name: &str, v: i32) -> Result<usize, String> {
@@ -211,7 +232,7 @@ impl Params {
     /// The profile name handed to the coupled run: a built-in name as it is, else the resolved
     /// file, else the name (the run then says it was not found).
     fn profile_arg(name: &str, resolved: Option<&Path>) -> String {
-        if BUILTIN_PROFILES.iter().any(|b| b.eq_ignore_ascii_case(name.trim())) {
+        if crate::profile::builtin(name).is_some() {
             return name.trim().to_string();
         }
         resolved.map_or_else(|| name.to_string(), |p| p.to_string_lossy().into_owned())
@@ -245,6 +266,15 @@ impl Params {
         r.superelevation = self.superelevation;
         // Rail cant 1/N: the inclination angle atan(1/N) (the placement's convention).
         c.placement.cant = self.rail_cant.atan();
+        let pl = &self.placement;
+        c.placement.gauge = pl.gauge;
+        let set = |v: f64| (v > 0.0).then_some(v);
+        c.place_pair(
+            &self.wheel_profile,
+            &self.rail_profile,
+            set(pl.gauge_depth),
+            set(pl.back_to_back),
+        );
         c.dynamics.contact.friction = self.friction_coefficient;
         c.contact.friction_static = self.friction_coefficient;
         c.contact.friction_kinetic = self.friction_coefficient;
@@ -339,6 +369,40 @@ impl Model {
         self.run = RunSlot::Live(Box::new(run));
         self.fields_written = None;
         self.after_step()
+    }
+
+    /// What initialization tells the user besides errors: (warning?, text) lines, e.g. which
+    /// placement the profile pair brought and that the LM wheel is approximate.
+    pub fn initialization_notes(&self) -> Vec<(bool, String)> {
+        let mut notes = vec![];
+        if let Ok(c) = self.curving_params() {
+            let pl = &self.params.placement;
+            let source = |set: bool| if set { "set" } else { "the profile pair's default" };
+            notes.push((
+                false,
+                format!(
+                    "placement: gauge {:.1} mm, gauge point {:.1} mm below the rail top ({}), back-to-back {:.1} mm ({}), contact distance {:.1} mm",
+                    c.placement.gauge * 1e3,
+                    c.placement.gauge_depth * 1e3,
+                    source(pl.gauge_depth > 0.0),
+                    c.placement.back_to_back * 1e3,
+                    source(pl.back_to_back > 0.0),
+                    c.dynamics.route.contact_distance * 1e3
+                ),
+            ));
+        }
+        for name in [&self.params.wheel_profile, &self.params.rail_profile] {
+            if let Some(b) = crate::profile::builtin(name).filter(|b| b.approximate) {
+                notes.push((
+                    true,
+                    format!(
+                        "profile {}: {} is APPROXIMATE (no exact public definition; built from a digitised copy's arcs, see docs/profiles.md)",
+                        b.names[0], b.what
+                    ),
+                ));
+            }
+        }
+        notes
     }
 
     /// The coupled run's parameters for the current parameters and resources.
@@ -472,6 +536,32 @@ pub(crate) fn reduced_params(kmh: f64) -> Params {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The profile pair brings its placement where none is set (LM on CHN60: gauge point 16 mm
+    /// below the top, back-to-back 1353 mm, so the tread datums are 1493 mm apart; S1002 on
+    /// 60E1: 14 mm, 1360 mm, 1500 mm), values set by the user win, and LM is flagged
+    /// approximate in the initialization notes.
+    #[test]
+    fn profile_pair_brings_its_placement() {
+        let mut p = Params::default();
+        let c = p.curving_params(None, None, None).unwrap();
+        assert_eq!((c.placement.gauge_depth, c.placement.back_to_back), (0.014, 1.360));
+        assert!((c.dynamics.route.contact_distance - 1.5).abs() < 1e-12);
+        p.wheel_profile = "LM".into();
+        p.rail_profile = "chn60".into();
+        let c = p.curving_params(None, None, None).unwrap();
+        assert_eq!((c.placement.gauge_depth, c.placement.back_to_back), (0.016, 1.353));
+        assert!((c.dynamics.route.contact_distance - 1.493).abs() < 1e-12);
+        p.placement.gauge_depth = 0.014;
+        p.placement.back_to_back = 1.36;
+        let c = p.curving_params(None, None, None).unwrap();
+        assert_eq!((c.placement.gauge_depth, c.placement.back_to_back), (0.014, 1.36));
+        let notes = Model::new(p).initialization_notes();
+        assert!(notes.iter().any(|(w, t)| *w && t.contains("LM") && t.contains("APPROXIMATE")));
+        assert!(notes.iter().any(|(w, t)| !*w && t.contains("back-to-back 1360.0 mm (set)")));
+        let notes = Model::new(Params::default()).initialization_notes();
+        assert!(notes.iter().all(|(w, _)| !*w), "S1002 / 60E1 raise no warning: {notes:?}");
+    }
 
     #[test]
     fn defaults_are_valid_and_route_length_adds_up() {

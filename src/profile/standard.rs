@@ -174,13 +174,18 @@ pub fn to_two_column(p: &Profile, source: &str) -> String {
     out
 }
 
-/// The standard profiles with the file names they are shipped under in `resources/profiles/`.
-pub fn shipped() -> Vec<(&'static str, String)> {
-    vec![
-        ("S1002.txt", to_two_column(&s1002(), "the EN 13715 / UIC 510-2 section definition")),
-        (
-            "60E1.txt",
-            to_two_column(&rail_60e1(), "the EN 13674-1 head arcs R300/R80/R13 and the 1:20 flank"),
-        ),
-    ]
+/// Every built-in profile ([`super::BUILTIN`]) with the file name it is shipped under in
+/// `resources/profiles/` (its designation, `.txt`).
+pub fn shipped() -> Vec<(String, String)> {
+    super::BUILTIN
+        .iter()
+        .map(|b| {
+            let source = if b.approximate {
+                format!("{} (APPROXIMATE: no exact public definition)", b.source)
+            } else {
+                b.source.to_string()
+            };
+            (format!("{}.txt", b.names[0]), to_two_column(&(b.generate)(), &source))
+        })
+        .collect()
 }

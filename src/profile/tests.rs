@@ -301,7 +301,7 @@ fn malformed_files_are_rejected() {
 fn shipped_profiles_equal_generated() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("resources/profiles");
     for (name, text) in shipped() {
-        let on_disk = std::fs::read_to_string(dir.join(name)).unwrap_or_default();
+        let on_disk = std::fs::read_to_string(dir.join(&name)).unwrap_or_default();
         assert!(on_disk == text, "resources/profiles/{name} differs from the generated profile");
     }
     let back = read_profile(&dir.join("S1002.txt"), ProfileKind::Wheel).unwrap();
