@@ -202,24 +202,26 @@ def test_paper_study_quick_writes_tables_and_plots(fmu, tmp_path):
     r = run("paper_study.py", "--quick", "--fmu", fmu, "--out", str(out), "--workers", "2")
     assert r.returncode == 0, r.stderr
     head, rows = read_table(out / "table1_speed.csv")
+    # Both profile pairs beside the paper's value, per case column.
+    who = ("LM/CHN60", "S1002/60E1", "paper")
     assert head == ["quantity", "unit", "wheel/wheelset"] + [
-        f"{s} v = {v} km/h" for v in (80, 100, 120) for s in ("ours", "paper")]
+        f"{s} v = {v} km/h" for v in (80, 100, 120) for s in who]
     assert [w[0] for w in rows] == [lab for lab in TABLE1_LABELS
                                     for _ in range(2 if lab.startswith("Wheelset") else 4)]
     by = {(w[0], w[2]): w for w in rows}
     # Published values of Table 1 (Jin et al. 2009), as printed there.
-    assert by[("Normal load", "1")][4::2] == ["55.2", "60.4", "66.8"]
-    assert by[("Maximum normal pressure", "1")][4::2] == ["882.2", "1459.1", "994.9"]
-    assert by[("Wear volume", "4")][4::2] == ["0.000172", "0.000509", "0.00136"]
-    assert by[("Wheelset attack angle", "2")][4::2] == ["-0.02", "-0.048", "-0.087"]
-    assert by[("Stick area", "1")][4::2] == ["0", "11.2", "9.6"]
+    assert by[("Normal load", "1")][5::3] == ["55.2", "60.4", "66.8"]
+    assert by[("Maximum normal pressure", "1")][5::3] == ["882.2", "1459.1", "994.9"]
+    assert by[("Wear volume", "4")][5::3] == ["0.000172", "0.000509", "0.00136"]
+    assert by[("Wheelset attack angle", "2")][5::3] == ["-0.02", "-0.048", "-0.087"]
+    assert by[("Stick area", "1")][5::3] == ["0", "11.2", "9.6"]
     head2, rows2 = read_table(out / "table2_cant.csv")
-    assert head2[3:] == [f"{s} cant {c}" for c in ("1/40", "1/30", "1/20") for s in ("ours", "paper")]
+    assert head2[3:] == [f"{s} cant {c}" for c in ("1/40", "1/30", "1/20") for s in who]
     by2 = {(w[0], w[2]): w for w in rows2}
-    assert by2[("Longitudinal creepage", "2")][4::2] == ["0.00337", "0.00342", "0.01103"]
-    assert by2[("Wheelset center lateral displacement", "2")][4::2] == ["-6.28", "-5.625", "-5.66"]
+    assert by2[("Longitudinal creepage", "2")][5::3] == ["0.00337", "0.00342", "0.01103"]
+    assert by2[("Wheelset center lateral displacement", "2")][5::3] == ["-6.28", "-5.625", "-5.66"]
     _h3, rows3 = read_table(out / "table_superelevation.csv")
-    assert len(rows3) == len(rows) and len(_h3) == 3 + 2 * 6
+    assert len(rows3) == len(rows) and len(_h3) == 3 + 3 * 6
     md_text = (out / "table1_speed.md").read_text()
     assert "| Normal load | kN | 1 |" in md_text and "Table 1" in md_text and "--quick" in md_text
     # Ours: filled exactly where the FMU declares the output (or its analysis twin).
@@ -229,14 +231,14 @@ def test_paper_study_quick_writes_tables_and_plots(fmu, tmp_path):
         kind = "wheelset" if w[0].startswith("Wheelset") else "wheel"
         name = f"{kind}[{w[2]}].{q}"
         has = name in names or sweep.analysis_name(name) in names
-        assert all(c != "" for c in w[3::2]) == has, (name, w)
+        assert all(c != "" for i, c in enumerate(w[3:]) if i % 3 != 2) == has, (name, w)
     # Each figure exists as a PNG or is listed as not drawn, with the reason, in summary.md.
     # Failed cases (a model error) are reported, each with its reason; at least one case ran.
     summary = (out / "summary.md").read_text()
     cases = list(csv.DictReader((out / "cases.csv").open()))
     failed = [c for c in cases if c["error"]]
-    assert len(cases) == 9 and len(failed) < 9
-    assert f"9 cases, {len(failed)} failed" in summary
+    assert len(cases) == 18 and len(failed) < 18
+    assert f"18 cases, {len(failed)} failed" in summary
     for c in failed:
         assert f"case {c['case']} failed: {c['error']}" in summary
     if failed:

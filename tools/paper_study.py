@@ -1,12 +1,17 @@
 """The three studies of Jin et al. (2009) through the RailWear FMU: tables and plots.
 
 Usage:  python tools/paper_study.py [--out DIR] [--quick] [--fmu PATH] [--workers N]
+                                   [--profiles both|paper|en]
 
 Studies (Jin X., Xiao X., Wen Z., Guo J., Zhu M., Tribology International 42 (2009) 475-490):
   speed           v = 80, 100, 120 km/h at h_t = 100 mm, rail cant 1:40 (its Table 1, Figs. 16-18)
   superelevation  h_t = 100, 120, 140 mm at 1:40, at 120 km/h (the paper's text) and at
                   100 km/h (its captions of Figs. 19a-21a)
   cant            1/40, 1/30, 1/20 at 120 km/h and 120 mm (its Table 2, Figs. 19b-22)
+Profiles (--profiles): `paper` runs the paper's own pair, LM wheels (built from approximate
+public figures) on CHN60 rails with the Chinese placement (gauge point 16 mm below the rail top,
+back-to-back 1353 mm); `en` runs S1002 on 60E1 (EN placement: 14 mm, 1360 mm); `both` (default)
+runs both, and the tables put each pair's values beside the paper's.
 Every case is one FMU instance (fmpy) in a process pool. Values are taken at the analysis
 section, the middle of the circle (the paper's Fig. 15): the FMU's held `wheel[k].analysis.*`
 outputs where it has them, the others interpolated where `position` passes the section.
@@ -85,6 +90,9 @@ PAPER_TABLE2 = {
 }
 
 ROUTE_MARGIN = 1.0  # m run past the end of the route (see run_all)
+# --profiles: (label, wheel_profile, rail_profile); the FMU places each pair as its practice says.
+PAIRS = {"paper": ("LM/CHN60", "LM", "CHN60"), "en": ("S1002/60E1", "S1002", "60E1")}
+PROFILE_CHOICES = {"paper": ["paper"], "en": ["en"], "both": ["paper", "en"]}
 SPEEDS_KMH = [80, 100, 120]
 SUPERELEVATIONS = [0.100, 0.120, 0.140]
 CANTS = [("1/40", 1 / 40), ("1/30", 1 / 30), ("1/20", 1 / 20)]
@@ -95,14 +103,15 @@ QUICK = {"curve.tangent_length": 5.0, "curve.transition_length": 20.0, "curve.ci
          "contact.sample_spacing": 0.5, "contact.analysis_sample_spacing": 0.05}
 
 
-def case_id(v_kmh, h, cant_text):
-    return f"v{v_kmh:g}_h{h * 1000:g}_cant{cant_text.replace('/', '-')}"
+def case_id(v_kmh, h, cant_text, pair="paper"):
+    return f"v{v_kmh:g}_h{h * 1000:g}_cant{cant_text.replace('/', '-')}_{PAIRS[pair][1]}-{PAIRS[pair][2]}"
 
 
-def studies():
-    """{study: [(column label, case id, (v km/h, h_t m, cant text, cant))]} of the paper."""
+def studies(pair="paper"):
+    """{study: [(column label, case id, (v km/h, h_t m, cant text, cant))]} of the paper, for one
+    profile pair (a key of PAIRS)."""
     def c(v, h, ct, cv):
-        return case_id(v, h, ct), (v, h, ct, cv)
+        return case_id(v, h, ct, pair), (v, h, ct, cv)
     return {
         "speed": [(f"v = {v} km/h", *c(v, 0.1, "1/40", 1 / 40)) for v in SPEEDS_KMH],
         "superelevation_v120": [(f"h_t = {h * 1e3:g} mm, 120 km/h", *c(120, h, "1/40", 1 / 40))
@@ -117,10 +126,12 @@ def fields_path(out, cid):
     return str((out / "fields" / f"{cid}.csv").resolve())
 
 
-def case_start_values(variables, spec, quick, fields_file):
+def case_start_values(variables, spec, quick, fields_file, pair="paper"):
     """The FMU start values of one case (the --quick reductions the FMU knows of)."""
     v, h, _ct, cant = spec
     sv = {"speed": v * KMH, "superelevation": h, "rail_cant": cant}
+    if "wheel_profile" in variables:
+        sv["wheel_profile"], sv["rail_profile"] = PAIRS[pair][1], PAIRS[pair][2]
     if "wear.passes" in variables:
         sv["wear.passes"] = 1  # the paper's tables are of one passage
     if quick:
@@ -140,17 +151,20 @@ def wanted_outputs(variables):
     return [n for n in names if n in variables or sweep.analysis_name(n) in variables] + rails
 
 
-def run_all(fmu, variables, out, quick, workers):
-    """{case id: row} of every distinct case of the studies, run in a pool of `workers`."""
+def run_all(fmu, variables, out, quick, workers, pairs=("paper",)):
+    """{case id: row} of every distinct case of the studies for each profile pair, run in a
+    pool of `workers`. The contact fields (Figs. 16-18) are written for the first pair."""
     specs = {}
-    for cols in studies().values():
-        for _label, cid, spec in cols:
-            specs[cid] = spec
+    for pair in pairs:
+        for cols in studies(pair).values():
+            for _label, cid, spec in cols:
+                specs[cid] = (spec, pair)
     outputs = wanted_outputs(variables)
     jobs = {}
-    for cid, spec in specs.items():
-        ff = fields_path(out, cid) if spec[1] == 0.1 and spec[2] == "1/40" else None
-        sv = case_start_values(variables, spec, quick, ff)
+    for cid, (spec, pair) in specs.items():
+        first = pair == pairs[0]
+        ff = fields_path(out, cid) if first and spec[1] == 0.1 and spec[2] == "1/40" else None
+        sv = case_start_values(variables, spec, quick, ff, pair)
         mid = sweep.route_distance(sv, variables, "mid")
         # 1 m past the end of the route: the FMU commits a pass's rail wear once the vehicle
         # has left the route (at exactly route / speed, wear.pass_count is still 0).
@@ -196,14 +210,17 @@ def fmt(x, spec=".4g"):
 
 
 def table(variables, rows, columns, paper, extra_paper=None):
-    """Table lines [(label, unit, index, [ours..], [paper..])] for the case columns."""
+    """Table lines [(label, unit, index, [[ours per pair] per column], [paper..])] for the case
+    columns; `columns` is one list of columns per profile pair (or one list: one pair)."""
+    by_pair = columns if columns and isinstance(columns[0], list) else [columns]
     lines = []
     for label, q, unit, factor, si, kind in ROWS:
         count = 4 if kind == "wheel" else 2
         for k in range(1, count + 1):
             name = f"{kind}[{k}].{q}"
             ok = unit_ok(variables, name, si)
-            ours = [rows[cid].get(name, math.nan) * factor if ok else math.nan for _l, cid, _s in columns]
+            ours = [[rows.get(cid, {}).get(name, math.nan) * factor if ok else math.nan
+                     for _l, cid, _s in cols] for cols in zip(*by_pair)]
             pub = paper.get(q, [None] * count)[k - 1] if q in paper else None
             if pub is None and extra_paper and k == 1 and q in extra_paper:
                 pub = extra_paper[q]
@@ -211,20 +228,24 @@ def table(variables, rows, columns, paper, extra_paper=None):
     return lines
 
 
-def write_table(path_stem, title, source, columns, lines):
-    """The table as Markdown and CSV (ours and the paper's value side by side)."""
+def write_table(path_stem, title, source, columns, lines, pairs=("paper",)):
+    """The table as Markdown and CSV: per case column, each pair's value, then the paper's."""
     labels = [c[0] for c in columns]
-    head = ["quantity", "unit", "wheel/wheelset"] + [f"{s} {l}" for l in labels for s in ("ours", "paper")]
+    who = [PAIRS[p][0] for p in pairs] + ["paper"]
+    head = ["quantity", "unit", "wheel/wheelset"] + [f"{s} {l}" for l in labels for s in who]
+
+    def cells_of(ours, pub):
+        return [c for o, p in zip(ours, pub) for c in [fmt(x) for x in o] + [fmt(p, 'g')]]
     with open(f"{path_stem}.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(head)
         for label, unit, k, ours, pub, _n, _ok in lines:
-            w.writerow([label, unit, k] + [c for o, p in zip(ours, pub) for c in (fmt(o), fmt(p, 'g'))])
+            w.writerow([label, unit, k] + cells_of(ours, pub))
     md = [f"# {title}", "", source, "",
           "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     missing = []
     for label, unit, k, ours, pub, name, ok in lines:
-        cells = [c if c else "-" for o, p in zip(ours, pub) for c in (fmt(o), fmt(p, 'g'))]
+        cells = [c if c else "-" for c in cells_of(ours, pub)]
         md.append(f"| {label} | {unit} | {k} | " + " | ".join(cells) + " |")
         if not ok:
             missing.append(name)
@@ -235,20 +256,27 @@ def write_table(path_stem, title, source, columns, lines):
     pathlib.Path(f"{path_stem}.md").write_text("\n".join(md) + "\n")
 
 
-def write_tables(variables, rows, out, quick):
-    st = studies()
+def write_tables(variables, rows, out, quick, pairs=("paper",)):
+    st = [studies(p) for p in pairs]
     note = ("Ours: RailWear FMU" + (" with --quick (SHORT ROUTE, light track: not the paper's case)"
-                                    if quick else "") + ", at the middle of the circle. ")
+                                    if quick else "") + ", at the middle of the circle, on "
+            + " and on ".join(PAIRS[p][0] for p in pairs)
+            + " (LM/CHN60: the paper's pair, LM built from approximate public figures). ")
     cite = ("Paper: Jin, Xiao, Wen, Guo, Zhu, Tribology International 42 (2009) 475-490, ")
+
+    def cols(*names):
+        return [sum((s[n] for n in names), []) for s in st]
+    c = cols("speed")
     write_table(out / "table1_speed", "Effect of curving speed (alpha_t = 1/40, h_t = 100 mm)",
                 note + cite + "Table 1 (areas of wheel 1 from its text on Fig. 18).",
-                st["speed"], table(variables, rows, st["speed"], PAPER_TABLE1, PAPER_TABLE1_WHEEL1_AREAS))
+                c[0], table(variables, rows, c, PAPER_TABLE1, PAPER_TABLE1_WHEEL1_AREAS), pairs)
+    c = cols("cant")
     write_table(out / "table2_cant", "Effect of rail cant (h_t = 120 mm, v = 120 km/h)",
-                note + cite + "Table 2.", st["cant"], table(variables, rows, st["cant"], PAPER_TABLE2))
-    cols = st["superelevation_v100"] + st["superelevation_v120"]
+                note + cite + "Table 2.", c[0], table(variables, rows, c, PAPER_TABLE2), pairs)
+    c = cols("superelevation_v100", "superelevation_v120")
     write_table(out / "table_superelevation", "Effect of super-elevation (alpha_t = 1/40)",
                 note + "The paper tabulates no values for this study (its Figs. 19a-21a are plots).",
-                cols, table(variables, rows, cols, {}))
+                c[0], table(variables, rows, c, {}), pairs)
 
 
 def write_cases(rows, out):
@@ -276,10 +304,10 @@ def series(variables, rows, columns, q, factor, si):
             for k in range(1, 5)}
 
 
-def plot_trends(variables, rows, out):
+def plot_trends(variables, rows, out, pair="paper"):
     """Figs. 19-21: normal load, max pressure, wear volume against super-elevation (a) and cant (b)."""
     plt = plt_module()
-    st = studies()
+    st = studies(pair)
     made, notes = [], []
     for fig, (label, q, unit, factor, si, _kind) in zip((19, 20, 21), [r for r in ROWS if r[1] in
                                                                     ("normal_load", "max_pressure", "wear_volume")]):
@@ -299,7 +327,7 @@ def plot_trends(variables, rows, out):
         ax_b.invert_xaxis()
         for ax, t in ((ax_a, "a"), (ax_b, "b")):
             ax.set_ylabel(f"{label} ({unit})")
-            ax.set_title(f"Fig. {fig}{t}-like")
+            ax.set_title(f"Fig. {fig}{t}-like, {PAIRS[pair][0]}")
             ax.grid(True, alpha=0.3)
             ax.legend(fontsize=7)
         f.tight_layout()
@@ -310,14 +338,14 @@ def plot_trends(variables, rows, out):
     return made, notes
 
 
-def plot_rail_wear(variables, rows, out):
+def plot_rail_wear(variables, rows, out, pair="paper"):
     """Fig. 22-like: wear depth across the high (1) and low (2) rail tops, cant study cases."""
     if not any(n.startswith("rail[") and ".wear_depth[" in n for n in variables):
         return [], ["fig22: this FMU has no rail[r].wear_depth[j] / rail[r].wear_y[j] outputs"]
     plt = plt_module()
     f, axes = plt.subplots(1, 2, figsize=(10, 4))
     for r, ax in zip((1, 2), axes):
-        for label, cid, _s in studies()["cant"]:
+        for label, cid, _s in studies(pair)["cant"]:
             row = rows[cid]
             j = 1
             ys, ds = [], []
@@ -328,7 +356,7 @@ def plot_rail_wear(variables, rows, out):
             ax.plot(ys, ds, label=label)
         ax.set_xlabel("lateral position y on the rail head (mm)")
         ax.set_ylabel("wear depth (um)")
-        ax.set_title(f"{'high' if r == 1 else 'low'} rail (rail[{r}]), 120 km/h, 120 mm")
+        ax.set_title(f"{'high' if r == 1 else 'low'} rail (rail[{r}]), 120 km/h, 120 mm, {PAIRS[pair][0]}")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     f.tight_layout()
@@ -371,13 +399,13 @@ def pick(fields, *candidates):
     return None
 
 
-def plot_fields(variables, out):
+def plot_fields(variables, out, pair="paper"):
     """Figs. 16-18-like: pressure, longitudinal traction and stick/slip of wheel 1 at 80, 100, 120 km/h."""
     if "fields_file" not in variables:
         return [], ["figs 16-18: this FMU has no fields_file parameter (no contact fields written)"]
     plt = plt_module()
     loaded = []
-    for label, cid, _s in studies()["speed"]:
+    for label, cid, _s in studies(pair)["speed"]:
         fields = read_fields(fields_path(out, cid))
         x = y = None
         if fields:
@@ -409,7 +437,7 @@ def plot_fields(variables, out):
             ax.set_title(f"wheel 1, {label}")
             ax.set_xlabel("x (mm)")
             ax.set_ylabel("y (mm)")
-        f.suptitle(f"Fig. {fig}-like: {key.replace('_', ' ')}")
+        f.suptitle(f"Fig. {fig}-like: {key.replace('_', ' ')}, {PAIRS[pair][0]}")
         f.tight_layout()
         if any_data:
             p = out / f"fig{fig}_{key}.png"
@@ -428,6 +456,8 @@ def arguments(argv):
     ap.add_argument("--quick", action="store_true", help="short route and light track (for tests)")
     ap.add_argument("--fmu", default=str(sweep.DEFAULT_FMU), help="the FMU (default dist/RailWear.fmu)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel FMU instances")
+    ap.add_argument("--profiles", choices=sorted(PROFILE_CHOICES), default="both",
+                    help="paper: LM on CHN60 (the paper's pair); en: S1002 on 60E1; both (default)")
     a = ap.parse_args(argv)
     if a.workers < 1:
         raise sweep.UsageError(f"--workers {a.workers}: must be 1 or more")
@@ -447,13 +477,14 @@ def main(argv=None):
         print(f"paper_study: error: {e}", file=sys.stderr)
         return 2
     started = time.perf_counter()
-    rows = run_all(pathlib.Path(a.fmu).resolve(), variables, out, a.quick, a.workers)
+    pairs = PROFILE_CHOICES[a.profiles]
+    rows = run_all(pathlib.Path(a.fmu).resolve(), variables, out, a.quick, a.workers, pairs)
     wall = time.perf_counter() - started
     write_cases(rows, out)
-    write_tables(variables, rows, out, a.quick)
+    write_tables(variables, rows, out, a.quick, pairs)
     figs, notes = [], []
-    for made, missing in (plot_fields(variables, out), plot_trends(variables, rows, out),
-                          plot_rail_wear(variables, rows, out)):
+    for made, missing in (plot_fields(variables, out, pairs[0]), plot_trends(variables, rows, out, pairs[0]),
+                          plot_rail_wear(variables, rows, out, pairs[0])):
         figs += made
         notes += missing
     failed = {cid: r["error"] for cid, r in rows.items() if r["error"]}

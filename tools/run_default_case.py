@@ -2,6 +2,7 @@
 prints a Table-1-like summary, the paper's values beside RailWear's.
 
 Usage: python tools/run_default_case.py dist/RailWear.fmu [--speeds 80,100,120]
+                                         [--profiles both|paper|en]
                                          [--window METRES] [--rigid] [--step 0.01]
 
 Each speed runs one pass of the half car through the whole route (the FMU's own default
@@ -9,6 +10,10 @@ experiment: until the trailing wheelset has left the route). The values are thos
 at the analysis section (the middle of the circle, the paper's Fig. 15): the rolling-contact
 sample nearest it (normal load, Kalker creep forces, pressure and tractions), the section's wear
 volume of the pass, and the wheelsets' lateral displacement and attack angle there.
+--profiles chooses the wheel and rail profiles: `paper` the paper's own pair (LM wheels, built
+from approximate public figures, on CHN60 rails, Chinese placement: gauge point 16 mm below
+the rail top, back-to-back 1353 mm), `en` S1002 on 60E1 (EN placement, the FMU's default), and
+`both` (default) runs both and prints them side by side.
 --window L runs the wear loop only over L metres around the analysis section (faster; the
 dynamics still runs the whole route up to there); --rigid uses a rigid track instead of the
 paper's flexible one. Progress goes to stderr.
@@ -46,6 +51,9 @@ PAPER = {
                               [(0.085, 0.058, 0.028), (-0.020, -0.048, -0.087)]),
 }
 PAPER_SPEEDS = (80.0, 100.0, 120.0)
+# --profiles: (label, wheel_profile, rail_profile); the placement comes from the pair.
+PAIRS = {"paper": ("LM/CHN60", "LM", "CHN60"), "en": ("S1002/60E1", "S1002", "60E1")}
+PROFILE_CHOICES = {"paper": ["paper"], "en": ["en"], "both": ["paper", "en"]}
 
 
 def display(md, name):
@@ -71,12 +79,13 @@ def rows():
     return out
 
 
-def run(fmu, md, kmh, args, names):
+def run(fmu, md, kmh, pair, args, names):
     start = {v.name: v.start for v in md.modelVariables}
     length = 2 * float(start["curve.tangent_length"]) + 2 * float(start["curve.transition_length"]) \
         + float(start["curve.circle_length"])
     v = kmh / 3.6
-    values = {"speed": v}
+    label, wheel, rail = PAIRS[pair]
+    values = {"speed": v, "wheel_profile": wheel, "rail_profile": rail}
     if args.window > 0:
         values["wear.window"] = args.window
         a = float(start["curve.tangent_length"]) + float(start["curve.transition_length"]) \
@@ -93,7 +102,7 @@ def run(fmu, md, kmh, args, names):
     def progress(t, _recorder):
         if t - last[0] >= 1.0 or t >= stop - 1e-9:
             last[0] = t
-            print(f"  {kmh:g} km/h: t = {t:6.2f} of {stop:.2f} s, s = {t * v:6.1f} m, "
+            print(f"  {label} {kmh:g} km/h: t = {t:6.2f} of {stop:.2f} s, s = {t * v:6.1f} m, "
                   f"wall {time.time() - t0:6.1f} s", file=sys.stderr, flush=True)
         return True
 
@@ -103,41 +112,67 @@ def run(fmu, md, kmh, args, names):
     return {n: float(r[n][-1]) for n in names}, wall, stop
 
 
+def speeds_of(text):
+    """The --speeds list in km/h; exits with one line naming the option on bad input."""
+    try:
+        speeds = [float(x) for x in text.split(",")]
+    except ValueError:
+        sys.exit(f"run_default_case: --speeds '{text}': expected km/h values separated by commas, e.g. 80,100,120")
+    bad = [x for x in speeds if not 0.36 <= x <= 360.0]
+    if bad:
+        sys.exit(f"run_default_case: --speeds {text}: {bad[0]:g} km/h is outside 0.36-360 km/h (the FMU's 0.1-100 m/s)")
+    return speeds
+
+
+def cell(x):
+    """A value to 4 significant digits in a fixed-width cell."""
+    return f"{x:>11.4g}"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("fmu")
     ap.add_argument("--speeds", default="80,100,120", help="km/h, comma separated")
+    ap.add_argument("--profiles", choices=sorted(PROFILE_CHOICES), default="both",
+                    help="paper: LM on CHN60 (the paper's pair); en: S1002 on 60E1; both (default)")
     ap.add_argument("--window", type=float, default=0.0,
                     help="wear loop only over this many metres around the analysis section (0: whole route)")
     ap.add_argument("--rigid", action="store_true", help="rigid track instead of the flexible one")
     ap.add_argument("--step", type=float, default=0.01, help="communication step, s")
     a = ap.parse_args()
     md = read_model_description(a.fmu)
-    speeds = [float(s) for s in a.speeds.split(",")]
+    speeds = speeds_of(a.speeds)
+    pairs = PROFILE_CHOICES[a.profiles]
     table = rows()
     names = [n for _, n, _ in table]
-    results = []
+    results = {}
     for kmh in speeds:
-        res, wall, stop = run(a.fmu, md, kmh, a, names)
-        print(f"{kmh:g} km/h: {stop:.2f} s simulated in {wall:.1f} s wall "
-              f"(real-time factor {stop / wall:.2f})", file=sys.stderr)
-        results.append(res)
+        for pair in pairs:
+            res, wall, stop = run(a.fmu, md, kmh, pair, a, names)
+            print(f"{PAIRS[pair][0]} {kmh:g} km/h: {stop:.2f} s simulated in {wall:.1f} s wall "
+                  f"(real-time factor {stop / wall:.2f})", file=sys.stderr)
+            results[(kmh, pair)] = res
     start = {v.name: v.start for v in md.modelVariables}
     print(f"\nRailWear {md.version or ''}: Table 1 of Jin et al. (2009) - R = {start['curve.radius']} m, "
           f"h_t = {float(start['superelevation']) * 1000:g} mm, rail cant 1:{1 / float(start['rail_cant']):g}; "
           f"{'rigid' if a.rigid else 'flexible'} track; values at the analysis section (middle of the circle)")
-    head = "".join(f"{f'{s:g} km/h paper':>17}{'RailWear':>11}" for s in speeds)
+    print(f"{'':<42}{'':>7}" + "".join(f"{f'--- {s:g} km/h ---':^{11 * (1 + len(pairs))}}" for s in speeds))
+    head = "".join(f"{'paper':>11}" + "".join(f"{PAIRS[p][0]:>11}" for p in pairs) for _ in speeds)
     print(f"{'Quantity':<42}{'unit':>7}{head}")
     for label, name, paper in table:
         f, o, u = display(md, name)
         cells = ""
-        for kmh, res in zip(speeds, results):
+        for kmh in speeds:
             p = paper.get(kmh)
-            cells += f"{(f'{p:g}' if p is not None else '-'):>17}{res[name] * f + o:>11.4g}"
+            cells += f"{(f'{p:g}' if p is not None else '-'):>11}"
+            cells += "".join(cell(results[(kmh, pair)][name] * f + o) for pair in pairs)
         print(f"{label:<42}{u:>7}{cells}")
     print("\nSigns as the paper's: Y positive to the right (towards the low rail), so a negative lateral "
           "displacement is towards the high rail. Wheels 1, 2: leading wheelset (left/high, right/low); "
-          "3, 4: trailing.")
+          "3, 4: trailing. Wear volume: the rail material worn by each wheel in this one pass, per "
+          "metre of rail, at the analysis section (mm3 per mm of rail). LM/CHN60: the paper's pair (LM "
+          "built from approximate public figures; gauge point 16 mm, back-to-back 1353 mm); "
+          "S1002/60E1: the EN pair (14 mm, 1360 mm).")
     return 0
 
 

@@ -30,6 +30,8 @@ pub mod conicity;
 pub mod hybrid;
 pub mod placement;
 pub mod search;
+#[cfg(test)]
+mod stepped_profile_tests;
 pub mod table;
 #[cfg(test)]
 mod tests;
