@@ -64,7 +64,16 @@ fn main() {
     let fr = Friction { static_coefficient: 0.3, kinetic: 0.3 };
     let roll = Rolling { speed: 30.0, mode: RollingMode::Steady };
     let nopt = NormalOptions::default();
-    let newton = TangentialOptions::default();
+    // CONTACT_BENCH_SPIN_SLIP=ElementCentre (or HalfStep) times the spin term at another point
+    // of the step (the cost of the discretisation choice; default: the model's).
+    let spin_slip = match std::env::var("CONTACT_BENCH_SPIN_SLIP").as_deref() {
+        Ok("ElementCentre") => SpinSlipPoint::ElementCentre,
+        Ok("HalfStep") => SpinSlipPoint::HalfStep,
+        Ok("SixthStep") | Err(_) => SpinSlipPoint::SixthStep,
+        Ok(other) => panic!("CONTACT_BENCH_SPIN_SLIP={other}: ElementCentre, SixthStep, HalfStep"),
+    };
+    let newton = TangentialOptions { spin_slip, ..Default::default() };
+    println!("spin term of the rigid slip at {spin_slip:?}");
     let gs = TangentialOptions { method: TangentialMethod::LineGaussSeidel, ..newton };
     println!("time per solve in ms: minimum over repetitions [median]; warm = previous sample's");
     println!(

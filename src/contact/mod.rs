@@ -73,11 +73,13 @@ pub mod influence;
 mod newton;
 pub mod normal;
 pub mod output;
+pub mod steady_slip;
 pub mod tangential;
 
 pub use hertz::Hertz;
 pub use influence::Material;
 pub use normal::{NormalOptions, NormalSolution};
+pub use steady_slip::SpinSlipPoint;
 pub use tangential::{
     Creepage, Friction, Rolling, RollingMode, TangentialMethod, TangentialOptions,
     TangentialSolution,
@@ -220,5 +222,7 @@ impl ContactSolver {
     }
 }
 
+#[cfg(test)]
+mod spin_tests;
 #[cfg(test)]
 mod tests;

@@ -32,6 +32,7 @@
 use super::fft::{Convolver, Placement, Spectrum2};
 use super::influence::Kernels;
 use super::normal::NormalSolution;
+use super::steady_slip::{rigid_slip, SpinSlipPoint};
 use super::{newton, ContactSolver, Grid};
 use serde::{Deserialize, Serialize};
 
@@ -135,6 +136,10 @@ pub struct TangentialOptions {
     /// The solver; both stop on the same measure (see `tolerance`).
     #[serde(default)]
     pub method: TangentialMethod,
+    /// Where the spin part of the rigid slip is evaluated within a rolling step (see
+    /// `steady_slip.rs`); the default is CONTACT's x + dq / 6.
+    #[serde(default)]
+    pub spin_slip: SpinSlipPoint,
 }
 
 impl Default for TangentialOptions {
@@ -144,6 +149,7 @@ impl Default for TangentialOptions {
             max_sweeps: 1000,
             row_block: 0,
             method: TangentialMethod::Newton,
+            spin_slip: SpinSlipPoint::default(),
         }
     }
 }
@@ -1051,17 +1057,7 @@ impl ContactSolver {
         let bs: Vec<f64> =
             normal.pressure.iter().map(|p| friction.static_coefficient * p).collect();
         let bk: Vec<f64> = normal.pressure.iter().map(|p| friction.kinetic * p).collect();
-        let rigid = |dq: f64| {
-            let (mut w1, mut w2) = (vec![0.0; n], vec![0.0; n]);
-            for j in 0..g.ny {
-                for i in 0..g.nx {
-                    let e = j * g.nx + i;
-                    w1[e] = dq * (creepage.longitudinal - creepage.spin * g.y(j));
-                    w2[e] = dq * (creepage.lateral + creepage.spin * g.x(i));
-                }
-            }
-            (w1, w2)
-        };
+        let rigid = |dq: f64| rigid_slip(&g, creepage, dq, opts.spin_slip);
         // The step's data; b1, b2 (the right-hand side) are set per step.
         let base = newton::Step {
             grid: &g,
