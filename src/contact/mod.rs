@@ -9,6 +9,7 @@
 //!   over the whole grid at convergence), zero-padded to twice the window, not the grid.
 //! - [`hertz`]: the analytic Hertz solution (the reference of the tests, and grid sizing).
 //! - [`normal`]: the normal problem (eqs. 4-6 with eq. 5's wear term), Polonsky-Keer CG.
+//! - [`steady_slip`]: the rigid slip of a rolling step, its spin term at x + dq/6 (CONTACT's).
 //! - [`tangential`]: steady and transient rolling (eqs. 6-8): by default the active-set Newton
 //!   method of `newton.rs` (GMRES with FFT products, line-Jacobi preconditioner); the line
 //!   Gauss-Seidel with the friction disc projection as option, fallback and for f > f'.
@@ -24,12 +25,15 @@
 //! contact sample, passing the previous solutions as warm starts. The solver holds FFT plans and
 //! is not serialisable; the solutions are plain serde structs (rebuild the solver on restore).
 //!
-//! Accuracy (tests in `tests.rs`): Hertz p0 and approach within 0.01 %, semi-axes 0.07 % and
-//! the element-count area 1.2 % on 61 x 61; Kalker's C11, C22, C23 (nu = 0.25, a/b = 1) within
-//! 1.5 %, 1.8 %, 0.7 % on 41 x 41; Carter's law on the centre line of a b/a = 27 ellipse within
-//! 0.5 %. The discrete transport derivative of steady rolling dissipates: the frictional power
-//! is below the rigid-slip power -(Fx xi + Fy eta + Mz phi) V by 18.5 % on 21 x 21 and 10.2 % on
-//! 41 x 41 for a partial-slip case (first order in dx).
+//! Accuracy (tests in `tests.rs`, `spin_tests.rs`): Hertz p0 and approach within 0.01 %,
+//! semi-axes 0.07 % and the element-count area 1.2 % on 61 x 61; Kalker's C11, C22, C23
+//! (nu = 0.25, a/b = 1) within 1.5 %, 1.8 %, 1.6 % on 41 x 41 (C23 0.7 % with the spin term at
+//! the element centre; the adopted x + dq/6 of `steady_slip.rs` is a first-order term in the
+//! all-stick limit and the better choice once spin makes the contact slip, see
+//! docs/physics/spin-discretisation.md); Carter's law on the centre line of a b/a = 27 ellipse
+//! within 0.5 %. The discrete transport derivative of steady rolling dissipates: the frictional
+//! power is below the rigid-slip power -(Fx xi + Fy eta + Mz phi) V by 18.1 % on 21 x 21 and
+//! 9.9 % on 41 x 41 for a partial-slip case (first order in dx).
 //!
 //! Speed (`CONTACT_BENCH_GRIDS=21,21c CONTACT_BENCH_NEWTON_ONLY=1 cargo bench --bench contact`,
 //! shared 2-core machine; minimum wall time over repetitions, ranges over the three creepage
