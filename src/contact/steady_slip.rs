@@ -10,17 +10,24 @@
 //! (W2 = dq (eta + phi x_I)) it differs from the step's mean dq (eta + phi (x_I + dq / 2)) by
 //! dq^2 phi / 2, so the discrete stick equations carry a first-order error in spin only.
 //!
-//! [`SpinSlipPoint::SixthStep`] is the discretisation of Vollebregt's CONTACT (its
-//! steady-state and transient rolling rigid slip, kinematic input `facphi`, default 1/6):
+//! [`SpinSlipPoint::SixthStep`], the default, is the discretisation of Vollebregt's CONTACT
+//! (its steady-state and transient rolling rigid slip; kinematic input `facphi`, default 1/6):
 //!   W1 = dq (xi - phi y),   W2 = dq (eta + phi (x_I + dq / 6))
 //! for rolling in +x (for a rolling direction chi the offset is dq/6 (cos chi, sin chi)).
-//! Shifting the spin term by a fraction theta of the step is the same as adding the lateral
-//! creepage phi theta dq: it moves Fy by -G c^2 C22 phi theta dq in the linear regime, of the
-//! order of the first-order error of the upwind difference itself. The half step (the mean of
-//! w over the particle's path, theta = 1/2) is the truncation-error argument for a pointwise
-//! exact u; the discrete u of piecewise-constant tractions with a square-root edge is not, and
-//! the choice between the three is settled by the grid-convergence study in
-//! `docs/physics/spin-discretisation.md` (the test `spin_discretisation_study` reproduces it).
+//! Shifting the spin term by a fraction theta of the step is exactly the lateral creepage
+//! phi theta dq added to eta: in the linear (all-stick) regime it moves Fy by
+//! -G c^2 C22 phi theta dq, of the size of the upwind difference's own first-order error.
+//!
+//! Which theta is best is not settled by a truncation argument: the half step (the mean of w
+//! over the particle's path) would be consistent for a pointwise exact u, but the discrete u of
+//! piecewise-constant tractions with square-root edges is not. The grid-convergence study
+//! (`docs/physics/spin-discretisation.md`; the ignored test `spin_discretisation_study`
+//! reproduces it) finds all three points first order and converging to the same limit; with
+//! 1/6 the error constant of Fy is about a third of the element centre's (RMS over 16 spin
+//! cases on the paper's 21 x 21 grid 0.67 % against 1.95 % of f N) and Mz, Fx improve too. In
+//! the all-stick limit the element centre is the better one (C23 within 0.6 % of Kalker's on
+//! every grid, the dq/6 term adding +C22 dq / (6 c), 6 % on 21 x 21). The best theta varies
+//! from case to case (about 0 to 0.3); CONTACT's 1/6 is taken as published, not fitted.
 
 use super::tangential::Creepage;
 use super::Grid;

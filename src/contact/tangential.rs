@@ -3,7 +3,9 @@
 //!   slip  S_j = W_j + sum_i A(j - i) p_i - u'_j                                  (eq. 11)
 //!   stick |p_t| <= f p3 and S = 0;  slip p_t = -f' p3 S / |S|                  (eq. 7)
 //! where W_j is the rigid slip over one step dq (eq. 8):
-//!   W1 = dq (xi - phi y),   W2 = dq (eta + phi x),
+//!   W1 = dq (xi - phi y),   W2 = dq (eta + phi (x + dq/6)),
+//! its spin term evaluated a sixth of the step ahead of the element centre as in Vollebregt's
+//! CONTACT (`steady_slip.rs`; `TangentialOptions::spin_slip` selects another point),
 //! and u'_j the previous step's displacement difference at the same material particle, which
 //! was at x_j + dq (the patch moves in +x). Transient rolling marches steps from rest; steady
 //! rolling has u'(x) = u(x + dx) of the same solution (dq = dx), i.e. the kernel A(x) - A(x + dx)
