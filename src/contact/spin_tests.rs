@@ -18,8 +18,8 @@ struct Patch {
     load: f64,
 }
 
-/// The paper's case (R460 wheel on an R300 crown, 70 kN: a = 6.0, b = 4.9 mm, about 15 x 12
-/// elements of 0.8 mm) and a circle of about the same size.
+/// The paper's case (R460 wheel on an R300 crown, 70 kN: a = 6.36, b = 4.78 mm, about 16 x 12
+/// elements of 0.8 mm) and a circle of about the same size (a = 6.01 mm).
 const ELLIPSE: Patch = Patch { name: "ellipse", a1: 1.0 / 0.92, b1: 1.0 / 0.6, load: 70e3 };
 const CIRCLE: Patch = Patch { name: "circle", a1: 1.05, b1: 1.05, load: 70e3 };
 
@@ -328,11 +328,12 @@ fn spin_lattice_study() {
 /// `STUDY_NS=21,42,84,168,336 cargo test --release --lib spin_discretisation_study -- --ignored
 /// --nocapture` (2026-12-18): each value is the Richardson extrapolation 2 F(336) - F(168)
 /// (first order, the order the study measures), averaged over the three spin points, whose
-/// extrapolations agree within 2e-5 f N; the element is 0.05 mm on 336 x 336.
+/// extrapolations agree within 2.1e-5 f N; the element is 0.05 mm on 336 x 336.
 /// Tolerances: 0.5 % f N where the adopted discretisation meets it; 1.5 % f N in the five
-/// partial-slip cases where it does not (its 21 x 21 Fy error there is 0.9-1.3 % f N, the
-/// element-centre one 0.9-3.0 %) and in the ellipse's combined case (its Fx error 0.53 %);
-/// see `docs/physics/spin-discretisation.md`.
+/// cases where it does not (pure spin 0.3 and 1 on both patches, (0, -5e-4, 0.3) on the
+/// ellipse; its 21 x 21 Fy error there is 0.9-1.3 % f N, the element-centre one 0.9-3.0 %)
+/// and in the ellipse's combined case (its Fx error 0.53 %); see
+/// `docs/physics/spin-discretisation.md`.
 #[rustfmt::skip]
 const CONVERGED: [(Patch, f64, f64, f64, [f64; 2], f64); 16] = [
     (CIRCLE, 0.0, -5e-4, 0.3, [0.0, -0.13408], 0.005),
