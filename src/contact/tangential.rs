@@ -3,7 +3,9 @@
 //!   slip  S_j = W_j + sum_i A(j - i) p_i - u'_j                                  (eq. 11)
 //!   stick |p_t| <= f p3 and S = 0;  slip p_t = -f' p3 S / |S|                  (eq. 7)
 //! where W_j is the rigid slip over one step dq (eq. 8):
-//!   W1 = dq (xi - phi y),   W2 = dq (eta + phi x),
+//!   W1 = dq (xi - phi y),   W2 = dq (eta + phi (x + dq/6)),
+//! its spin term evaluated a sixth of the step ahead of the element centre as in Vollebregt's
+//! CONTACT (`steady_slip.rs`; `TangentialOptions::spin_slip` selects another point),
 //! and u'_j the previous step's displacement difference at the same material particle, which
 //! was at x_j + dq (the patch moves in +x). Transient rolling marches steps from rest; steady
 //! rolling has u'(x) = u(x + dx) of the same solution (dq = dx), i.e. the kernel A(x) - A(x + dx)
@@ -32,6 +34,7 @@
 use super::fft::{Convolver, Placement, Spectrum2};
 use super::influence::Kernels;
 use super::normal::NormalSolution;
+use super::steady_slip::{rigid_slip, SpinSlipPoint};
 use super::{newton, ContactSolver, Grid};
 use serde::{Deserialize, Serialize};
 
@@ -135,6 +138,10 @@ pub struct TangentialOptions {
     /// The solver; both stop on the same measure (see `tolerance`).
     #[serde(default)]
     pub method: TangentialMethod,
+    /// Where the spin part of the rigid slip is evaluated within a rolling step (see
+    /// `steady_slip.rs`); the default is CONTACT's x + dq / 6.
+    #[serde(default)]
+    pub spin_slip: SpinSlipPoint,
 }
 
 impl Default for TangentialOptions {
@@ -144,6 +151,7 @@ impl Default for TangentialOptions {
             max_sweeps: 1000,
             row_block: 0,
             method: TangentialMethod::Newton,
+            spin_slip: SpinSlipPoint::default(),
         }
     }
 }
@@ -1051,17 +1059,7 @@ impl ContactSolver {
         let bs: Vec<f64> =
             normal.pressure.iter().map(|p| friction.static_coefficient * p).collect();
         let bk: Vec<f64> = normal.pressure.iter().map(|p| friction.kinetic * p).collect();
-        let rigid = |dq: f64| {
-            let (mut w1, mut w2) = (vec![0.0; n], vec![0.0; n]);
-            for j in 0..g.ny {
-                for i in 0..g.nx {
-                    let e = j * g.nx + i;
-                    w1[e] = dq * (creepage.longitudinal - creepage.spin * g.y(j));
-                    w2[e] = dq * (creepage.lateral + creepage.spin * g.x(i));
-                }
-            }
-            (w1, w2)
-        };
+        let rigid = |dq: f64| rigid_slip(&g, creepage, dq, opts.spin_slip);
         // The step's data; b1, b2 (the right-hand side) are set per step.
         let base = newton::Step {
             grid: &g,
