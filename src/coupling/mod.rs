@@ -276,8 +276,7 @@ fn wear_err(e: WearError) -> String {
 }
 
 fn resolve_profile(name: &str, kind: ProfileKind, dir: Option<&Path>) -> Result<Profile, String> {
-    let builtin = matches!(name.to_ascii_uppercase().as_str(), "S1002" | "60E1" | "UIC60");
-    if builtin || Path::new(name).is_absolute() || dir.is_none() {
+    if profile::builtin(name).is_some() || Path::new(name).is_absolute() || dir.is_none() {
         return profile::resolve(name, kind).map_err(|e| e.to_string());
     }
     let path = dir.map(|d| d.join(name)).unwrap_or_default();

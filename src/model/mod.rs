@@ -563,6 +563,22 @@ mod tests {
         assert!(notes.iter().all(|(w, _)| !*w), "S1002 / 60E1 raise no warning: {notes:?}");
     }
 
+    /// Every built-in name initializes the coupled run with a resources directory that holds no
+    /// file of that name (the FMU's case: built-in names are generated, never looked up).
+    #[test]
+    fn builtin_pair_initializes_with_resources() {
+        let dir = std::env::temp_dir().join(format!("railwear-builtin-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut p = reduced_params(100.0);
+        p.contact.table_points = 61;
+        p.wheel_profile = "LM".into();
+        p.rail_profile = "CHN60".into();
+        let mut m = Model::new(p);
+        m.set_resources_dir(Some(dir.clone()));
+        m.initialize().unwrap();
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
     #[test]
     fn defaults_are_valid_and_route_length_adds_up() {
         let mut m = Model::new(Params::default());
