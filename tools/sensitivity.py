@@ -62,8 +62,8 @@ COLUMNS = [
     ("xi_x wheel 2", "1e-3", 1e3, lambda o: o["wheels_at_analysis"][1]["creepage_long"]),
     ("xi_y wheel 2", "1e-3", 1e3, lambda o: o["wheels_at_analysis"][1]["creepage_lat"]),
     ("p_max wheel 1", "MPa", 1e-6, lambda o: o["wheels_at_analysis"][0]["max_pressure"]),
-    ("wear wheel 1", "1e-3 mm3/mm", 1e12, lambda o: o["wear_volume_at_analysis"][0]),
-    ("wear wheel 2", "1e-3 mm3/mm", 1e12, lambda o: o["wear_volume_at_analysis"][1]),
+    ("wear wheel 1", "1e-3 mm3/mm", 1e9, lambda o: o["wear_volume_at_analysis"][0]),
+    ("wear wheel 2", "1e-3 mm3/mm", 1e9, lambda o: o["wear_volume_at_analysis"][1]),
 ]
 
 

@@ -153,6 +153,44 @@ fn real_balance_speed_loads() {
     }
 }
 
+/// The balance-speed check on the paper's own pair, LM on CHN60 at 1:40 with its placement
+/// (gauge point 16 mm, back-to-back 1353 mm, tread datums 1493 mm apart). Printed: |L - R| /
+/// mean and the contacts' shifts from +-s_c / 2 (`cargo test --release --lib
+/// real_balance_speed_lm_chn60 -- --nocapture`). Asserted as for S1002 on 60E1: the difference
+/// equals the moment balance's within 2 % of the mean load.
+#[test]
+fn real_balance_speed_lm_chn60() {
+    use crate::profile::chinese::{lm, rail_chn60};
+    let placement = TrackPlacement { gauge_depth: 0.016, back_to_back: 1.353, ..Default::default() };
+    let m = WheelsetGeometryModel::new(lm(), rail_chn60(), placement).unwrap();
+    let g = Arc::new(
+        ContactTable::build(&m, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap(),
+    );
+    let mut p = params(0.0);
+    p.route.contact_distance = 2.0 * placement.datum_offset();
+    p.solver.speed = p.route.balance_speed(p.gravity);
+    let (_, o) = qs(&p, &g, p.route.analysis_position()).unwrap();
+    let q = loads(&o);
+    let (l, r) = (q[0] + q[2], q[1] + q[3]);
+    let b = 0.5 * p.route.contact_distance;
+    let shifts: Vec<f64> = (0..4)
+        .map(|k| o.wheelsets[k / 2].lateral + o.wheels[k].contact_arm_y - side_sign(k % 2) * b)
+        .collect();
+    let shift_moment: f64 = (0..4).map(|k| shifts[k] * o.wheels[k].vertical_load).sum();
+    let expect = (shift_moment - super::tests::frame_moment(&p, &o)) / b;
+    let mean = 0.5 * (l + r);
+    println!(
+        "LM/CHN60 1:40: balance speed {:.2} m/s: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4}; wheelsets' lateral {:.2} / {:.2} mm; trailing |L - R| / mean = {:.4}; moment balance expects {expect:.0} N; contacts' shifts from +-s_c/2 {:.1?} mm",
+        p.solver.speed,
+        (l - r).abs() / mean,
+        o.wheelsets[0].lateral * 1e3,
+        o.wheelsets[1].lateral * 1e3,
+        (q[2] - q[3]).abs() / (0.5 * (q[2] + q[3])),
+        shifts.iter().map(|d| d * 1e3).collect::<Vec<_>>()
+    );
+    assert!(((l - r) - expect).abs() < 0.02 * mean, "left {l} vs right {r}, expected {expect}");
+}
+
 /// The paper's Table 1 (R = 800 m, h_t = 100 mm, cant 1:40): the quasi-static wheel loads at
 /// 80, 100 and 120 km/h within 2.5 kN (4.5 % of the static load) of the paper's normal loads.
 /// The paper's profiles (LM on CHN60) and suspension data are not public; the half carbody's
