@@ -35,18 +35,18 @@ impl Material {
     }
 
     /// Check the constants: G > 0 finite, 0 <= nu < 0.5.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), super::ContactError> {
         if !(self.shear_modulus.is_finite() && self.shear_modulus > 0.0) {
-            return Err(format!(
+            return Err(super::ContactError::BadInput(format!(
                 "material.shear_modulus = {} Pa: must be finite and > 0",
                 self.shear_modulus
-            ));
+            )));
         }
         if !(self.poisson.is_finite() && self.poisson >= 0.0 && self.poisson < 0.5) {
-            return Err(format!(
+            return Err(super::ContactError::BadInput(format!(
                 "material.poisson = {}: accepted range is 0 <= nu < 0.5",
                 self.poisson
-            ));
+            )));
         }
         Ok(())
     }

@@ -85,6 +85,54 @@ pub use tangential::{
 
 use serde::{Deserialize, Serialize};
 
+/// Why a contact solve failed. The message (Display) names the value or the iteration.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ContactError {
+    /// A parameter or input field outside its accepted range, or of the wrong size.
+    BadInput(String),
+    /// An iteration did not converge or broke down (CG breakdown, empty contact set).
+    NotConverged(String),
+    /// A singular matrix or a non-positive self-influence in the tangential solvers.
+    Singular(String),
+    /// The converged contact patch carries pressure on element (`i`, `j`) of the grid's edge:
+    /// the grid is too small for it (`edge` says in which direction to widen it).
+    PatchOffGrid { i: usize, j: usize, edge: GridEdge },
+}
+
+/// The edges of a contact grid a patch can reach.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GridEdge {
+    /// The first or last column (i = 0 or nx - 1): the patch is too long in x.
+    Rolling,
+    /// The first or last row only (j = 0 or ny - 1): the patch is too wide in y.
+    Lateral,
+}
+
+impl std::fmt::Display for ContactError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ContactError::BadInput(m)
+            | ContactError::NotConverged(m)
+            | ContactError::Singular(m) => {
+                write!(f, "{m}")
+            }
+            ContactError::PatchOffGrid { i, j, .. } => write!(
+                f,
+                "contact patch does not fit the grid: element (i = {i}, j = {j}) on the grid's \
+                 edge carries pressure; enlarge the grid (grid.scale or gap.dx/dy)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ContactError {}
+
+impl From<ContactError> for String {
+    fn from(e: ContactError) -> Self {
+        e.to_string()
+    }
+}
+
 /// A uniform grid of nx x ny rectangular elements dx x dy centred on the origin.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Grid {
@@ -98,15 +146,17 @@ pub struct Grid {
 
 impl Grid {
     /// Check sizes: at least 2 x 2 elements, at most 1000 per side, dx, dy finite and > 0.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ContactError> {
         for (name, n) in [("nx", self.nx), ("ny", self.ny)] {
             if !(2..=1000).contains(&n) {
-                return Err(format!("grid.{name} = {n}: accepted range is 2..=1000"));
+                let m = format!("grid.{name} = {n}: accepted range is 2..=1000");
+                return Err(ContactError::BadInput(m));
             }
         }
         for (name, d) in [("dx", self.dx), ("dy", self.dy)] {
             if !(d.is_finite() && d > 0.0) {
-                return Err(format!("grid {name} = {d} m: must be finite and > 0"));
+                let m = format!("grid {name} = {d} m: must be finite and > 0");
+                return Err(ContactError::BadInput(m));
             }
         }
         Ok(())
@@ -170,7 +220,7 @@ pub struct ContactSolver {
 
 impl ContactSolver {
     /// Build the influence kernels of `grid` for `material`.
-    pub fn new(grid: Grid, material: Material) -> Result<Self, String> {
+    pub fn new(grid: Grid, material: Material) -> Result<Self, ContactError> {
         grid.validate()?;
         material.validate()?;
         let kernels = influence::Kernels::new(grid.nx, grid.ny, grid.dx, grid.dy, 0.0, &material);

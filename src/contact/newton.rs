@@ -35,7 +35,7 @@
 use super::fft::Convolver;
 use super::influence::Kernels;
 use super::tangential::{dot, local_solve, pivot, self_influence, Lu, TangKernel};
-use super::Grid;
+use super::{ContactError, Grid};
 use std::sync::Arc;
 
 /// Newton iterations before the caller falls back to the line Gauss-Seidel.
@@ -174,7 +174,7 @@ struct Inverse {
 }
 
 impl Inverse {
-    fn new(mut a: Vec<f64>, n: usize) -> Result<Inverse, String> {
+    fn new(mut a: Vec<f64>, n: usize) -> Result<Inverse, ContactError> {
         let mut inv = vec![0.0; n * n];
         let (mut pa, mut pi) = (vec![0.0; n], vec![0.0; n]);
         for r in 0..n {
@@ -245,7 +245,7 @@ impl StickInverses {
         k: &Kernels,
         un: &[Unknown],
         ix: &[usize],
-    ) -> Result<Arc<[Inverse; 2]>, String> {
+    ) -> Result<Arc<[Inverse; 2]>, ContactError> {
         let first = un[ix[0]].i;
         let key: Vec<usize> = ix.iter().map(|&a| un[a].i - first).collect();
         if let Some((_, inv)) = self.0.iter().find(|(kk, _)| *kk == key) {
@@ -275,7 +275,7 @@ impl StickInverses {
 }
 
 impl LineFactor {
-    fn new(k: &Kernels, un: &[Unknown], cache: &mut StickInverses) -> Result<Self, String> {
+    fn new(k: &Kernels, un: &[Unknown], cache: &mut StickInverses) -> Result<Self, ContactError> {
         let pick =
             |f: &dyn Fn(&Unknown) -> bool| (0..un.len()).filter(|&a| f(&un[a])).collect::<Vec<_>>();
         let ix = pick(&|u| !u.slip && u.q[0] == 1.0);
@@ -444,7 +444,7 @@ impl Work {
         lines: &[Vec<usize>],
         stick: &[bool],
         cache: &mut StickInverses,
-    ) -> Result<(), String> {
+    ) -> Result<(), ContactError> {
         let k = &tk.k;
         if self.lus.len() != self.blocks.len() {
             self.lus.clear();
@@ -736,7 +736,7 @@ pub(super) fn solve(
     stick: &mut [bool],
     tolerance: f64,
     inverses: &mut StickInverses,
-) -> Result<Solved, String> {
+) -> Result<Solved, ContactError> {
     let g = st.grid;
     let n = g.len();
     let k = &tk.k;

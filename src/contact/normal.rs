@@ -7,7 +7,7 @@
 
 use super::fft::Placement;
 use super::tangential::{sub_kernel, window_convolver, Window};
-use super::{ContactSolver, Grid};
+use super::{ContactError, ContactSolver, Grid, GridEdge};
 
 /// Elements of margin around the pressure's support in the window of the normal iteration.
 const MARGIN: usize = 2;
@@ -61,12 +61,13 @@ impl NormalSolution {
     }
 }
 
-fn check_field(name: &str, f: &[f64], n: usize) -> Result<(), String> {
+fn check_field(name: &str, f: &[f64], n: usize) -> Result<(), ContactError> {
     if f.len() != n {
-        return Err(format!("{name}: {} values given, the grid has {n} elements", f.len()));
+        let m = format!("{name}: {} values given, the grid has {n} elements", f.len());
+        return Err(ContactError::BadInput(m));
     }
     if let Some(k) = f.iter().position(|v| !v.is_finite()) {
-        return Err(format!("{name}[{k}] = {}: must be finite", f[k]));
+        return Err(ContactError::BadInput(format!("{name}[{k}] = {}: must be finite", f[k])));
     }
     Ok(())
 }
@@ -178,7 +179,7 @@ impl ContactSolver {
         load: f64,
         warm: Option<&NormalSolution>,
         opts: &NormalOptions,
-    ) -> Result<NormalSolution, String> {
+    ) -> Result<NormalSolution, ContactError> {
         let g = self.grid;
         let n = g.len();
         check_field("gap h", gap, n)?;
@@ -186,7 +187,8 @@ impl ContactSolver {
             check_field("rail wear depth w", w, n)?;
         }
         if !(load.is_finite() && load > 0.0) {
-            return Err(format!("normal_force = {load} N: must be finite and > 0"));
+            let m = format!("normal_force = {load} N: must be finite and > 0");
+            return Err(ContactError::BadInput(m));
         }
         let a0 = g.element_area();
         // Eq. 5: h_j + w_j - h_min.
@@ -242,7 +244,8 @@ impl ContactSolver {
                 }
             }
             if nc == 0 {
-                return Err("normal problem: contact set became empty".to_string());
+                let m = "normal problem: contact set became empty".to_string();
+                return Err(ContactError::NotConverged(m));
             }
             let gbar = sum / nc as f64;
             gres.iter_mut().for_each(|v| *v -= gbar);
@@ -272,9 +275,9 @@ impl ContactSolver {
                 // (with its whole-grid check) decide. Anything larger is a real breakdown.
                 let umax = (0..n).filter(|&k| p[k] > 0.0).map(|k| u[k].abs()).fold(0.0, f64::max);
                 if gg > (1e-10 * umax).powi(2) * nc as f64 {
-                    return Err(format!(
+                    return Err(ContactError::NotConverged(format!(
                         "normal problem: CG breakdown at iteration {iterations} (t.At = {rt})"
-                    ));
+                    )));
                 }
                 0.0
             } else {
@@ -344,10 +347,10 @@ impl ContactSolver {
             }
         }
         if !converged {
-            return Err(format!(
+            return Err(ContactError::NotConverged(format!(
                 "normal problem: no convergence to {:e} in {} iterations",
                 opts.tolerance, opts.max_iterations
-            ));
+            )));
         }
         if win == full {
             // (Otherwise u is the whole-grid product of the confirmation above.)
@@ -359,9 +362,9 @@ impl ContactSolver {
             for i in 0..g.nx {
                 let edge = i == 0 || j == 0 || i == g.nx - 1 || j == g.ny - 1;
                 if edge && p[j * g.nx + i] > 0.0 {
-                    return Err(format!(
-                        "contact patch does not fit the grid: element (i = {i}, j = {j}) on the grid's edge carries pressure; enlarge the grid (grid.scale or gap.dx/dy)"
-                    ));
+                    let edge =
+                        if i == 0 || i == g.nx - 1 { GridEdge::Rolling } else { GridEdge::Lateral };
+                    return Err(ContactError::PatchOffGrid { i, j, edge });
                 }
             }
         }

@@ -32,7 +32,7 @@
 use super::fft::{Convolver, Placement, Spectrum2};
 use super::influence::Kernels;
 use super::normal::NormalSolution;
-use super::{newton, ContactSolver, Grid};
+use super::{newton, ContactError, ContactSolver, Grid};
 use serde::{Deserialize, Serialize};
 
 /// Creepages (Kalker's definition: rigid slip velocity over rolling speed).
@@ -57,15 +57,17 @@ pub struct Friction {
 }
 
 impl Friction {
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ContactError> {
         let (f, fk) = (self.static_coefficient, self.kinetic);
         if !(f.is_finite() && f > 0.0) {
-            return Err(format!("friction.static = {f}: must be finite and > 0"));
+            return Err(ContactError::BadInput(format!(
+                "friction.static = {f}: must be finite and > 0"
+            )));
         }
         if !(fk.is_finite() && fk > 0.0 && fk <= f) {
-            return Err(format!(
+            return Err(ContactError::BadInput(format!(
                 "friction.kinetic = {fk}: accepted range is 0 < f' <= friction.static = {f}"
-            ));
+            )));
         }
         Ok(())
     }
@@ -88,18 +90,20 @@ pub struct Rolling {
 }
 
 impl Rolling {
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ContactError> {
         if !(self.speed.is_finite() && self.speed > 0.0) {
-            return Err(format!("rolling.speed = {} m/s: must be finite and > 0", self.speed));
+            let m = format!("rolling.speed = {} m/s: must be finite and > 0", self.speed);
+            return Err(ContactError::BadInput(m));
         }
         if let RollingMode::Transient { steps, step_length } = self.mode {
             if !(1..=100_000).contains(&steps) {
-                return Err(format!("rolling.steps = {steps}: accepted range is 1..=100000"));
+                let m = format!("rolling.steps = {steps}: accepted range is 1..=100000");
+                return Err(ContactError::BadInput(m));
             }
             if !(step_length.is_finite() && step_length > 0.0) {
-                return Err(format!(
+                return Err(ContactError::BadInput(format!(
                     "rolling.step_length = {step_length} m: must be finite and > 0"
-                ));
+                )));
             }
         }
         Ok(())
@@ -179,14 +183,14 @@ pub struct TangentialSolution {
 }
 
 /// An element's own influence (A11, A22 at offset 0): the diagonal D of the local problems.
-pub(super) fn self_influence(k: &Kernels) -> Result<[f64; 2], String> {
+pub(super) fn self_influence(k: &Kernels) -> Result<[f64; 2], ContactError> {
     let c0 = k.index(0, 0);
     let d = [k.a11[c0], k.a22[c0]];
     if !(d[0] > 0.0 && d[1] > 0.0) {
-        return Err(format!(
+        return Err(ContactError::Singular(format!(
             "tangential problem: non-positive diagonal influence ({}, {})",
             d[0], d[1]
-        ));
+        )));
     }
     Ok(d)
 }
@@ -318,7 +322,7 @@ pub(super) struct Lu {
 
 /// Partial pivoting: the row r >= c of the n x n row-major matrix `a` with the largest
 /// |a[r][c]|; an error naming `what` when that is zero or not finite (singular).
-pub(super) fn pivot(a: &[f64], n: usize, c: usize, what: &str) -> Result<usize, String> {
+pub(super) fn pivot(a: &[f64], n: usize, c: usize, what: &str) -> Result<usize, ContactError> {
     let (mut best, mut big) = (c, a[c * n + c].abs());
     for r in c + 1..n {
         if a[r * n + c].abs() > big {
@@ -327,13 +331,13 @@ pub(super) fn pivot(a: &[f64], n: usize, c: usize, what: &str) -> Result<usize, 
         }
     }
     if big == 0.0 || !big.is_finite() {
-        return Err(format!("tangential problem: singular {what}"));
+        return Err(ContactError::Singular(format!("tangential problem: singular {what}")));
     }
     Ok(best)
 }
 
 impl Lu {
-    pub(super) fn factor(mut a: Vec<f64>, n: usize) -> Result<Lu, String> {
+    pub(super) fn factor(mut a: Vec<f64>, n: usize) -> Result<Lu, ContactError> {
         let mut piv = vec![0; n];
         for c in 0..n {
             let best = pivot(&a, n, c, "row matrix")?;
@@ -413,7 +417,7 @@ fn solve_row(
     stick: &mut [bool],
     cache: &mut RowCache,
     eps: f64,
-) -> Result<(), String> {
+) -> Result<(), ContactError> {
     let m = row.cols.len();
     let mut rhs1 = std::mem::take(&mut cache.rhs1);
     let mut rhs2 = std::mem::take(&mut cache.rhs2);
@@ -585,13 +589,13 @@ impl KernelSet {
         &mut self,
         conv: &mut Convolver,
         win: Window,
-    ) -> Result<TangKernel<'_>, String> {
+    ) -> Result<TangKernel<'_>, ContactError> {
         let (w, h) = conv.dims();
         if (w, h) != (win.w, win.h) {
-            return Err(format!(
+            return Err(ContactError::BadInput(format!(
                 "tangential problem: a {w} x {h} convolver for a {} x {} window",
                 win.w, win.h
-            ));
+            )));
         }
         let i = match self.spectra.iter().position(|(d, _)| *d == (w, h)) {
             Some(i) => i,
@@ -747,7 +751,7 @@ fn gauss_seidel(
     p2: &mut [f64],
     stick: &mut [bool],
     opts: &TangentialOptions,
-) -> Result<(usize, usize, Vec<f64>, Vec<f64>), String> {
+) -> Result<(usize, usize, Vec<f64>, Vec<f64>), ContactError> {
     let k = &tk.k;
     let rows = contact_rows(g, contact);
     let mut products = 0;
@@ -930,10 +934,10 @@ fn gauss_seidel(
             p2[e] = v2;
         }
     }
-    Err(format!(
+    Err(ContactError::NotConverged(format!(
         "tangential problem: line Gauss-Seidel did not converge to {:e} in {} sweeps",
         opts.tolerance, opts.max_sweeps
-    ))
+    )))
 }
 
 /// Solve one quasi-static step s = b + K p, Coulomb's law, by `opts.method`: the active-set
@@ -948,7 +952,7 @@ fn solve_step(
     stick: &mut [bool],
     opts: &TangentialOptions,
     inverses: &mut newton::StickInverses,
-) -> Result<(usize, usize, Vec<f64>, Vec<f64>), String> {
+) -> Result<(usize, usize, Vec<f64>, Vec<f64>), ContactError> {
     let [p1, p2] = p;
     let (mut iterations, mut products) = (0, 0);
     // With f > f' the solution depends on the iteration path (a band of stick/slip splits
@@ -1027,14 +1031,14 @@ impl ContactSolver {
         rolling: &Rolling,
         warm: Option<&TangentialSolution>,
         opts: &TangentialOptions,
-    ) -> Result<TangentialSolution, String> {
+    ) -> Result<TangentialSolution, ContactError> {
         friction.validate()?;
         rolling.validate()?;
         let g = self.grid;
         if normal.grid != g {
-            return Err(
-                "tangential problem: the normal solution is on a different grid".to_string()
-            );
+            return Err(ContactError::BadInput(
+                "tangential problem: the normal solution is on a different grid".to_string(),
+            ));
         }
         for (name, v) in [
             ("longitudinal", creepage.longitudinal),
@@ -1042,7 +1046,9 @@ impl ContactSolver {
             ("spin", creepage.spin),
         ] {
             if !v.is_finite() {
-                return Err(format!("creepage.{name} = {v}: must be finite"));
+                return Err(ContactError::BadInput(format!(
+                    "creepage.{name} = {v}: must be finite"
+                )));
             }
         }
         let n = g.len();

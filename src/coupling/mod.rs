@@ -435,6 +435,7 @@ impl CurvingRun {
             Grid { nx: c.nx, ny: c.ny, dx: c.dx, dy: c.dy },
             Material { shear_modulus: c.shear_modulus, poisson: c.poisson },
         )
+        .map_err(String::from)
     }
 
     /// Rebuild a run from its parameters and a state (a snapshot): the geometry and table from

@@ -11,11 +11,11 @@
 //! per wheelset as inline, hence bit-identical results either way (tested).
 
 use super::params::CurvingParams;
-use super::sample::{self, SampleInput, Warm, WheelSample};
+use super::sample::{self, SampleError, SampleInput, Warm, WheelSample};
 use super::{
     wear_err, CurvingOutputs, HeldSample, SamplePoint, SharedGeometry, Timings, WheelsetFigures,
 };
-use crate::contact::ContactSolver;
+use crate::contact::{ContactError, ContactSolver, GridEdge};
 use crate::dynamics::Simulation;
 use crate::geometry::search::{GapGridError, Solution};
 use crate::geometry::WheelsetPose;
@@ -439,11 +439,9 @@ impl Sampler<'_> {
                     };
                     return Ok(Enlarged { wheel, gap, warm: solved.warm });
                 }
-                Err(e) if e.contains("does not fit the grid") => {
-                    // "element (i = .., j = ..) on the grid's edge": widen the direction hit.
-                    let on_x_edge =
-                        e.contains("(i = 0,") || e.contains(&format!("(i = {},", nx - 1));
-                    if on_x_edge {
+                Err(e @ SampleError::Contact(ContactError::PatchOffGrid { edge, .. })) => {
+                    // The patch reached the grid's edge: widen the direction hit.
+                    if edge == GridEdge::Rolling {
                         nx += sample::widen_step(base.nx);
                     } else {
                         ny += sample::widen_step(base.ny);
@@ -452,7 +450,7 @@ impl Sampler<'_> {
                     if nx * ny > 40_000 {
                         return Err(format!("contact sample at s = {s} m, wheel {}: {e} (grid {nx} x {ny} too large)", k + 1));
                     }
-                    last = e;
+                    last = e.to_string();
                 }
                 Err(e) => {
                     return Err(format!(

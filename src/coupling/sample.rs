@@ -11,14 +11,14 @@
 
 use super::params::ContactLoopParams;
 use crate::contact::{
-    ContactSolver, Creepage, Friction, NormalOptions, NormalSolution, Rolling, RollingMode,
-    TangentialOptions, TangentialSolution,
+    ContactError, ContactSolver, Creepage, Friction, NormalOptions, NormalSolution, Rolling,
+    RollingMode, TangentialOptions, TangentialSolution,
 };
 use crate::geometry::{GapGrid, LEFT};
 use crate::wear::work::{
     strip_depths, strip_work_from_power, strip_work_from_step_work, work_per_metre,
 };
-use crate::wear::{ContactGridSpec, StripDepths, WearMaterial};
+use crate::wear::{ContactGridSpec, StripDepths, WearError, WearMaterial};
 use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::Path;
@@ -157,6 +157,35 @@ pub fn grid_creepage(side: usize, c: [f64; 3]) -> Creepage {
     Creepage { longitudinal: c[0], lateral: m * c[1], spin: m * c[2] }
 }
 
+/// Why a sample's solve failed: the contact solvers' error or the wear law's (Display gives
+/// their messages unchanged).
+#[derive(Clone, Debug, PartialEq)]
+pub enum SampleError {
+    Contact(ContactError),
+    Wear(WearError),
+}
+
+impl std::fmt::Display for SampleError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SampleError::Contact(e) => write!(f, "{e}"),
+            SampleError::Wear(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl From<ContactError> for SampleError {
+    fn from(e: ContactError) -> Self {
+        SampleError::Contact(e)
+    }
+}
+
+impl From<WearError> for SampleError {
+    fn from(e: WearError) -> Self {
+        SampleError::Wear(e)
+    }
+}
+
 /// Solve one sample: normal problem with load `input.load` on gap `gap` plus rail wear `wear`
 /// (eq. 5), tangential problem (steady, or transient from rest in steps of one element length
 /// when `transient_steps > 0`, the paper's Fig. 13), strip wear depths (eqs. 9-12).
@@ -170,7 +199,7 @@ pub fn solve_sample(
     input: &SampleInput,
     transient_steps: usize,
     warm: Option<&Warm>,
-) -> Result<Solved, String> {
+) -> Result<Solved, SampleError> {
     let spec = grid_spec(p, gap);
     let nopt = NormalOptions { tolerance: p.normal_tolerance, max_iterations: 2000 };
     let normal =
@@ -202,9 +231,8 @@ pub fn solve_sample(
         strip_work_from_step_work(&spec, &tang.work_density())
     } else {
         strip_work_from_power(&spec, &tang.power_density(), input.speed)
-    }
-    .map_err(|e| e.to_string())?;
-    let strips = strip_depths(&spec, &strip_work, material).map_err(|e| e.to_string())?;
+    }?;
+    let strips = strip_depths(&spec, &strip_work, material)?;
     let m = if input.side == LEFT { -1.0 } else { 1.0 };
     let sample = WheelSample {
         s: 0.0,

@@ -6,7 +6,7 @@ use super::uri::resource_dir_from_uri;
 use super::{LoggerFn, Status};
 use crate::model::snapshot;
 use crate::model::variables::{
-    format_real, Causality, Value, VarType, Variability, Variable, VariableTable,
+    format_real, Causality, Refusal, Value, VarType, Variability, Variable, VariableTable,
 };
 use crate::model::xml::LOG_CATEGORIES;
 use crate::model::{Model, Params};
@@ -106,8 +106,10 @@ fn fresh_snapshot(resources: &Option<PathBuf>) -> Snapshot {
 
 /// Adds the accepted range of `v` to a refusal that does not name it yet (e.g. "NaN is not
 /// finite"), so that every refused Real names the variable, the value and the range.
-fn with_accepted_range(v: &Variable, reason: String) -> String {
-    if reason.contains("accepted range") || (v.min.is_none() && v.max.is_none()) {
+fn with_accepted_range(v: &Variable, refusal: Refusal) -> String {
+    let names_range = matches!(refusal, Refusal::OutOfRange(_));
+    let reason = refusal.to_string();
+    if names_range || (v.min.is_none() && v.max.is_none()) {
         return reason;
     }
     let lo = format_real(v.min.unwrap_or(f64::NEG_INFINITY));

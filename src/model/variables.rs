@@ -201,39 +201,39 @@ impl Variable {
     }
 
     /// Checks a value against the type, the finiteness and the range of this variable.
-    pub fn check(&self, value: &Value) -> Result<(), String> {
+    pub fn check(&self, value: &Value) -> Result<(), Refusal> {
         if value.var_type() != self.ty {
-            return Err(format!("expects a {} value", self.ty.xml_name()));
+            return Err(Refusal::Invalid(format!("expects a {} value", self.ty.xml_name())));
         }
         match value {
             Value::Real(x) => {
                 if !x.is_finite() {
-                    return Err(format!("value {x} is not finite"));
+                    return Err(Refusal::Invalid(format!("value {x} is not finite")));
                 }
                 let lo = self.min.unwrap_or(f64::NEG_INFINITY);
                 let hi = self.max.unwrap_or(f64::INFINITY);
                 if *x < lo || *x > hi {
                     let u = self.unit.unwrap_or("");
-                    return Err(format!(
+                    return Err(Refusal::OutOfRange(format!(
                         "value {} {u} outside the accepted range [{}, {}] {u}",
                         format_real(*x),
                         format_real(lo),
                         format_real(hi)
-                    ));
+                    )));
                 }
             }
             Value::Integer(i) => {
                 let x = *i as f64;
                 if self.min.is_some_and(|lo| x < lo) || self.max.is_some_and(|hi| x > hi) {
-                    return Err(format!(
+                    return Err(Refusal::OutOfRange(format!(
                         "value {i} outside the accepted range [{}, {}]",
                         format_real(self.min.unwrap_or(f64::NEG_INFINITY)),
                         format_real(self.max.unwrap_or(f64::INFINITY))
-                    ));
+                    )));
                 }
             }
             Value::String(s) if self.non_empty && s.trim().is_empty() => {
-                return Err("the string must not be empty".to_string());
+                return Err(Refusal::Invalid("the string must not be empty".to_string()));
             }
             _ => {}
         }
@@ -241,13 +241,41 @@ impl Variable {
     }
 
     /// Checks and writes a value; on a refusal the model is unchanged.
-    pub fn set_value(&self, model: &mut Model, value: &Value) -> Result<(), String> {
-        let set = self
-            .set
-            .ok_or_else(|| format!("variable '{}' (vr {}) cannot be set", self.name, self.vr))?;
-        self.check(value).map_err(|e| format!("variable '{}' (vr {}): {e}", self.name, self.vr))?;
+    pub fn set_value(&self, model: &mut Model, value: &Value) -> Result<(), Refusal> {
+        let set = self.set.ok_or_else(|| {
+            Refusal::Invalid(format!("variable '{}' (vr {}) cannot be set", self.name, self.vr))
+        })?;
+        self.check(value)
+            .map_err(|e| e.map(|m| format!("variable '{}' (vr {}): {m}", self.name, self.vr)))?;
         set(model, self.index, value);
         Ok(())
+    }
+}
+
+/// Why [`Variable::check`] or [`Variable::set_value`] refused a value; Display gives the message.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Refusal {
+    /// Outside the variable's [min, max]: the message names the accepted range.
+    OutOfRange(String),
+    /// The wrong type, not finite, an empty string, or a variable that cannot be set.
+    Invalid(String),
+}
+
+impl Refusal {
+    /// The same refusal with its message rewritten by `f`.
+    pub fn map(self, f: impl FnOnce(String) -> String) -> Refusal {
+        match self {
+            Refusal::OutOfRange(m) => Refusal::OutOfRange(f(m)),
+            Refusal::Invalid(m) => Refusal::Invalid(f(m)),
+        }
+    }
+}
+
+impl std::fmt::Display for Refusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Refusal::OutOfRange(m) | Refusal::Invalid(m) => write!(f, "{m}"),
+        }
     }
 }
 
@@ -674,12 +702,13 @@ mod tests {
             Value::Real(100.5),
             Value::Integer(3),
         ] {
-            let e = speed.set_value(&mut m, &bad).unwrap_err();
+            let e = speed.set_value(&mut m, &bad).unwrap_err().to_string();
             assert!(e.contains("speed"), "{e}");
             assert_eq!(m.params.speed, 30.0);
         }
         let e = speed.set_value(&mut m, &Value::Real(-1.0)).unwrap_err();
-        assert!(e.contains("[0.1, 100]"), "message names the range: {e}");
+        assert!(matches!(e, Refusal::OutOfRange(_)), "{e}");
+        assert!(e.to_string().contains("[0.1, 100]"), "message names the range: {e}");
         let pos = t.find(VarType::Real, 100).unwrap();
         assert!(pos.set_value(&mut m, &Value::Real(1.0)).is_err());
         let w = t.find(VarType::String, 1).unwrap();
