@@ -11,7 +11,10 @@ pub mod states;
 pub mod uri;
 
 /// Helpers for tests and drivers of the C API (the unit tests, `tests/`): a logger that collects
-/// every message, and the quick case. Not part of the FMI interface.
+/// every message, and the quick case. Not part of the FMI interface, and not in the shipped
+/// library: built for the unit tests and with the `test-support` feature (which the
+/// integration tests get through the crate's dev-dependency on itself).
+#[cfg(any(test, feature = "test-support"))]
 #[doc(hidden)]
 pub mod test_support {
     use super::*;
