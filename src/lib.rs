@@ -28,6 +28,10 @@ pub mod dynamics;
 #[allow(unsafe_code)]
 pub mod fmi2;
 pub mod geometry;
+// Two clippy warnings in model/mod.rs (`then(|| ..)` in `wear_range`, Default plus field
+// assignments in its tests) wait for the profile work on that file to land, to keep the merge
+// clean; remove this allow then.
+#[allow(clippy::unnecessary_lazy_evaluations, clippy::field_reassign_with_default)]
 pub mod model;
 pub mod profile;
 pub mod track;

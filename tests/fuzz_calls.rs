@@ -563,7 +563,7 @@ fn fuzz(progress: &AtomicU64) {
         progress.store(seq, Ordering::SeqCst);
         // Progress on stderr for long runs (the full count takes about an hour): a run that is
         // stopped still says how far it got.
-        if seq > first && (seq - first) % 500 == 0 {
+        if seq > first && (seq - first).is_multiple_of(500) {
             eprintln!(
                 "fuzz: {} of {sequences} sequences done, {:.0} s",
                 seq - first,

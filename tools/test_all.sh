@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
-# Runs every test: cargo tests of the workspace (with the robustness tests in tests/), the FMU
-# build (with its symbol and library checks), valgrind memcheck of the C API, and the fmpy /
-# fmutool / libcosimpy / fmucontainer / ecospy suite in fmu_tests/. Exits non-zero on any failure.
+# Runs every test: the format and lint checks, cargo tests of the workspace (with the robustness
+# tests in tests/), the FMU build (with its symbol and library checks), valgrind memcheck of the
+# C API, and the fmpy / fmutool / libcosimpy / fmucontainer / ecospy suite in fmu_tests/. Exits
+# non-zero on any failure.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+echo "== cargo fmt --all --check"
+cargo fmt --all --check
+# Lints every target. Clippy runs a check build of its own beside the test build: measured
+# 18 Dec 2026 on the shared 2-core machine, 5.8 min wall (2.6 min CPU) from a clean target
+# directory, 20-40 s when only the crate changed.
+echo "== cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
 echo "== cargo test --workspace"
 # Every random call sequence that reaches ExitInitializationMode builds the coupled model (the
 # quick case, about 0.6 s a sequence), so CI runs 100 sequences; the full count is

@@ -270,7 +270,7 @@ impl CurvingParams {
         check_count("wear.passes", w.passes, 1, 1_000_000)?;
         check("wear.scale", w.scale, 1e-6, 1e9)?;
         w.map.validate().map_err(|e| format!("wear.map: {e}"))?;
-        if !(w.table_rebuild_depth > 0.0) {
+        if w.table_rebuild_depth.is_nan() || w.table_rebuild_depth <= 0.0 {
             return Err(format!(
                 "wear.table_rebuild_depth = {} m must be > 0 (infinity: never rebuild)",
                 w.table_rebuild_depth
@@ -293,7 +293,7 @@ impl CurvingParams {
         check_count("table.y_count", t.y_count, 3, 100_000)?;
         if t.yaw.is_empty()
             || t.yaw.windows(2).any(|w| w[1] <= w[0])
-            || t.yaw.iter().any(|v| !(v.abs() < 0.2))
+            || t.yaw.iter().any(|v| v.is_nan() || v.abs() >= 0.2)
         {
             return Err(format!("table.yaw = {:?}: accepted: at least one value, strictly increasing, |yaw| < 0.2 rad", t.yaw));
         }

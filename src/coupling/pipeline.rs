@@ -156,11 +156,11 @@ impl Drive<'_> {
     /// them when the passes are done or the vehicle stands still.
     fn substeps_clear_of_events(&self, h: f64, left: usize) -> usize {
         let per_step = self.sim.state().speed * h;
-        if self.finished || !(per_step > 0.0) {
+        if self.finished || per_step.is_nan() || per_step <= 0.0 {
             return left;
         }
         let ahead = (self.next_event().0 - self.sim.state().s) / per_step;
-        if !(ahead > 2.0) {
+        if ahead.is_nan() || ahead <= 2.0 {
             return 0;
         }
         (ahead.floor() as usize - 1).min(left)
@@ -224,8 +224,8 @@ impl Drive<'_> {
         s: f64,
     ) -> Result<(), String> {
         let mut depth = self.sim.state().wear_depth;
-        for side in 0..2 {
-            depth[i][side] = residual_depth(
+        for (side, d) in depth[i].iter_mut().enumerate() {
+            *d = residual_depth(
                 self.map,
                 self.table_wear,
                 side,

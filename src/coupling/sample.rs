@@ -308,7 +308,7 @@ pub fn smallest_fitting(normal: &NormalSolution, base: (usize, usize)) -> (usize
         }
     }
     let axis = |a: usize, full: usize, base: usize| {
-        if base >= full || (full - base) % 2 != 0 {
+        if base >= full || !(full - base).is_multiple_of(2) {
             // Already the base, or a base the grid does not share its centre with.
             return full;
         }
@@ -333,7 +333,7 @@ pub fn smallest_fitting(normal: &NormalSolution, base: (usize, usize)) -> (usize
 /// when the element sizes differ or the centres do not align (sizes of different parity).
 pub fn warm_on(w: &Warm, nx: usize, ny: usize) -> Option<Warm> {
     let (g, t) = (w.normal.grid, &w.tangential);
-    if t.grid != g || (nx + g.nx) % 2 != 0 || (ny + g.ny) % 2 != 0 {
+    if t.grid != g || !(nx + g.nx).is_multiple_of(2) || !(ny + g.ny).is_multiple_of(2) {
         return None;
     }
     let ng = crate::contact::Grid { nx, ny, ..g };

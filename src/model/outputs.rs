@@ -121,7 +121,7 @@ fn wheelset_rows() -> Vec<Row> {
 }
 
 fn body_rows() -> Vec<Variable> {
-    let rows: [(&str, u32, &str, Option<&'static str>, &str, Getter); 8] = [
+    let rows: [Row; 8] = [
         (
             "carbody.lateral",
             101,

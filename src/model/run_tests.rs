@@ -21,31 +21,33 @@ fn parameters_map_onto_the_coupled_runs_reduced_case() {
 
 #[test]
 fn every_parameter_reaches_the_coupled_run() {
-    let mut p = Params::default();
-    p.superelevation = 0.12;
-    p.rail_cant = 1.0 / 20.0;
-    p.friction_coefficient = 0.25;
-    p.wear_coefficient = 2e-6;
-    p.curve = CurveParams {
-        radius: 600.0,
-        circle_length: 100.0,
-        transition_length: 80.0,
-        tangent_length: 20.0,
+    let mut p = Params {
+        superelevation: 0.12,
+        rail_cant: 1.0 / 20.0,
+        friction_coefficient: 0.25,
+        wear_coefficient: 2e-6,
+        curve: CurveParams {
+            radius: 600.0,
+            circle_length: 100.0,
+            transition_length: 80.0,
+            tangent_length: 20.0,
+        },
+        wear: WearSettings { passes: 3, scale: 50.0, window: 10.0 },
+        track: TrackSettings { modes: 60, flexible: false },
+        contact: ContactSettings {
+            nx: 31,
+            ny: 25,
+            element_size: 0.6e-3,
+            sample_spacing: 0.2,
+            analysis_sample_spacing: 0.05,
+            transient_at_analysis: true,
+            table_points: 61,
+            worker_thread: false,
+            normal_damping: 0.7,
+        },
+        fields_wheel: 3,
+        ..Params::default()
     };
-    p.wear = WearSettings { passes: 3, scale: 50.0, window: 10.0 };
-    p.track = TrackSettings { modes: 60, flexible: false };
-    p.contact = ContactSettings {
-        nx: 31,
-        ny: 25,
-        element_size: 0.6e-3,
-        sample_spacing: 0.2,
-        analysis_sample_spacing: 0.05,
-        transient_at_analysis: true,
-        table_points: 61,
-        worker_thread: false,
-        normal_damping: 0.7,
-    };
-    p.fields_wheel = 3;
     let c = p.curving_params(None, None, None).unwrap();
     let r = &c.dynamics.route;
     assert_eq!(

@@ -138,6 +138,8 @@ fn rail_60e1_matches_manchester_benchmark() {
     assert!(worst < 0.05e-3, "max distance {} mm", worst * 1e3);
 }
 
+// Gaussian elimination reads best with the matrix indices written out.
+#[allow(clippy::needless_range_loop)]
 fn solve3(mut a: [[f64; 3]; 3], mut b: [f64; 3]) -> [f64; 3] {
     for i in 0..3 {
         let piv = a[i][i];
