@@ -31,41 +31,8 @@
 //! is below the rigid-slip power -(Fx xi + Fy eta + Mz phi) V by 18.5 % on 21 x 21 and 10.2 % on
 //! 41 x 41 for a partial-slip case (first order in dx).
 //!
-//! Speed (`CONTACT_BENCH_GRIDS=21,21c CONTACT_BENCH_NEWTON_ONLY=1 cargo bench --bench contact`,
-//! shared 2-core machine; minimum wall time over repetitions, ranges over the three creepage
-//! cases and three runs in the quiet spells; "old" = the code before the strip-theory start,
-//! the stopping estimate, the inverse cache and the Hertz start, run back to back). "21c" is
-//! the coupled run's grid (21 x 21 elements of 0.8 mm, the patch about 15 x 12 elements of
-//! it), "21" the bench grid of 1.1 times the Hertz ellipse (the patch fills it).
-//!
-//! - 21: normal cold 0.30 ms (old 0.33-0.34; 22 CG iterations, old 24), warm 0.21 ms (old
-//!   0.23-0.24; 16, old 17); Newton tangential cold 0.52-0.73 ms (old 0.71-1.22; 6-7
-//!   iterations, 26-36 products, old 36-47), warm 0.25-0.55 ms (old 0.25-0.68; 12-29
-//!   products, old 12-34); normal + tangential, warm 0.47-0.77 ms (old 0.48-0.92), cold
-//!   0.82-1.03 ms (old 1.05-1.55).
-//! - 21c: normal cold 0.19 ms (old 0.29-0.30; 18 iterations, old 22), warm 0.15 ms (16);
-//!   Newton cold 0.32-0.36 ms (old 0.39-0.54; 27-29 products, old 32-36), warm 0.14-0.22 ms
-//!   (old 0.14-0.28; 11-18 products, old 11-23); warm normal + tangential 0.30-0.38 ms (old
-//!   0.29-0.44; the full-slip case about 3 % slower, 0.30 against 0.29).
-//! - 41 x 41: Newton cold 4.0-5.5 ms (old 5.3-10.7), warm 2.2-5.1 ms (old 2.4-5.9); warm
-//!   normal + tangential 3.5-6.4 ms (old 3.7-7.2). 61 x 61: Newton cold 10.5-19 ms (old
-//!   17-36; by case 14-19, 16-18.5, 10.5-13.6 against 31-36, 34-43, 17-21), warm 5.2-13.3 ms
-//!   (old 6.2-16), warm normal + tangential 9.8-18.3 ms (old 10.6-21.6).
-//!
-//! The aim, well under 1 ms for a 21 x 21 normal + tangential solve, is met on the coupled
-//! run's grid (warm 0.30-0.38 ms, cold 0.51-0.55 ms). On the bench grid the warm samples
-//! take 0.47, 0.54 and 0.77 ms (the partial-slip case with spin the slowest) and a cold
-//! solve 0.82-1.03 ms, so 0.5 ms warm and 1 ms cold are met by the full-slip case only.
-//! Where the time goes (perf, bench grid "21"): FFT butterflies about 27 %, the spectral
-//! multiply 8 %, loading and unpacking around the transforms 11 %, the Newton solver's own
-//! work (GMRES, line preconditioner, active set) 29 %, its line factorisations 3.5 % (10.7 %
-//! before the inverse cache), the normal CG's own loops 8 %. The products per solve are set
-//! by the line-Jacobi preconditioned GMRES (a contraction of about 0.55 per product) and by
-//! the Newton steps (each reduces the next step's size only 10-40 times: the error in
-//! traction units follows the 2-norm slip residual loosely); a two-level correction over
-//! column aggregates (coarse operator by prefix sums of the kernel) was tried: 15-20 % fewer
-//! products but each Newton step twice as dear, so it was dropped. Smaller forcing terms
-//! (0.01, 0.002) and Carter's strip solution as cold start gave no fewer products.
+//! Speed: the measured solve times, where the time goes and what was tried are in
+//! docs/performance.md, section Rolling contact.
 
 pub mod fft;
 pub mod hertz;
