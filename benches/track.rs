@@ -73,7 +73,7 @@ fn main() {
         let t_rail = time_per_call(200_000, || {
             black_box(track.rail_under_wheels(black_box(&q), black_box(&v)));
         });
-        // Zhai's explicit scheme needs omega dt <= about 1.8 (physics-notes.md): the calls per
+        // Zhai's explicit scheme needs omega dt <= about 1.8 (docs/physics.md): the calls per
         // simulated second and the track's share of a real-time budget at that step.
         let dt = 1.8 / omega;
         println!(

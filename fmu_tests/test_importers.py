@@ -16,7 +16,7 @@ REDUCED = {"curve.tangent_length": 5.0, "curve.transition_length": 30.0, "curve.
 
 
 def test_simulate_fmu_default_case(fmu):
-    # No logger= here (fmpy keeps one global logger pointer; see fmi2-checklist.md).
+    # No logger= here (fmpy keeps one global logger pointer; see docs/fmi.md).
     md = read_model_description(fmu)
     # The default experiment: one pass of the whole route (540 m) plus the half wheelbase.
     assert float(md.defaultExperiment.stopTime) == pytest.approx((ROUTE + 1.25) / (100 / 3.6), rel=1e-12)

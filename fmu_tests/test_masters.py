@@ -1,4 +1,4 @@
-"""Issue 7, item 6: other masters drive RailWear and give the same outputs as fmpy for the same
+"""Other masters drive RailWear and give the same outputs as fmpy for the same
 steps: libcosimpy (two instances, connected to nothing), a container FMU made by fmucontainer
 (fmu-manipulation-toolbox) and simulated by fmpy, and ecospy (two instances, a smoke test).
 

@@ -1,4 +1,4 @@
-"""The user scripts tools/sweep.py and tools/paper_study.py (issue 6 item 5).
+"""The user scripts tools/sweep.py and tools/paper_study.py.
 
 They run on whatever the FMU declares today: where an output is missing the scripts must say so
 and leave the cell empty. The slowest test (a 2 x 2 grid on a 2-worker Dask LocalCluster plus

@@ -1,4 +1,4 @@
-"""Issue 7, item 3: serialized FMU states that are truncated, corrupted, from another format
+"""Serialized FMU states that are truncated, corrupted, from another format
 version or random are refused by fmi2DeSerializeFMUstate with fmi2Error and a reason, through the
 C API; nothing crashes, no state is handed out, and the instance recovers with fmi2Reset.
 

@@ -1,4 +1,4 @@
-//! Issue 7, item 1: bad parameter values are refused with fmi2Error and a logged reason naming
+//! Bad parameter values are refused with fmi2Error and a logged reason naming
 //! the variable, the value and the accepted range; the instance keeps its previous values, Get*
 //! still reports them in the error state, and fmi2SetFMUstate or fmi2Reset recovers it.
 //!

@@ -1,4 +1,4 @@
-//! Issue 7, item 4: randomized sequences of FMI calls with random arguments, legal and illegal
+//! Randomized sequences of FMI calls with random arguments, legal and illegal
 //! (NULL pointers where the API allows them to be checked, wrong states, huge and tiny steps,
 //! NaN and infinities, foreign and freed FMU states, damaged state blobs), called through the
 //! exported `extern "C"` functions. Nothing may crash; every status is a defined fmi2Status; a

@@ -1,4 +1,4 @@
-//! Issue 7, item 2: faults while stepping return fmi2Error with the reason, never a wrong
+//! Faults while stepping return fmi2Error with the reason, never a wrong
 //! number silently; the last good state is restored with fmi2SetFMUstate and the run retried
 //! with a smaller step.
 

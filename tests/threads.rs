@@ -1,4 +1,4 @@
-//! Issue 7, item 5: four instances stepped on four threads give bit-identical results to the
+//! Four instances stepped on four threads give bit-identical results to the
 //! same runs one after another, and runs are deterministic bit for bit.
 
 mod common;

@@ -37,7 +37,7 @@ Sign convention (Kalker): x is the rolling direction, the contact patch moves in
 edge at +x); fx, fy, mz are the forces and moment on body 1 (the wheel) from body 2 (the rail);
 a positive longitudinal creepage gives a negative fx; rigid slip w = (xi - phi y, eta + phi x).
 Wear coefficient: the paper's C_w = 1e-9 kg/(N m) reproduces its magnitudes only if read per
-N mm, i.e. 1e-6 kg/J, the default (see physics-notes).
+N mm, i.e. 1e-6 kg/J, the default (see docs/physics.md, section Wear coefficient unit).
 Errors (bad input, non-convergence, a patch that does not fit the grid) exit non-zero.";
 
 #[derive(Debug, Deserialize)]

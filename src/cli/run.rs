@@ -17,7 +17,7 @@ Case (defaults: the paper's case 3.1 and resources/parameters/default.json):
   --radius M               circle radius (default 800)
   --passes N               simulated vehicle passes (wear.passes, default 1)
   --scale S                real passes per simulated pass (wear.scale, default 1)
-  --wear-coefficient C     wear coefficient C_w in kg/J (default 1e-6, see physics-notes)
+  --wear-coefficient C     wear coefficient C_w in kg/J (default 1e-6, see docs/physics.md)
   --modes N                rail modes of the flexible track (default 120)
   --rigid                  rigid track instead of the flexible one
   --spacing M              contact sample spacing (default 0.1 m)

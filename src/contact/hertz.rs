@@ -119,8 +119,8 @@ mod tests {
     }
 
     #[test]
-    fn worked_example_of_the_reference_readme() {
-        // ../shared/reference/README.md: R460 wheel on R300 crown, 70 kN, E 210 GPa, nu 0.3:
+    fn published_hertz_case_r460_on_r300() {
+        // The published Hertz case, R460 wheel on R300 crown, 70 kN, E 210 GPa, nu 0.3:
         // a 6.359 mm, b 4.783 mm, p0 1098.8 MPa, area 95.56 mm2, approach 82.1 um;
         // 10 kN: a 3.324, b 2.501 mm, p0 574.4 MPa. Tolerance 0.1 % (the quoted digits).
         let e_star = 210e9 / (2.0 * (1.0 - 0.09));

@@ -14,8 +14,9 @@
 use super::tangential::TangentialSolution;
 use serde::{Deserialize, Serialize};
 
-/// Wear law constants (eq. 9): C_w in kg/J (see physics-notes: 1e-6 kg/J reproduces the paper's
-/// magnitudes, its printed 1e-9 kg/(N m) being per N mm) and the rail density rho (kg/m^3).
+/// Wear law constants (eq. 9): C_w in kg/J (1e-6 kg/J reproduces the paper's magnitudes, its
+/// printed 1e-9 kg/(N m) being per N mm: docs/physics.md, section Wear coefficient unit) and
+/// the rail density rho (kg/m^3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WearLaw {
     pub coefficient: f64,

@@ -87,16 +87,16 @@ fn normal_circular_hertz_converges_with_refinement() {
 }
 
 #[test]
-fn normal_elliptic_hertz_reference_readme_case() {
-    // The worked case of ../shared/reference/README.md (R460 wheel on R300 crown, 70 kN,
-    // E = 210 GPa, nu = 0.3): its figures are checked in hertz.rs; here the solver must approach
-    // them (tolerances in check_hertz_convergence).
+fn normal_elliptic_hertz_published_case() {
+    // The published Hertz case (R460 wheel on R300 crown, 70 kN, E = 210 GPa, nu = 0.3): its
+    // figures are checked in hertz.rs (`published_hertz_case_r460_on_r300`); here the solver
+    // must approach them (tolerances in check_hertz_convergence).
     let m = Material { shear_modulus: 210e9 / 2.6, poisson: 0.3 };
     check_hertz_convergence(1.0 / 0.92, 1.0 / 0.6, m, "elliptic");
 }
 
-/// Kalker's creepage coefficients quoted in ../shared/reference/README.md from Table E.3 of
-/// Kalker (1990), nu = 0.25, a/b = 1.
+/// Kalker's creepage coefficients from Table E.3 of Kalker, "Three-dimensional elastic bodies
+/// in rolling contact" (1990), nu = 0.25, a/b = 1.
 const C11_025: f64 = 4.12;
 const C22_025: f64 = 3.67;
 const C23_025: f64 = 1.47;

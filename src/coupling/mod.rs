@@ -1,4 +1,4 @@
-//! The coupled curving run: the paper's Fig. 2 loop closed (issue 6 items 1-4, issue 5's wiring).
+//! The coupled curving run: the paper's Fig. 2 loop closed.
 //!
 //! [`CurvingRun`] holds the vehicle-track dynamics ([`crate::dynamics::Simulation`]), the contact
 //! geometry (direct search [`WheelsetGeometryModel`] and the [`ContactTable`]; the dynamics sees

@@ -12,7 +12,7 @@ use crate::wear::WearMapParams;
 use serde::{Deserialize, Serialize};
 
 /// The rolling-contact grid and solver settings (the paper's section 2.3: 21 x 21 elements of
-/// 0.8 mm; f = f' = 0.3, G = 8.0769e10 Pa, nu = 0.3 from `physics-notes.md`).
+/// 0.8 mm; f = f' = 0.3, G = 8.0769e10 Pa, nu = 0.3, docs/physics.md, section Parameter set).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ContactLoopParams {
     /// Elements in the rolling direction and across.
@@ -51,11 +51,11 @@ impl Default for ContactLoopParams {
     }
 }
 
-/// The wear law and the pass settings of issue 6.
+/// The wear law and the pass settings of the wear loop.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WearLoopParams {
-    /// Wear coefficient C_w (kg/J) of eq. (9); 1e-6 after `physics-notes.md` (the paper's
-    /// 1e-9 kg/(N m) read as kg/(N mm)).
+    /// Wear coefficient C_w (kg/J) of eq. (9); 1e-6: the paper's 1e-9 kg/(N m) read as
+    /// kg/(N mm) (docs/physics.md, section Wear coefficient unit).
     pub coefficient: f64,
     /// Rail density rho (kg/m^3), eq. (12).
     pub density: f64,

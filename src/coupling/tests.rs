@@ -177,7 +177,7 @@ fn load_difference(o: &CurvingOutputs) -> f64 {
     w[0].vertical_load - w[1].vertical_load
 }
 
-/// Issue 6, the paper's first conclusion (Table 1): the left-right load difference of the
+/// The paper's first conclusion (Table 1): the left-right load difference of the
 /// leading wheelset grows with speed from 80 to 120 km/h (100 mm, 1:40). Strictly increasing;
 /// a physical consequence of the unbalanced centrifugal acceleration V^2/R - g h/s.
 #[test]
@@ -193,11 +193,11 @@ fn superelevation_study() -> Vec<CurvingOutputs> {
     [0.100, 0.120, 0.140].iter().map(|&h| run(reduced(120.0, h, 40.0)).outputs().clone()).collect()
 }
 
-/// Issue 6: more super-elevation (100, 120, 140 mm at 120 km/h) lowers the left-right load
-/// difference of the leading wheelset and the total wear of the four wheels, and the low-rail
-/// wear of wheels 2 and 4. Strictly decreasing: less cant deficiency leaves less lateral force
-/// for the creep forces to carry, so less creep and less frictional work overall (wheel 1 alone
-/// does not follow: see `superelevation_lowers_leading_wheel_wear`).
+/// The paper's Table 1: more super-elevation (100, 120, 140 mm at 120 km/h) lowers the left-right
+/// load difference of the leading wheelset and the total wear of the four wheels, and the low-rail
+/// wear of wheels 2 and 4. Strictly decreasing: less cant deficiency leaves less lateral force for
+/// the creep forces to carry, so less creep and less frictional work overall (wheel 1 alone does
+/// not follow: see `superelevation_lowers_leading_wheel_wear`).
 #[test]
 fn superelevation_lowers_load_difference_and_total_wear() {
     let outs = superelevation_study();
@@ -211,7 +211,7 @@ fn superelevation_lowers_load_difference_and_total_wear() {
     }
 }
 
-/// Issue 6 / the paper's Table 1: more super-elevation lowers the wear of every wheel, the
+/// The paper's Table 1: more super-elevation lowers the wear of every wheel, the
 /// leading wheel on the high rail (the largest) included. IGNORED: the model disagrees for
 /// wheel 1. Measured (reduced case, m^3/m per pass at the analysis section, wheels 1..4; with
 /// the contact table's branch extension and the clipped gap grids of 21:40 on 12 Dec 2026):
@@ -224,7 +224,7 @@ fn superelevation_lowers_load_difference_and_total_wear() {
 /// 60). The paper's LM wheel on CHN60 rail has a different gauge-corner conformity, so its
 /// trend need not carry over; the model is left as it is.
 #[test]
-#[ignore = "the model disagrees with the paper: see the comment and the report"]
+#[ignore = "disagrees with the paper: see the doc comment, docs/physics.md section Known limits"]
 fn superelevation_lowers_leading_wheel_wear() {
     let w: Vec<[f64; 4]> =
         superelevation_study().iter().map(|o| o.wear_volume_at_analysis).collect();
@@ -232,8 +232,8 @@ fn superelevation_lowers_leading_wheel_wear() {
     assert!(w[0][0] > w[1][0] && w[1][0] > w[2][0], "wheel 1 wear volumes {w:?}");
 }
 
-/// Issue 6: a steeper rail cant (1/40 -> 1/20, 120 km/h, 120 mm) raises the low-rail wear of
-/// wheels 2 and 4 and lowers the high-rail wear of wheels 1 and 3 (the paper's Table 2).
+/// A steeper rail cant (1/40 -> 1/20, 120 km/h, 120 mm) raises the low-rail wear of wheels 2
+/// and 4 and lowers the high-rail wear of wheels 1 and 3 (the paper's Table 2).
 /// IGNORED: the model disagrees. Measured (m^3/m per pass, wheels 1..4): 1/40 [7.28, 5.27,
 /// 0.69, 0.50]e-9, 1/30 [8.84, 4.40, 2.15, 0.44]e-9, 1/20 [15.0, 3.87, 0.82, 0.99]e-9: wheel 1's
 /// wear grows with the cant and wheel 2's falls at 1/20, the opposite of the paper; wheels 3
@@ -242,7 +242,7 @@ fn superelevation_lowers_leading_wheel_wear() {
 /// becomes more conformal and spin-dominated; the trend of the paper's LM / CHN60 pair depends
 /// on that pair's head and tread shapes, which are not public. Left honest, not tuned.
 #[test]
-#[ignore = "the model disagrees with the paper: see the comment and the report"]
+#[ignore = "disagrees with the paper: see the doc comment, docs/physics.md section Known limits"]
 fn steeper_cant_shifts_wear_to_the_low_rail() {
     let w: Vec<[f64; 4]> = [40.0, 30.0, 20.0]
         .iter()
@@ -341,7 +341,7 @@ fn contact_fields_write_csv_and_json() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// Issue 6 open item: rail cant 1:20 (atan(1/20)) on the short route with the wear loop over the
+/// Rail cant 1:20 (atan(1/20)) on the short route with the wear loop over the
 /// whole route (entry transition included, where the leading wheel touches the high rail at the
 /// tread and the gauge corner, 22 mm apart, and the widened grid overhangs the field side of
 /// the head). The run must complete; some samples must have needed clipped grids (so the case
@@ -422,7 +422,7 @@ fn gap_grid_rows_beside_the_rail_are_clipped() {
     }
 }
 
-/// Issue 6 open item (wear timing): stepping through one pass, the rail wear outputs show the
+/// Wear timing: stepping through one pass, the rail wear outputs show the
 /// current pass so far. Before the pass end both rails' worn area at the analysis section is
 /// already > 0 (once the wheels have passed it), never decreases from step to step, and the
 /// last value before the pass end equals, bit for bit, the committed one after it (no sample
@@ -483,7 +483,7 @@ fn assert_same(a: &str, b: &str, what: &str) {
     }
 }
 
-/// Issue 6 open item: `set_speed` (the FMU's tunable speed) continues bit-identically to
+/// `set_speed` (the FMU's tunable speed) continues bit-identically to
 /// rebuilding the run from its state with the new speed (the former way): 40 steps after a
 /// change from 120 to 100 km/h mid-pass inside the wear range give identical serialized states,
 /// and the run kept its contact table (same shared geometry). Bad speeds are refused.
@@ -516,7 +516,7 @@ fn set_speed_continues_as_a_rebuild() {
     }
 }
 
-/// Issue 6 open item: restoring a state whose table wear is the current one builds no contact
+/// Restoring a state whose table wear is the current one builds no contact
 /// table, and continues bit-identically to a full rebuild. Two passes at scale 20 with the table
 /// rebuilt after the first (rebuild depth 1 um), state taken mid-way through the second pass
 /// (worn table): a full `from_state`, a `from_state_shared` with the run's geometry (the same

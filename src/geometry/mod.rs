@@ -2,8 +2,9 @@
 //!
 //! This file holds the contract between the geometry and its users (the dynamics, the rolling
 //! contact coupling and the wear loop): the pose of a wheelset on its rails and what the contact
-//! search returns for it. Frames and numbering follow `physics-notes.md` and the paper:
-//! X forward, Y to the right, Z down; side index 0 is the left rail/wheel, 1 the right.
+//! search returns for it. Frames and numbering follow the paper (docs/physics.md, section
+//! Frames and numbering): X forward, Y to the right, Z down; side index 0 is the left
+//! rail/wheel, 1 the right.
 //! All quantities in SI units (m, rad, 1/m).
 //!
 //! Submodules (added by the geometry branch; the contract types below are unchanged):

@@ -1,6 +1,6 @@
 //! Track and wheelset placement: where the rail and wheel profiles sit in the track frame.
 //!
-//! Frames (physics-notes.md): X forward, Y right, Z down; side 0 left, 1 right. Each profile is
+//! Frames (docs/physics.md): X forward, Y right, Z down; side 0 left, 1 right. Each profile is
 //! in the project convention (y towards the field side, z down, see [`crate::profile`]), so on
 //! side k the track's lateral coordinate is `Y = m_k * u` with `u` the outward coordinate and
 //! `m = -1` (left), `+1` (right).

@@ -373,7 +373,7 @@ impl WheelsetGeometryModel {
     /// normal distance above that height, so the wheel on the other side may start separated.
     /// What the dynamics needs in hard flange contact: at the wheelset's actual roll, a loaded
     /// flange root keeps its local minimum of the gap where, at the rigid touching roll (the
-    /// wheel lifted up the flange), that minimum has vanished (issue 5, sharp curves).
+    /// wheel lifted up the flange), that minimum has vanished (sharp curves, README Robustness).
     pub fn search_at_roll(
         &self,
         pose: &WheelsetPose,

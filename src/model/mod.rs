@@ -47,7 +47,7 @@ pub struct CurveParams {
     pub tangent_length: f64,
 }
 
-/// The wear loop's pass settings (issue 6, item 2).
+/// The wear loop's pass settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WearSettings {
     /// Simulated vehicle passes of one simulation (`wear.passes`).
@@ -115,7 +115,7 @@ pub struct Params {
     pub rail_cant: f64,
     /// Coulomb friction coefficient f = f' between wheel and rail (paper: 0.3).
     pub friction_coefficient: f64,
-    /// Wear coefficient C_w in kg/J (see physics-notes: 1e-6 kg/J reproduces the paper's
+    /// Wear coefficient C_w in kg/J (docs/physics.md: 1e-6 kg/J reproduces the paper's
     /// magnitudes; the paper's 1e-9 kg/(N m) read with work in N/mm).
     pub wear_coefficient: f64,
     /// The curve.

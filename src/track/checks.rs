@@ -355,7 +355,7 @@ fn torsion_modal_convergence_study() {
 #[test]
 fn damped_step_response_settles_to_the_static_deflection() {
     // A wheel load applied suddenly at t = 0 to the damped track, integrated with Zhai's
-    // explicit scheme (psi = phi = 1/2, physics-notes.md) at omega_max dt = 1.0 for 0.25 s:
+    // explicit scheme (psi = phi = 1/2, docs/physics.md) at omega_max dt = 1.0 for 0.25 s:
     // the rail deflection under the wheel settles to the conjugate-gradient static solution
     // within 1 %, and the damping forces only dissipate (v' C v >= 0).
     let t = FlexibleTrack::centred(TrackParams::default(), 1.25).unwrap();

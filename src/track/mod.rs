@@ -19,7 +19,7 @@
 //! the first and last real ballast bodies are tied to them by the shear springs.
 //!
 //! This file holds the contract between the track and the vehicle dynamics that drives it.
-//! Frames as in `physics-notes.md`: X forward, Y right, Z down; side 0 left, 1 right; wheelset
+//! Frames as in docs/physics.md: X forward, Y right, Z down; side 0 left, 1 right; wheelset
 //! 0 leading, 1 trailing. The wheels sit at fixed positions along the track model (Fig. 8),
 //! near the middle of the 36 m beams; the track moves with the vehicle.
 

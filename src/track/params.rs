@@ -1,6 +1,7 @@
 //! Parameters of the flexible track (the paper's section 2.2.2, Figs. 5-8), all SI, with the
-//! defaults of `physics-notes.md` (rail 60 kg/m, fastening, sleeper, ballast after Zhai et al.,
-//! JSV 270 (2004)) and the 60E1 cross-section dimensions this model needs for the torsion.
+//! defaults of docs/physics.md, section Parameter set (rail 60 kg/m, fastening, sleeper,
+//! ballast after Zhai et al., JSV 270 (2004)) and the 60E1 cross-section dimensions this model
+//! needs for the torsion.
 
 use std::fmt;
 
@@ -27,7 +28,7 @@ impl std::error::Error for TrackError {}
 
 /// Every value of the flexible track model (SI units).
 ///
-/// Frames as in `physics-notes.md`: X along the track from end A of the beams, Y right, Z down.
+/// Frames as in docs/physics.md: X along the track from end A of the beams, Y right, Z down.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct TrackParams {

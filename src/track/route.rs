@@ -2,7 +2,7 @@
 //! (clothoid: curvature linear in the distance s), circle of radius R0, exit transition, tangent.
 //! The super-elevation h ramps linearly along the transitions, so the cant angle follows the
 //! curvature. The curve bends to the right (curvature > 0): the left rail is the high rail
-//! (`physics-notes.md`, "Frames and numbering").
+//! (docs/physics.md, section Frames and numbering).
 //!
 //! The cant angle is theta = asin(h / s_c) with s_c the distance between the rails' contact
 //! points (about 1.5 m for the 1435 mm gauge).
@@ -234,7 +234,7 @@ mod tests {
     }
 
     /// The paper's sanity figure: balance speed on R 800 m, h 100 mm, s 1.5 m is about 82 km/h
-    /// (physics-notes.md); tolerance 1 km/h.
+    /// (docs/physics.md, section Parameter set); tolerance 1 km/h.
     #[test]
     fn balance_speed_about_82_kmh() {
         let v = Route::default().balance_speed(9.81) * 3.6;

@@ -3,7 +3,7 @@
 //! vertical, roll, pitch, yaw) and two wheelsets (lateral, vertical, roll, yaw and a spin
 //! perturbation), joined by primary and secondary springs and dampers in three directions.
 //!
-//! Frames (`physics-notes.md`): X forward, Y right, Z down, rotations right-handed; every body's
+//! Frames (docs/physics.md): X forward, Y right, Z down, rotations right-handed; every body's
 //! coordinates are measured in the track frame at its own position along the curve (the frame
 //! moves with the vehicle at speed V and yaws with rate V kappa). The displacement of a point at
 //! offset r from a body's centre is u + theta x r for small rotations theta = (roll, pitch, yaw).

@@ -1,6 +1,6 @@
 //! [`RailWearMap`]: the accumulated wear depth of both rails on route sections x lateral cells.
 //!
-//! Grid. Along the route, sections of `section_length` (default 0.5 m, issue 6) from `s_begin`;
+//! Grid. Along the route, sections of `section_length` (default 0.5 m) from `s_begin`;
 //! the last section is cut at `s_end`. Across the head, cells of `lateral_step` (default
 //! 0.2 mm) from `y_min`; the lateral range is extended up to a whole number of cells. Each cell
 //! holds the cell average of the wear depth along the rail surface normal (m), the w_3j of
@@ -14,22 +14,22 @@
 //! ([`RailWearMap::depth_at_smooth_s`], for the Hertz spring, so that U_wk has no jumps at
 //! section ends that would excite the dynamics).
 //!
-//! Updates. A contact sample represents a length of rail (issue 6: a sample every 0.1 m, so
+//! Updates. A contact sample represents a length of rail (the coupled run: every 0.1 m, so
 //! five per 0.5 m section); its strip depths times length / section length are the section
 //! average it adds. Two ways in:
-//! - pass-level (what the loop of issue 6 wants): [`RailWearMap::stage`] each sample of a
+//! - pass-level (what the coupled run's wear loop uses): [`RailWearMap::stage`] each sample of a
 //!   simulated pass into a pending layer that lookups do not see, then
 //!   [`RailWearMap::commit_pass`] with `wear.scale` once the pass is over: the worn profile
 //!   changes between passes, every wheel of a pass sees the same rails, and the result does
 //!   not depend on the order of the wheels;
 //! - immediate: [`RailWearMap::deposit_over`] / [`RailWearMap::deposit`] (a whole section).
 //!
-//! Guard (issue 6 item 2). An update (one immediate deposit, or one committed pass) that would
+//! Step guard. An update (one immediate deposit, or one committed pass) that would
 //! add more than `max_step_depth` anywhere is refused with [`WearError::StepTooLarge`], which
 //! says into how many sub-steps to split it; the map (and the pending pass) is then unchanged:
 //! commit at `scale / sub_steps` instead and run the following passes at that scale. The
 //! default limit, 10 um, is about 1/7 of the Hertz approach at the paper's 56 kN wheel load
-//! (82 um at 70 kN, `shared/reference/README.md`, scaled by (56/70)^(2/3): about 70 um); as
+//! (82 um at 70 kN, the published Hertz case, scaled by (56/70)^(2/3): about 70 um); as
 //! Hertz's p0 ~ approach^(1/2), one update changes the local pressure by at most about 7 %.
 //! With the paper's wear magnitudes (Table 1: up to 7.8e-3 mm^3/mm per wheel over a band of
 //! about 8 mm, i.e. about 1 um per wheel pass) this allows a `wear.scale` of a few real
@@ -561,7 +561,7 @@ impl RailWearMap {
     }
 
     /// Adds a wheel pass's wear depth profile `strips` (times `scale` real passes per simulated
-    /// pass, issue 6 `wear.scale`) over the whole section of `rail` containing `s`,
+    /// pass, the parameter `wear.scale`) over the whole section of `rail` containing `s`,
     /// conservatively remapped and smoothed: [`Self::deposit_over`] with the section's length.
     pub fn deposit(
         &mut self,
@@ -670,7 +670,7 @@ impl RailWearMap {
         Ok(self.sub_steps_for(self.pending_max(scale).0))
     }
 
-    /// Applies the staged pass times `scale` (real passes per simulated pass, issue 6
+    /// Applies the staged pass times `scale` (real passes per simulated pass, the parameter
     /// `wear.scale`) and clears it. Refused with [`WearError::StepTooLarge`] (map and staged
     /// pass unchanged) if it would add more than `max_step_depth` anywhere: commit again with
     /// `scale / sub_steps`.
@@ -855,7 +855,7 @@ mod tests {
         assert!((a - 1.0).abs() < 1e-15 && (b - 1.2).abs() < 1e-15);
     }
 
-    /// Scaling (issue 6): N passes at scale 2s equal 2N passes at scale s. For the map alone
+    /// Scaling: N passes at scale 2s equal 2N passes at scale s. For the map alone
     /// (deposits are linear) this holds to rounding: relative 1e-12 of the largest depth.
     #[test]
     fn n_passes_at_double_scale_equal_2n_passes() {

@@ -15,7 +15,7 @@
 //!   the box smoothing (default width 0.8 mm, the contact element) that preserves the area.
 //! - [`profile`]: the worn rail profile (points moved into the rail along the profile normal).
 //!
-//! Typical use in the loop of issue 6, per simulated pass: for each contact sample (every
+//! Typical use in the coupled run's wear loop, per simulated pass: for each contact sample (every
 //! 0.1 m) and wheel, `strip_work_from_power` -> `strip_depths` -> `map.stage(rail, s, &strips,
 //! 0.1)`; at the end of the pass `map.commit_pass(scale)`; on `StepTooLarge { sub_steps }`
 //! commit at `scale / sub_steps` and run the next passes at that scale. Between passes the
@@ -24,7 +24,7 @@
 //! `map.depth_at_smooth_s(rail, s, contact.rail_y)`.
 //!
 //! Units are SI throughout (m, kg, J). Rails: 0 left (the high rail of the right-hand curve),
-//! 1 right (low rail), as in `physics-notes.md`. The lateral coordinate is the rail profile's
+//! 1 right (low rail), as in docs/physics.md. The lateral coordinate is the rail profile's
 //! own y (`geometry::ContactPoint::rail_y`); the worn area is the integral of depth over y,
 //! which is the removed cross-section where the head is level and cos(slope) times it on an
 //! inclined part (2e-3 smaller at a slope of 1:16).

@@ -6,7 +6,7 @@
 //! average: `d_k += d_j |[e_k, e_k+1] /\ strip| / dy` (overlap weights, not point sampling), so that the
 //! integral of depth over y is preserved exactly, whatever the strips' positions.
 //!
-//! Smoothing (the guard against unstable profile steps, issue 6 item 2): optionally the top-hat
+//! Smoothing (the guard against unstable profile steps): optionally the top-hat
 //! is first convolved with a normalised box of width W (the moving average of width W, written
 //! in continuous y), and the cell averages of the result are taken analytically. A convolution
 //! with a unit-area kernel preserves the integral exactly. With W equal to the strip width, the

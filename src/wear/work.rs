@@ -17,8 +17,9 @@
 //! depth_j = C_w W_j / rho (eq. 12), and the frictional work per metre of rail is
 //! sum_j W_j dy (J/m); per unit time it equals the patch's total frictional power / V.
 //!
-//! Wear coefficient: C_w in kg/J, default 1e-6 (physics-notes: the paper's 1e-9 kg/(N m) read
-//! as kg/(N mm), which reproduces its Table 1 magnitudes); rho = 7800 kg/m^3 (after eq. 12).
+//! Wear coefficient: C_w in kg/J, default 1e-6 (the paper's 1e-9 kg/(N m) read as kg/(N mm),
+//! which reproduces its Table 1 magnitudes; docs/physics.md, section Wear coefficient unit);
+//! rho = 7800 kg/m^3 (after eq. 12).
 
 use super::map::RailWearMap;
 use super::remap::StripDepths;
@@ -254,7 +255,7 @@ mod tests {
         }
     }
 
-    /// Conservation (issue 6): after deposits, worn area x section length x rho equals C_w x
+    /// Conservation: after deposits, worn area x section length x rho equals C_w x
     /// the total frictional work on that section, relative 1e-12. Deposits at several grid
     /// offsets and scales, with the default smoothing.
     #[test]
