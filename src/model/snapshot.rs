@@ -16,17 +16,10 @@ pub const FORMAT_VERSION: u32 = 3;
 const HEADER: usize = 8 + 4 + 8;
 const TRAILER: usize = 4;
 
-/// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, init and final xor 0xFFFFFFFF).
+/// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, init and final xor 0xFFFFFFFF), by
+/// `crc32fast` (table-driven or SIMD, the same value as the bit-by-bit definition).
 pub fn crc32(data: &[u8]) -> u32 {
-    let mut crc = 0xFFFF_FFFFu32;
-    for &byte in data {
-        crc ^= byte as u32;
-        for _ in 0..8 {
-            let mask = (crc & 1).wrapping_neg();
-            crc = (crc >> 1) ^ (0xEDB8_8320 & mask);
-        }
-    }
-    !crc
+    crc32fast::hash(data)
 }
 
 /// Encodes a value into a framed blob.
@@ -84,11 +77,44 @@ mod tests {
     use super::*;
     use crate::model::{Model, Params};
 
+    /// The bit-by-bit definition the blobs were checksummed with before `crc32fast`.
+    fn crc32_bitwise(data: &[u8]) -> u32 {
+        let mut crc = 0xFFFF_FFFFu32;
+        for &byte in data {
+            crc ^= byte as u32;
+            for _ in 0..8 {
+                let mask = (crc & 1).wrapping_neg();
+                crc = (crc >> 1) ^ (0xEDB8_8320 & mask);
+            }
+        }
+        !crc
+    }
+
     #[test]
     fn crc32_check_value() {
         // The standard check value of CRC-32/ISO-HDLC for "123456789".
         assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
         assert_eq!(crc32(b""), 0);
+    }
+
+    /// `crc32fast` gives the bit-by-bit CRC on a real blob and on every length 0..=300 of
+    /// pseudo-random bytes (its SIMD and tail paths), so blobs stay readable across versions.
+    #[test]
+    fn crc32_equals_the_bitwise_definition() {
+        let blob = encode(&Model::new(Params::default())).unwrap();
+        assert_eq!(crc32(&blob), crc32_bitwise(&blob));
+        let mut x = 0x2545_F491_4F6C_DD1Du64;
+        let bytes: Vec<u8> = (0..300)
+            .map(|_| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 24) as u8
+            })
+            .collect();
+        for n in 0..=bytes.len() {
+            assert_eq!(crc32(&bytes[..n]), crc32_bitwise(&bytes[..n]), "length {n}");
+        }
     }
 
     #[test]
