@@ -1,4 +1,4 @@
-//! Issue 7, item 4: randomized sequences of FMI calls with random arguments, legal and illegal
+//! Randomized sequences of FMI calls with random arguments, legal and illegal
 //! (NULL pointers where the API allows them to be checked, wrong states, huge and tiny steps,
 //! NaN and infinities, foreign and freed FMU states, damaged state blobs), called through the
 //! exported `extern "C"` functions. Nothing may crash; every status is a defined fmi2Status; a
@@ -563,7 +563,7 @@ fn fuzz(progress: &AtomicU64) {
         progress.store(seq, Ordering::SeqCst);
         // Progress on stderr for long runs (the full count takes about an hour): a run that is
         // stopped still says how far it got.
-        if seq > first && (seq - first) % 500 == 0 {
+        if seq > first && (seq - first).is_multiple_of(500) {
             eprintln!(
                 "fuzz: {} of {sequences} sequences done, {:.0} s",
                 seq - first,

@@ -161,7 +161,8 @@ fn real_balance_speed_loads() {
 #[test]
 fn real_balance_speed_lm_chn60() {
     use crate::profile::chinese::{lm, rail_chn60};
-    let placement = TrackPlacement { gauge_depth: 0.016, back_to_back: 1.353, ..Default::default() };
+    let placement =
+        TrackPlacement { gauge_depth: 0.016, back_to_back: 1.353, ..Default::default() };
     let m = WheelsetGeometryModel::new(lm(), rail_chn60(), placement).unwrap();
     let g = Arc::new(
         ContactTable::build(&m, (-0.012, 0.012), 241, &[-8e-3, -4e-3, 0.0, 4e-3, 8e-3]).unwrap(),

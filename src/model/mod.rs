@@ -47,7 +47,7 @@ pub struct CurveParams {
     pub tangent_length: f64,
 }
 
-/// The wear loop's pass settings (issue 6, item 2).
+/// The wear loop's pass settings.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WearSettings {
     /// Simulated vehicle passes of one simulation (`wear.passes`).
@@ -134,7 +134,7 @@ pub struct Params {
     pub rail_cant: f64,
     /// Coulomb friction coefficient f = f' between wheel and rail (paper: 0.3).
     pub friction_coefficient: f64,
-    /// Wear coefficient C_w in kg/J (see physics-notes: 1e-6 kg/J reproduces the paper's
+    /// Wear coefficient C_w in kg/J (docs/physics.md: 1e-6 kg/J reproduces the paper's
     /// magnitudes; the paper's 1e-9 kg/(N m) read with work in N/mm).
     pub wear_coefficient: f64,
     /// The curve.
@@ -218,7 +218,7 @@ impl Params {
     /// analysis section.
     pub fn wear_range(&self) -> Option<(f64, f64)> {
         let a = self.analysis_position();
-        (self.wear.window > 0.0).then(|| (a - 0.5 * self.wear.window, a + 0.5 * self.wear.window))
+        (self.wear.window > 0.0).then_some((a - 0.5 * self.wear.window, a + 0.5 * self.wear.window))
     }
 
     /// Simulated time of all passes, s: each pass runs the bogie centre from the route start
@@ -521,8 +521,7 @@ pub const QUICK_CASE: [(&str, f64); 5] = [
 /// samples every 0.5 m (0.1 m in the analysis section), the paper's 100 mm and 1:40, at `kmh`.
 #[cfg(test)]
 pub(crate) fn reduced_params(kmh: f64) -> Params {
-    let mut p = Params::default();
-    p.speed = kmh / 3.6;
+    let mut p = Params { speed: kmh / 3.6, ..Default::default() };
     p.curve.tangent_length = 5.0;
     p.curve.transition_length = 30.0;
     p.curve.circle_length = 40.0;
@@ -617,8 +616,7 @@ mod tests {
     #[test]
     fn stop_time_covers_the_passes() {
         // One pass: route length plus half the wheelbase (trailing wheelset off the route).
-        let mut p = Params::default();
-        p.speed = 20.0;
+        let mut p = Params { speed: 20.0, ..Default::default() };
         p.wear.passes = 3;
         assert_eq!(p.run_duration(1.25), 3.0 * (540.0 + 1.25) / 20.0);
         // A 4 m window around the middle of the circle (50 + 120 + 100 = 270 m): ends at 272 m.
