@@ -1,8 +1,8 @@
-//! The quick case (`railwear::model::QUICK_CASE`) has two copies outside Rust, in the languages
-//! of their drivers: `fmu_tests/conftest.py` (`QUICK_CASE`, by type and value reference) and
-//! `tools/valgrind/driver.c` (`QUICK_CASE[]`, by type letter and value reference). Both must
-//! name exactly the quick case's variables, by the variable table's type and value reference,
-//! with its values (exactly: they are short decimals).
+//! The quick case (`railwear::model::QUICK_CASE`) has copies outside Rust, in the languages
+//! of their drivers: `fmu_tests/conftest.py` (`QUICK_CASE`, by type and value reference),
+//! `tools/valgrind/driver.c` and `tools/wine/driver.c` (`QUICK_CASE[]`, by type letter and value
+//! reference). Each must name exactly the quick case's variables, by the variable table's type
+//! and value reference, with its values (exactly: they are short decimals).
 
 use railwear::model::variables::{table, VarType};
 use railwear::model::QUICK_CASE;
@@ -76,10 +76,9 @@ fn conftest_quick_case_is_the_rust_one() {
     assert_eq!(sorted(items), expected());
 }
 
-/// `{'I', 6, 61}, {'B', 1, 0}, ...` from driver.c.
-#[test]
-fn valgrind_driver_quick_case_is_the_rust_one() {
-    let text = read("tools/valgrind/driver.c");
+/// `{'I', 6, 61}, {'B', 1, 0}, ...` from a C driver.
+fn c_driver_quick_case(rel: &str) -> Vec<(VarType, u32, f64)> {
+    let text = read(rel);
     let body = between(&text, "QUICK_CASE[] = {", "};");
     let items: Vec<(VarType, u32, f64)> = body
         .split('}')
@@ -98,5 +97,15 @@ fn valgrind_driver_quick_case_is_the_rust_one() {
             (ty, fields[1].parse().unwrap(), fields[2].parse().unwrap())
         })
         .collect();
-    assert_eq!(sorted(items), expected());
+    sorted(items)
+}
+
+#[test]
+fn valgrind_driver_quick_case_is_the_rust_one() {
+    assert_eq!(c_driver_quick_case("tools/valgrind/driver.c"), expected());
+}
+
+#[test]
+fn wine_driver_quick_case_is_the_rust_one() {
+    assert_eq!(c_driver_quick_case("tools/wine/driver.c"), expected());
 }

@@ -64,8 +64,34 @@ fn variable_row(v: &Variable) -> String {
     )
 }
 
-/// The documentation page: what the model is, every variable, the citation, the limits.
-pub fn index_html(vars: &[Variable]) -> String {
+/// The platforms a build can pack, as (FMI platform, binary, what it runs on).
+pub const PLATFORMS: [(&str, &str, &str); 2] = [
+    ("linux64", "binaries/linux64/RailWear.so", "x86-64 Linux, glibc 2.34 or newer"),
+    ("win64", "binaries/win64/RailWear.dll", "x86-64 Windows 10 or newer"),
+];
+
+/// The platforms section: the binaries of `platforms` (FMI names) this FMU holds.
+fn platforms_html(platforms: &[&str]) -> String {
+    let mut items = String::new();
+    for p in platforms {
+        match PLATFORMS.iter().find(|(name, _, _)| name == p) {
+            Some((name, bin, runs_on)) => items.push_str(&format!(
+                "<li><code>{name}</code>: <code>{bin}</code>, for {}</li>\n",
+                escape_html(runs_on)
+            )),
+            None => items.push_str(&format!("<li><code>{}</code></li>\n", escape_html(p))),
+        }
+    }
+    format!(
+        "<h2>Platforms</h2>\n<p>This FMU holds binaries for:</p><ul>\n{items}</ul>\n<p>One \
+         modelDescription.xml serves them all; no darwin64 binary (no macOS SDK to build it \
+         with).</p>\n"
+    )
+}
+
+/// The documentation page: what the model is, every variable, the platforms it holds
+/// binaries for (FMI names), the citation, the limits.
+pub fn index_html(vars: &[Variable], platforms: &[&str]) -> String {
     let mut rows = String::new();
     for v in vars {
         rows.push_str(&variable_row(v));
@@ -106,7 +132,7 @@ FMU accepts any positive step (canHandleVariableCommunicationStepSize).</p>
 (versioned, checksummed blobs that continue bit-identically, also in another instance).</li>
 <li>No input derivatives, no output derivatives, no directional derivatives (these calls return fmi2Error).</li>
 <li>Several instances per process; no global state.</li></ul>
-<h2>Log categories</h2><ul>
+{platforms}<h2>Log categories</h2><ul>
 {cats}</ul>
 <h2>Known limits</h2>
 <ul><li>The paper used LM wheels on CHN60 rails, whose coordinates are not public: the defaults are
@@ -115,12 +141,12 @@ S1002 and 60E1; pass your own profile files with <code>wheel_profile</code> / <c
 reproduces its magnitudes; the paper itself notes that its wear rate looks faster than in practice.</li>
 <li>Tables 1 and 2 of the paper are targets for trends and magnitudes, not digits.</li>
 <li>One pass of the default case runs slower than real time (about 0.1-0.2 of real time on one core);
-a change of <code>speed</code> and a restored FMU state rebuild the run's caches (about 1 s).</li>
-<li>Binary for linux64 only (glibc 2.34 or newer).</li></ul>
+a change of <code>speed</code> and a restored FMU state rebuild the run's caches (about 1 s).</li></ul>
 <h2>Citation</h2><p>{citation}</p>
 </body></html>
 "#,
         version = env!("CARGO_PKG_VERSION"),
+        platforms = platforms_html(platforms),
         citation = escape_html(CITATION),
         stop = super::variables::format_real(default_stop_time()),
         step = super::variables::format_real(DEFAULT_STEP),
@@ -135,13 +161,23 @@ mod tests {
     #[test]
     fn every_variable_is_documented() {
         let t = table();
-        let html = index_html(&t);
+        let html = index_html(&t, &["linux64"]);
         for v in &t {
             assert!(html.contains(&format!("<code>{}</code>", escape_html(&v.name))), "{}", v.name);
         }
         assert!(html.contains("Tribology International 42 (2009)"));
         // speed start shown in km/h: 100 km/h (27.777.. m/s x 3.6, rounding allowed).
         assert!(html.contains(" km/h)"), "speed start also shown in its display unit");
+    }
+
+    #[test]
+    fn the_platforms_packed_are_listed() {
+        let t = table();
+        let one = index_html(&t, &["linux64"]);
+        assert!(one.contains("binaries/linux64/RailWear.so") && !one.contains("RailWear.dll"));
+        let both = index_html(&t, &["linux64", "win64"]);
+        assert!(both.contains("binaries/linux64/RailWear.so"));
+        assert!(both.contains("binaries/win64/RailWear.dll") && both.contains("Windows 10"));
     }
 
     #[test]

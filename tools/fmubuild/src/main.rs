@@ -1,10 +1,17 @@
-//! The FMU build tool: `cargo run -p fmubuild --release -- [--xml-only] [--no-build] [--out PATH]`.
+//! The FMU build tool:
+//! `cargo run -p fmubuild --release -- [--xml-only] [--no-build] [--platforms LIST] [--out PATH]`.
 //!
 //! 1. writes `modelDescription/modelDescription.xml` from the variable table;
-//! 2. builds the release cdylib (`cargo build --release --lib -p railwear`);
-//! 3. checks that the library exports every fmi2 function and needs only system libraries;
-//! 4. zips `dist/RailWear.fmu`: modelDescription.xml, `binaries/linux64/RailWear.so`,
-//!    `resources/` and `documentation/index.html` (deflate, forward slashes).
+//! 2. builds the release cdylib (`cargo build --release --lib -p railwear`) for linux64 and, when
+//!    the cross toolchain of `tools/cross/setup.sh` is there (or `--platforms` asks for it), the
+//!    win64 DLL (see [`win64`]);
+//! 3. checks that each library exports the fmi2 functions and needs only system libraries;
+//! 4. zips `dist/RailWear.fmu`: modelDescription.xml (one for both platforms),
+//!    `binaries/linux64/RailWear.so`, `binaries/win64/RailWear.dll`, `resources/` and
+//!    `documentation/index.html` (deflate, forward slashes).
+
+mod pe;
+mod win64;
 
 use railwear::fmi2::EXPORTED_FUNCTIONS;
 use railwear::model::{doc, variables, xml};
@@ -18,22 +25,53 @@ use zip::CompressionMethod;
 const SYSTEM_LIBRARIES: [&str; 7] =
     ["libc.so", "libm.so", "libgcc_s.so", "ld-linux", "libpthread.so", "libdl.so", "librt.so"];
 
+/// The FMI platforms this tool can build.
+const PLATFORMS: [&str; 2] = ["linux64", "win64"];
+
 struct Options {
     xml_only: bool,
     build: bool,
+    /// None: linux64, and win64 when its toolchain is there.
+    platforms: Option<Vec<String>>,
     out: Option<PathBuf>,
 }
 
+/// `linux64,win64` as a list of known, distinct platforms.
+fn parse_platforms(list: &str) -> Result<Vec<String>, String> {
+    let mut out: Vec<String> = Vec::new();
+    for p in list.split(',').map(str::trim) {
+        if p == "darwin64" {
+            return Err("darwin64 cannot be built here (no macOS SDK)".to_string());
+        }
+        if !PLATFORMS.contains(&p) {
+            return Err(format!("unknown platform '{p}' (known: {})", PLATFORMS.join(", ")));
+        }
+        if !out.iter().any(|o| o == p) {
+            out.push(p.to_string());
+        }
+    }
+    Ok(out)
+}
+
 fn parse_args() -> Result<Options, String> {
-    let mut o = Options { xml_only: false, build: true, out: None };
+    let mut o = Options { xml_only: false, build: true, platforms: None, out: None };
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--xml-only" => o.xml_only = true,
             "--no-build" => o.build = false,
+            "--platforms" => {
+                o.platforms =
+                    Some(parse_platforms(&args.next().ok_or("--platforms needs a list")?)?)
+            }
             "--out" => o.out = Some(PathBuf::from(args.next().ok_or("--out needs a path")?)),
             "-h" | "--help" => {
-                println!("usage: fmubuild [--xml-only] [--no-build] [--out dist/RailWear.fmu]");
+                println!(
+                    "usage: fmubuild [--xml-only] [--no-build] [--platforms linux64,win64] \
+                     [--out dist/RailWear.fmu]\n\
+                     Without --platforms: linux64, and win64 when the cross toolchain of \
+                     tools/cross/setup.sh is installed."
+                );
                 std::process::exit(0);
             }
             other => return Err(format!("unknown argument '{other}' (see --help)")),
@@ -160,10 +198,11 @@ fn collect_files(dir: &Path, prefix: &str, out: &mut Vec<(String, PathBuf)>) -> 
     Ok(())
 }
 
+/// Writes the FMU; `binaries` are (archive path, file) pairs.
 fn write_fmu(
     out: &Path,
     xml_text: &str,
-    so: &Path,
+    binaries: &[(String, PathBuf)],
     resources: &Path,
     html: &str,
 ) -> Result<(), String> {
@@ -183,8 +222,10 @@ fn write_fmu(
         zip.write_all(data).map_err(|e| err(&e))
     };
     put(&mut zip, "modelDescription.xml", xml_text.as_bytes(), 0o644)?;
-    let lib = std::fs::read(so).map_err(|e| format!("{}: {e}", so.display()))?;
-    put(&mut zip, &format!("binaries/linux64/{}.so", xml::MODEL_IDENTIFIER), &lib, 0o755)?;
+    for (name, lib) in binaries {
+        let data = std::fs::read(lib).map_err(|e| format!("{}: {e}", lib.display()))?;
+        put(&mut zip, name, &data, 0o755)?;
+    }
     put(&mut zip, "documentation/index.html", html.as_bytes(), 0o644)?;
     let mut files = Vec::new();
     if resources.is_dir() {
@@ -199,20 +240,11 @@ fn write_fmu(
     Ok(())
 }
 
-fn run() -> Result<(), String> {
-    let o = parse_args()?;
-    let root = repo_root();
-    let xml_text = write_model_description(&root)?;
-    if o.xml_only {
-        return Ok(());
+/// The linux64 library: built (unless `--no-build`), stripped and checked.
+fn linux64(root: &Path, target: &Path, build: bool) -> Result<PathBuf, String> {
+    if build {
+        build_library(root)?;
     }
-    if o.build {
-        build_library(&root)?;
-    }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
-    let target = if target.is_absolute() { target } else { root.join(target) };
     let so = target.join("release/librailwear.so");
     if !so.is_file() {
         return Err(format!(
@@ -222,12 +254,93 @@ fn run() -> Result<(), String> {
     }
     let so = strip_copy(&so, &target.join("fmu-staging"))?;
     check_library(&so)?;
-    let html = doc::index_html(&variables::table());
+    Ok(so)
+}
+
+/// The win64 DLL: built with the cross toolchain (unless `--no-build`), stripped and checked.
+fn win64(
+    root: &Path,
+    target: &Path,
+    tc: &win64::Toolchain,
+    build: bool,
+) -> Result<PathBuf, String> {
+    let dll = if build {
+        println!("win64: building with {} (the first build compiles std too)", tc.describe());
+        tc.build(root, target)?
+    } else {
+        win64::Toolchain::built_dll(target)
+    };
+    if !dll.is_file() {
+        return Err(format!("{} not found: build without --no-build", dll.display()));
+    }
+    let name = format!("{}.dll", xml::MODEL_IDENTIFIER);
+    let dll = tc.strip_copy(&dll, &target.join("fmu-staging-win64"), &name)?;
+    win64::check_dll(&dll)?;
+    Ok(dll)
+}
+
+/// The platforms to pack: the ones asked for, or linux64 and win64 when its toolchain is
+/// there. A win64 that was asked for and cannot be built is an error.
+fn choose_platforms(
+    asked: Option<Vec<String>>,
+) -> Result<(Vec<String>, Option<win64::Toolchain>), String> {
+    match asked {
+        Some(list) => {
+            let tc = if list.iter().any(|p| p == "win64") {
+                Some(
+                    win64::Toolchain::find()
+                        .map_err(|e| format!("win64 was asked for but cannot be built: {e}"))?,
+                )
+            } else {
+                None
+            };
+            Ok((list, tc))
+        }
+        None => match win64::Toolchain::find() {
+            Ok(tc) => Ok((vec!["linux64".into(), "win64".into()], Some(tc))),
+            Err(e) => {
+                println!("win64: not built ({e}); packing linux64 only");
+                Ok((vec!["linux64".into()], None))
+            }
+        },
+    }
+}
+
+fn run() -> Result<(), String> {
+    let o = parse_args()?;
+    let root = repo_root();
+    let xml_text = write_model_description(&root)?;
+    if o.xml_only {
+        return Ok(());
+    }
+    let (platforms, toolchain) = choose_platforms(o.platforms)?;
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
+    let target = if target.is_absolute() { target } else { root.join(target) };
+    let mut binaries = Vec::new();
+    for p in &platforms {
+        let (lib, ext) = match (p.as_str(), &toolchain) {
+            ("win64", tc) => {
+                let tc = tc.as_ref().ok_or("win64 was chosen without its toolchain")?;
+                (win64(&root, &target, tc, o.build)?, "dll")
+            }
+            _ => (linux64(&root, &target, o.build)?, "so"),
+        };
+        binaries.push((format!("binaries/{p}/{}.{ext}", xml::MODEL_IDENTIFIER), lib));
+    }
+    let names: Vec<&str> = platforms.iter().map(String::as_str).collect();
+    let html = doc::index_html(&variables::table(), &names);
     let out = o.out.unwrap_or_else(|| root.join("dist/RailWear.fmu"));
-    write_fmu(&out, &xml_text, &so, &root.join("resources"), &html)?;
+    write_fmu(&out, &xml_text, &binaries, &root.join("resources"), &html)?;
     let size = std::fs::metadata(&out).map_err(|e| format!("{}: {e}", out.display()))?.len();
-    let so_size = std::fs::metadata(&so).map_err(|e| format!("{}: {e}", so.display()))?.len();
-    println!("wrote {} ({} bytes; RailWear.so {} bytes)", out.display(), size, so_size);
+    let mut libs = Vec::new();
+    for (name, lib) in &binaries {
+        let n = std::fs::metadata(lib).map_err(|e| format!("{}: {e}", lib.display()))?.len();
+        libs.push(format!("{name} {n} bytes"));
+    }
+    println!("wrote {} ({} bytes; {})", out.display(), size, libs.join(", "));
+    println!("packed platforms: {}", names.join(", "));
     Ok(())
 }
 
@@ -265,6 +378,14 @@ mod tests {
             ]
         );
         std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn platform_lists_are_checked() {
+        assert_eq!(parse_platforms("linux64, win64,linux64").unwrap(), ["linux64", "win64"]);
+        assert!(parse_platforms("darwin64").unwrap_err().contains("macOS"));
+        assert!(parse_platforms("win32").unwrap_err().contains("win32"));
+        assert!(parse_platforms("").is_err());
     }
 
     #[test]
