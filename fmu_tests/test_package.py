@@ -1,10 +1,18 @@
-"""The FMU file itself: checkers, zip layout, exported symbols, linked libraries."""
+"""The FMU file itself: checkers, zip layout, exported symbols, linked libraries, for each
+platform: linux64 and win64 (RAILWEAR_FMU_PLATFORMS lists the expected ones, default both, as
+tools/test_all.sh builds them)."""
+import os
+import re
 import subprocess
 import sys
 import zipfile
 import pathlib
 
+import fmpy
 from fmpy.validation import validate_fmu
+
+PLATFORMS = os.environ.get("RAILWEAR_FMU_PLATFORMS", "linux64,win64").split(",")
+BINARIES = {"linux64": "binaries/linux64/RailWear.so", "win64": "binaries/win64/RailWear.dll"}
 
 FUNCTIONS = """GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment
 EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean
@@ -16,6 +24,10 @@ GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
 
 def test_fmpy_validate_finds_no_problem(fmu):
     assert validate_fmu(fmu) == []
+
+
+def test_fmpy_sees_every_platform(fmu):
+    assert fmpy.supported_platforms(fmu) == PLATFORMS
 
 
 def test_fmutool_check_passes(fmu):
@@ -31,7 +43,7 @@ def test_zip_layout(fmu):
         infos = z.infolist()
         names = [i.filename for i in infos]
         assert names[0] == "modelDescription.xml"
-        assert "binaries/linux64/RailWear.so" in names
+        assert [n for n in names if n.startswith("binaries/")] == [BINARIES[p] for p in PLATFORMS]
         assert "documentation/index.html" in names
         for i in infos:
             assert "\\" not in i.filename and not i.filename.startswith(("./", "/")), i.filename
@@ -61,11 +73,27 @@ def test_links_only_system_libraries(unzipped):
     assert needed and all(n.startswith(allowed) for n in needed), needed
 
 
+def test_win64_dll_exports_the_34_functions_and_imports_only_system_dlls(unzipped):
+    if "win64" not in PLATFORMS:
+        return
+    out = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(unzipped / BINARIES["win64"])],
+                         capture_output=True, text=True, check=True).stdout
+    table = out.split("[Ordinal/Name Pointer] Table", 1)[1]
+    exports = re.findall(r"^\s*\[\s*\d+\] (\w+)$", table.split("\n\n", 1)[0], re.M)
+    assert sorted(exports) == sorted("fmi2" + f for f in FUNCTIONS)
+    imports = re.findall(r"DLL Name: (\S+)", out)
+    system = re.compile(r"(kernel32|ntdll|msvcrt|ucrtbase|bcrypt|bcryptprimitives|userenv|ws2_32"
+                        r"|advapi32)\.dll$|api-ms-win-", re.I)
+    assert imports and all(system.match(i) for i in imports), imports
+
+
 def test_documentation_lists_every_variable(unzipped, model_description):
     html = (unzipped / "documentation/index.html").read_text()
     for sv in model_description.find("ModelVariables"):
         assert f"<code>{sv.get('name')}</code>" in html
     assert "Tribology International" in html
+    for p in PLATFORMS:
+        assert f"<code>{BINARIES[p]}</code>" in html, p
 
 
 def _fnv1a64(data, basis):

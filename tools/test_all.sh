@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test: cargo tests of the workspace (with the robustness tests in tests/), the FMU
-# build (with its symbol and library checks), valgrind memcheck of the C API, and the fmpy /
-# fmutool / libcosimpy / fmucontainer / ecospy suite in fmu_tests/. Exits non-zero on any failure.
+# build for linux64 and win64 (with their symbol and library checks; tools/cross/setup.sh
+# installs the win64 cross toolchain when it is missing), valgrind memcheck of the C API, the
+# win64 DLL under wine against the linux64 library (tools/wine/test.sh, which installs wine64),
+# and the fmpy / fmutool / libcosimpy / fmucontainer / ecospy suite in fmu_tests/. Exits
+# non-zero on any failure.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -11,14 +14,25 @@ echo "== cargo test --workspace"
 # `RAILWEAR_FUZZ_SEQUENCES=10000 RAILWEAR_FUZZ_TIMEOUT=36000 cargo test --test fuzz_calls`.
 export RAILWEAR_FUZZ_SEQUENCES="${RAILWEAR_FUZZ_SEQUENCES:-100}"
 export RAILWEAR_FUZZ_TIMEOUT="${RAILWEAR_FUZZ_TIMEOUT:-1200}"
+START=$SECONDS
+lap() { echo "test_all.sh: $1 took $(( SECONDS - START )) s"; START=$SECONDS; }
 cargo test --workspace
-echo "== build dist/RailWear.fmu"
-cargo run -q -p fmubuild --release
+lap "cargo test"
+echo "== win64 cross toolchain (tools/cross/setup.sh)"
+bash tools/cross/setup.sh
+lap "the cross toolchain setup"
+echo "== build dist/RailWear.fmu for linux64 and win64"
+cargo run -q -p fmubuild --release -- --platforms linux64,win64
+lap "the FMU build (linux64, win64)"
 # valgrind memcheck of the C API on the quick case (the driver sets it; every cycle builds the
 # coupled model, ~5 s under memcheck): CI runs 3 cycles, `bash tools/valgrind.sh 100` (about 8
 # minutes) the full count.
 echo "== valgrind memcheck: ${RAILWEAR_VALGRIND_CYCLES:-3} instantiate/free cycles through the C API"
 bash tools/valgrind.sh "${RAILWEAR_VALGRIND_CYCLES:-3}"
+lap "valgrind"
+echo "== win64 under wine against linux64 (tools/wine/test.sh)"
+bash tools/wine/test.sh
+lap "the wine tests"
 echo "== python environment"
 source tools/venv.sh
 # ecospy's native library links libtbb.so.12 (Debian package libtbb12).
@@ -35,6 +49,7 @@ set +e
 "$PY" -m pytest -q -p no:cacheprovider fmu_tests
 rc=$?
 set -e
+lap "pytest"
 if [ "$rc" = 5 ]; then
     echo "test_all.sh: pytest collected no tests: failing" >&2
     exit 1
