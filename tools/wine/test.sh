@@ -17,6 +17,7 @@ OUT="$ROOT/target/wine"
 say() { echo "wine/test.sh: $*"; }
 fail() { echo "wine/test.sh: error: $*" >&2; exit 1; }
 t0=$(date +%s)
+mkdir -p "$OUT"
 
 WINE=""
 for w in wine64 /usr/lib/wine/wine64; do
