@@ -224,7 +224,7 @@ def table(variables, rows, columns, paper, extra_paper=None):
             pub = paper.get(q, [None] * count)[k - 1] if q in paper else None
             if pub is None and extra_paper and k == 1 and q in extra_paper:
                 pub = extra_paper[q]
-            lines.append((label, unit, k, ours, pub or [None] * len(columns), name, ok))
+            lines.append((label, unit, k, ours, pub or [None] * len(by_pair[0]), name, ok))
     return lines
 
 
