@@ -25,7 +25,8 @@ Case (defaults: the paper's case 3.1 and resources/parameters/default.json):
   --transient              transient rolling (Fig. 13) at the analysis section
   --field-wheel K          wheel (1..4) whose contact fields are kept (default 1)
   --friction F             friction coefficient f = f' (dynamics, rolling contact; default 0.3)
-  --wheel NAME|FILE        wheel profile (default S1002; built-in S1002, LMA, LM)
+  --wheel NAME|FILE        wheel profile (default S1002; built-in S1002, LMA, LM = the
+                           paper's wheel, approximate)
   --rail NAME|FILE         rail profile (default 60E1; built-in 60E1, UIC60, CHN60)
   --gauge-depth MM         gauge point below the rail top (default: the profile pair's, 14 or 16)
   --back-to-back MM        wheel back-to-back (default: the profile pair's, 1360 or 1353)

@@ -135,8 +135,12 @@ FMU accepts any positive step (canHandleVariableCommunicationStepSize).</p>
 {platforms}<h2>Log categories</h2><ul>
 {cats}</ul>
 <h2>Known limits</h2>
-<ul><li>The paper used LM wheels on CHN60 rails, whose coordinates are not public: the defaults are
-S1002 and 60E1; pass your own profile files with <code>wheel_profile</code> / <code>rail_profile</code>.</li>
+<ul><li>The paper used LM wheels on CHN60 rails. Built in: the wheels S1002, LMA and LM (the
+paper's, APPROXIMATE: built from a digitised copy's arcs; the log warns when it is used) and the
+rails 60E1 (UIC60) and CHN60; the defaults are S1002 and 60E1. Set <code>wheel_profile</code> /
+<code>rail_profile</code> to a built-in name or a profile file. With LM or LMA on CHN60 the gauge is
+measured 16 mm below the rail top and the back-to-back is 1353 mm unless
+<code>track.gauge_depth</code> / <code>wheelset.back_to_back</code> say otherwise.</li>
 <li>The paper's wear coefficient 1e-9 kg/(N m) is read as 1e-6 kg/J (work density in N/mm), which
 reproduces its magnitudes; the paper itself notes that its wear rate looks faster than in practice.</li>
 <li>Tables 1 and 2 of the paper are targets for trends and magnitudes, not digits.</li>
