@@ -44,6 +44,14 @@ fn other_valid(v: &Variable, start: f64) -> f64 {
     // A value 1e-4 of the way from the start value towards a bound: valid on its own and, unlike
     // the middle of a wide range (a 50 km tangent, a wear window longer than the route), also in
     // combination with the other start values, which ExitInitializationMode cross-checks.
+    // The placement's "0 = the profile pair's own" parameters: their other valid value is the
+    // default pair's own, set explicitly (a value just above 0 is refused at initialization).
+    let pair = railwear::geometry::placement::pair_defaults("S1002", "60E1");
+    match v.name.as_str() {
+        "track.gauge_depth" => return pair.gauge_depth,
+        "wheelset.back_to_back" => return pair.back_to_back,
+        _ => {}
+    }
     let (lo, hi) = (v.min.unwrap(), v.max.unwrap());
     if start < hi {
         start + 1e-4 * (hi - start)

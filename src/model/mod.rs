@@ -268,6 +268,20 @@ impl Params {
         c.placement.cant = self.rail_cant.atan();
         let pl = &self.placement;
         c.placement.gauge = pl.gauge;
+        // 0 takes the pair's own; a value set must be a real one (the table's ranges start at 0
+        // for the sentinel and cannot say "0 or from 5 mm").
+        if pl.gauge_depth > 0.0 && pl.gauge_depth < 0.005 {
+            return Err(format!(
+                "track.gauge_depth = {} mm: 0 (the profile pair's own) or 5 to 50 mm below the rail top",
+                pl.gauge_depth * 1e3
+            ));
+        }
+        if pl.back_to_back > 0.0 && pl.back_to_back < 1.0 {
+            return Err(format!(
+                "wheelset.back_to_back = {} mm: 0 (the wheel profile's own) or 1000 to 1600 mm",
+                pl.back_to_back * 1e3
+            ));
+        }
         let set = |v: f64| (v > 0.0).then_some(v);
         c.place_pair(
             &self.wheel_profile,
@@ -555,8 +569,20 @@ mod tests {
         p.placement.back_to_back = 1.36;
         let c = p.curving_params(None, None, None).unwrap();
         assert_eq!((c.placement.gauge_depth, c.placement.back_to_back), (0.014, 1.36));
-        let notes = Model::new(p).initialization_notes();
+        let notes = Model::new(p.clone()).initialization_notes();
         assert!(notes.iter().any(|(w, t)| *w && t.contains("LM") && t.contains("APPROXIMATE")));
+        for (depth, b2b, what) in [(0.001, 0.0, "track.gauge_depth"), (0.0, 0.5, "back_to_back")] {
+            let q = Params {
+                placement: PlacementSettings {
+                    gauge: 1.435,
+                    gauge_depth: depth,
+                    back_to_back: b2b,
+                },
+                ..p.clone()
+            };
+            let e = q.curving_params(None, None, None).unwrap_err();
+            assert!(e.contains(what) && e.contains("0 (the"), "{e}");
+        }
         assert!(notes.iter().any(|(w, t)| !*w && t.contains("back-to-back 1360.0 mm (set)")));
         let notes = Model::new(Params::default()).initialization_notes();
         assert!(notes.iter().all(|(w, _)| !*w), "S1002 / 60E1 raise no warning: {notes:?}");
