@@ -28,6 +28,30 @@ pub fn run(args: &[String]) -> Result<(), String> {
         Some("geometry") => geometry::run(&args[1..]),
         Some("contact") => contact::run(&args[1..]),
         Some("run") => run::run(&args[1..]),
-        Some(other) => Err(format!("unknown subcommand '{other}'\n\n{USAGE}")),
+        Some(other) => Err(format!(
+            "unknown subcommand '{other}' (subcommands: geometry, contact, run; see railwear --help)"
+        )),
     }
+}
+
+/// Checks a profile argument before any work: a built-in name of `kind`, or an existing file.
+/// Anything else is refused with the built-in names, e.g.
+/// `--wheel FOO: not a built-in wheel profile (S1002, LMA, LM) nor an existing file`.
+pub fn check_profile(
+    cmd: &str,
+    opt: &str,
+    name: &str,
+    kind: crate::profile::ProfileKind,
+) -> Result<(), String> {
+    if crate::profile::builtin(name).is_some() || std::path::Path::new(name).is_file() {
+        return Ok(());
+    }
+    let what = match kind {
+        crate::profile::ProfileKind::Wheel => "wheel",
+        crate::profile::ProfileKind::Rail => "rail",
+    };
+    Err(format!(
+        "{cmd}{opt} {name}: not a built-in {what} profile ({}) nor an existing file",
+        crate::profile::builtin_names(kind)
+    ))
 }

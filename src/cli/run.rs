@@ -2,6 +2,7 @@
 //! and the rail wear map over passes) with a summary like the paper's Table 1.
 
 use crate::coupling::{CurvingOutputs, CurvingParams, CurvingRun};
+use crate::profile::ProfileKind;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -10,27 +11,34 @@ pub const HELP: &str = "railwear run: the coupled vehicle-track-contact-wear run
 
 Usage: railwear run [OPTIONS]
 
-Case (defaults: the paper's case 3.1 and resources/parameters/default.json):
-  --speed KMH              running speed (default 120)
-  --superelevation MM      super-elevation of the circle (default 100)
-  --cant N                 rail cant 1:N (default 40)
-  --radius M               circle radius (default 800)
-  --passes N               simulated vehicle passes (wear.passes, default 1)
-  --scale S                real passes per simulated pass (wear.scale, default 1)
-  --wear-coefficient C     wear coefficient C_w in kg/J (default 1e-6, see docs/physics.md)
-  --modes N                rail modes of the flexible track (default 120)
+Case (defaults: the paper's case 3.1 and resources/parameters/default.json; accepted ranges
+are the FMU's, refused at once outside them):
+  --speed KMH              running speed (default 120; 0.36 to 360)
+  --superelevation MM      super-elevation of the circle (default 100; 0 to 200)
+  --cant N                 rail cant 1:N (default 40; N >= 10, or 0 for upright rails)
+  --radius M               circle radius (default 800; 50 to 100000, below 104 refused by
+                           the run)
+  --passes N               simulated vehicle passes (wear.passes, default 1; 1 to 1000000)
+  --scale S                real passes per simulated pass (wear.scale, default 1; 1e-6 to 1e9)
+  --wear-coefficient C     wear coefficient C_w in kg/J (default 1e-6, see docs/physics.md;
+                           0 to 1e-3)
+  --modes N                rail modes of the flexible track (default 120; 1 to 2000)
   --rigid                  rigid track instead of the flexible one
-  --spacing M              contact sample spacing (default 0.1 m)
-  --analysis-spacing M     spacing in the analysis section (default 0.0008 m, one element)
+  --spacing M              contact sample spacing (default 0.1 m; 0.0001 to 0.5)
+  --analysis-spacing M     spacing in the analysis section (default 0.0008 m, one element;
+                           0.0001 to 0.5)
   --transient              transient rolling (Fig. 13) at the analysis section
   --field-wheel K          wheel (1..4) whose contact fields are kept (default 1)
-  --friction F             friction coefficient f = f' (dynamics, rolling contact; default 0.3)
+  --friction F             friction coefficient f = f' (dynamics, rolling contact; default 0.3;
+                           0.01 to 1)
   --wheel NAME|FILE        wheel profile (default S1002; built-in S1002, LMA, LM)
   --rail NAME|FILE         rail profile (default 60E1; built-in 60E1, UIC60, CHN60)
-  --gauge-depth MM         gauge point below the rail top (default: the profile pair's, 14 or 16)
-  --back-to-back MM        wheel back-to-back (default: the profile pair's, 1360 or 1353)
+  --gauge-depth MM         gauge point below the rail top (default or 0: the profile pair's,
+                           14 or 16; up to 50)
+  --back-to-back MM        wheel back-to-back (default or 0: the profile pair's, 1360 or 1353;
+                           up to 1600)
   --window M               wear loop and contact samples only over M metres around the
-                           analysis section (default: the whole route; --short: 4 m)
+                           analysis section (default and 0: the whole route; --short: 4 m)
   --set NAME=VALUE         override one value of the vehicle-track parameter set by its name
                            in resources/parameters/default.json (SI), e.g.
                            --set vehicle.primary_kx=5.84e6; repeatable
@@ -38,7 +46,8 @@ Case (defaults: the paper's case 3.1 and resources/parameters/default.json):
                            the 4 m around the analysis section)
 Output:
   --fields PATH            write the field wheel's pressure/traction/stick-slip at the analysis
-                           section (CSV, or JSON when PATH ends in .json)
+                           section (CSV, or JSON when PATH ends in .json); checked to be
+                           writable before the run
   --json                   print all outputs as JSON instead of the table
   -h, --help               this text
 
@@ -53,12 +62,101 @@ fn value<'a>(args: &'a [String], i: usize, name: &str) -> Result<&'a str, String
 
 fn number(args: &[String], i: usize, name: &str) -> Result<f64, String> {
     let v = value(args, i, name)?;
-    v.parse::<f64>().map_err(|_| format!("run: {name} = '{v}' is not a number"))
+    v.trim().parse::<f64>().map_err(|_| format!("run: {name} '{v}' is not a number"))
 }
 
-fn count(args: &[String], i: usize, name: &str) -> Result<usize, String> {
+/// A number in the FMU's accepted range of the same variable, in the option's unit (km/h, mm,
+/// m, ...; "" for plain numbers): `run: --speed -5 km/h is outside 0.36 to 360 km/h`.
+fn ranged(
+    args: &[String],
+    i: usize,
+    name: &str,
+    (lo, hi): (f64, f64),
+    unit: &str,
+) -> Result<f64, String> {
+    let x = number(args, i, name)?;
+    if x >= lo && x <= hi {
+        Ok(x)
+    } else {
+        let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        Err(format!("run: {name} {x}{u} is outside {lo} to {hi}{u}"))
+    }
+}
+
+/// A whole number in the FMU's accepted range of the same Integer variable.
+fn count(args: &[String], i: usize, name: &str, (lo, hi): (usize, usize)) -> Result<usize, String> {
     let v = value(args, i, name)?;
-    v.parse::<usize>().map_err(|_| format!("run: {name} = '{v}' is not a whole number >= 0"))
+    let n: i128 = v
+        .trim()
+        .parse()
+        .map_err(|_| format!("run: {name} '{v}' is not a whole number ({lo} to {hi})"))?;
+    if n >= lo as i128 && n <= hi as i128 {
+        Ok(n as usize)
+    } else {
+        Err(format!("run: {name} {n} is outside {lo} to {hi}"))
+    }
+}
+
+/// Rail cant 1:N: the FMU takes 1/N from 0 to 0.1, i.e. N >= 10, or 0 for upright rails.
+fn cant(args: &[String], i: usize, name: &str) -> Result<f64, String> {
+    let n = number(args, i, name)?;
+    if n == 0.0 || (n.is_finite() && n >= 10.0) {
+        Ok(n)
+    } else {
+        Err(format!(
+            "run: {name} {n} is outside 1:10 and flatter (N >= 10, or 0 for upright rails)"
+        ))
+    }
+}
+
+/// The accepted ranges, in the options' units: the FMU's variable table
+/// (src/model/variables.rs) converted from SI (speed m/s to km/h, lengths m to mm where the
+/// option takes mm).
+mod ranges {
+    /// speed 0.1 to 100 m/s.
+    pub const SPEED_KMH: (f64, f64) = (0.36, 360.0);
+    /// superelevation 0 to 0.2 m.
+    pub const SUPERELEVATION_MM: (f64, f64) = (0.0, 200.0);
+    /// curve.radius.
+    pub const RADIUS_M: (f64, f64) = (50.0, 1.0e5);
+    /// wear.passes.
+    pub const PASSES: (usize, usize) = (1, 1_000_000);
+    /// wear.scale.
+    pub const SCALE: (f64, f64) = (1e-6, 1e9);
+    /// wear_coefficient (kg/J).
+    pub const WEAR_COEFFICIENT: (f64, f64) = (0.0, 1e-3);
+    /// track.modes.
+    pub const MODES: (usize, usize) = (1, 2000);
+    /// contact.sample_spacing and contact.analysis_sample_spacing (m).
+    pub const SPACING_M: (f64, f64) = (1e-4, 0.5);
+    /// fields_wheel.
+    pub const FIELD_WHEEL: (usize, usize) = (1, 4);
+    /// friction_coefficient.
+    pub const FRICTION: (f64, f64) = (0.01, 1.0);
+    /// track.gauge_depth 0 to 0.05 m (0: the profile pair's).
+    pub const GAUGE_DEPTH_MM: (f64, f64) = (0.0, 50.0);
+    /// wheelset.back_to_back 0 to 1.6 m (0: the profile pair's).
+    pub const BACK_TO_BACK_MM: (f64, f64) = (0.0, 1600.0);
+    /// wear.window (0: the whole route).
+    pub const WINDOW_M: (f64, f64) = (0.0, 1.0e5);
+}
+
+/// Checks before the run that `path` can be written: opens it for appending (an existing file
+/// is left as it is) and removes it again when it did not exist.
+fn check_writable(name: &str, path: &std::path::Path) -> Result<(), String> {
+    if path.is_dir() {
+        return Err(format!("run: {name} {}: is a directory, not a file", path.display()));
+    }
+    let existed = path.exists();
+    std::fs::OpenOptions::new()
+        .append(true)
+        .create(true)
+        .open(path)
+        .map_err(|e| format!("run: {name} {}: cannot write the file: {e}", path.display()))?;
+    if !existed {
+        let _ = std::fs::remove_file(path);
+    }
+    Ok(())
 }
 
 /// Options that change the case, applied after the base case is chosen.
@@ -113,25 +211,47 @@ fn parse(args: &[String]) -> Result<Option<Options>, String> {
             "--rigid" => (o.rigid, skip) = (true, 1),
             "--transient" => (o.transient, skip) = (true, 1),
             "--fields" => o.fields = Some(PathBuf::from(value(args, i, a)?)),
-            "--speed" => o.speed = Some(number(args, i, a)?),
-            "--superelevation" => o.superelevation = Some(number(args, i, a)?),
-            "--cant" => o.cant = Some(number(args, i, a)?),
-            "--radius" => o.radius = Some(number(args, i, a)?),
-            "--passes" => o.passes = Some(count(args, i, a)?),
-            "--scale" => o.scale = Some(number(args, i, a)?),
-            "--wear-coefficient" => o.coefficient = Some(number(args, i, a)?),
-            "--modes" => o.modes = Some(count(args, i, a)?),
-            "--spacing" => o.spacing = Some(number(args, i, a)?),
-            "--analysis-spacing" => o.analysis_spacing = Some(number(args, i, a)?),
-            "--field-wheel" => o.field_wheel = Some(count(args, i, a)?),
-            "--friction" => o.friction = Some(number(args, i, a)?),
-            "--wheel" => o.wheel = Some(value(args, i, a)?.to_string()),
-            "--rail" => o.rail = Some(value(args, i, a)?.to_string()),
-            "--gauge-depth" => o.gauge_depth = Some(number(args, i, a)? * 1e-3),
-            "--back-to-back" => o.back_to_back = Some(number(args, i, a)? * 1e-3),
-            "--window" => o.window = Some(number(args, i, a)?),
+            "--speed" => o.speed = Some(ranged(args, i, a, ranges::SPEED_KMH, "km/h")?),
+            "--superelevation" => {
+                o.superelevation = Some(ranged(args, i, a, ranges::SUPERELEVATION_MM, "mm")?)
+            }
+            "--cant" => o.cant = Some(cant(args, i, a)?),
+            "--radius" => o.radius = Some(ranged(args, i, a, ranges::RADIUS_M, "m")?),
+            "--passes" => o.passes = Some(count(args, i, a, ranges::PASSES)?),
+            "--scale" => o.scale = Some(ranged(args, i, a, ranges::SCALE, "")?),
+            "--wear-coefficient" => {
+                o.coefficient = Some(ranged(args, i, a, ranges::WEAR_COEFFICIENT, "kg/J")?)
+            }
+            "--modes" => o.modes = Some(count(args, i, a, ranges::MODES)?),
+            "--spacing" => o.spacing = Some(ranged(args, i, a, ranges::SPACING_M, "m")?),
+            "--analysis-spacing" => {
+                o.analysis_spacing = Some(ranged(args, i, a, ranges::SPACING_M, "m")?)
+            }
+            "--field-wheel" => o.field_wheel = Some(count(args, i, a, ranges::FIELD_WHEEL)?),
+            "--friction" => o.friction = Some(ranged(args, i, a, ranges::FRICTION, "")?),
+            "--wheel" => {
+                let v = value(args, i, a)?;
+                super::check_profile("run: ", a, v, ProfileKind::Wheel)?;
+                o.wheel = Some(v.to_string());
+            }
+            "--rail" => {
+                let v = value(args, i, a)?;
+                super::check_profile("run: ", a, v, ProfileKind::Rail)?;
+                o.rail = Some(v.to_string());
+            }
+            "--gauge-depth" => {
+                let mm = ranged(args, i, a, ranges::GAUGE_DEPTH_MM, "mm")?;
+                o.gauge_depth = (mm > 0.0).then_some(mm * 1e-3);
+            }
+            "--back-to-back" => {
+                let mm = ranged(args, i, a, ranges::BACK_TO_BACK_MM, "mm")?;
+                o.back_to_back = (mm > 0.0).then_some(mm * 1e-3);
+            }
+            "--window" => o.window = Some(ranged(args, i, a, ranges::WINDOW_M, "m")?),
             "--set" => o.set.push(assignment(args, i)?),
-            other => return Err(format!("run: unknown option '{other}'\n\n{HELP}")),
+            other => {
+                return Err(format!("run: unknown option '{other}' (see railwear run --help)"))
+            }
         }
         i += skip;
     }
@@ -167,10 +287,18 @@ fn params_of(o: &Options) -> Result<CurvingParams, String> {
     p.place_pair(&wheel, &rail, o.gauge_depth, o.back_to_back);
     p.wheel_profile = wheel;
     p.rail_profile = rail;
-    if let Some(w) = o.window {
-        let a = p.analysis_position();
-        p.wear.map.s_begin = a - 0.5 * w;
-        p.wear.map.s_end = a + 0.5 * w;
+    match o.window {
+        // 0: the whole route, as the FMU's wear.window = 0.
+        Some(w) if w == 0.0 => {
+            p.wear.map.s_begin = 0.0;
+            p.wear.map.s_end = p.dynamics.route.length();
+        }
+        Some(w) => {
+            let a = p.analysis_position();
+            p.wear.map.s_begin = a - 0.5 * w;
+            p.wear.map.s_end = a + 0.5 * w;
+        }
+        None => {}
     }
     if let Some(n) = o.passes {
         p.wear.passes = n;
@@ -199,7 +327,15 @@ fn params_of(o: &Options) -> Result<CurvingParams, String> {
     if let Some(k) = o.field_wheel {
         p.sampling.field_wheel = k;
     }
-    p.validate()?;
+    // --set solver.speed may lower the speed below the FMU's least (the run would not end).
+    let v = p.dynamics.solver.speed;
+    if v.is_nan() || v < 0.1 {
+        return Err(format!(
+            "run: speed {} km/h ({v} m/s) is below the least 0.36 km/h (0.1 m/s)",
+            v * 3.6
+        ));
+    }
+    p.validate().map_err(|e| format!("run: {e}"))?;
     Ok(p)
 }
 
@@ -210,6 +346,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         return Ok(());
     };
     let p = params_of(&o)?;
+    if let Some(path) = &o.fields {
+        check_writable("--fields", path)?;
+    }
     let t = Instant::now();
     let mut r = CurvingRun::new(p.clone(), None)?;
     r.run_to_end(0.01, 1.0e5)?;
@@ -308,4 +447,152 @@ pub fn table(p: &CurvingParams, o: &CurvingOutputs) -> String {
         r[1].cumulative_volume * 1e9
     ));
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(s: &str) -> Vec<String> {
+        s.split_whitespace().map(String::from).collect()
+    }
+
+    fn err(s: &str) -> String {
+        match parse(&args(s)) {
+            Err(e) => e,
+            Ok(_) => panic!("{s}: accepted"),
+        }
+    }
+
+    /// The message of the issue: option, value and range in the option's unit, one line.
+    #[test]
+    fn speed_out_of_range_speaks_km_h() {
+        assert_eq!(err("--speed -5"), "run: --speed -5 km/h is outside 0.36 to 360 km/h");
+        assert!(err("--speed 0").contains("--speed 0 km/h is outside 0.36 to 360 km/h"));
+        assert!(err("--speed NaN").contains("--speed NaN km/h"));
+        assert!(err("--speed inf").contains("outside"));
+        assert!(err("--speed fast").contains("'fast' is not a number"));
+        assert!(parse(&args("--speed 0.36")).is_ok());
+        assert!(parse(&args("--speed 360")).is_ok());
+    }
+
+    /// Every ranged option refuses just outside its range and accepts its ends.
+    #[test]
+    fn every_option_is_checked_against_its_range() {
+        for (opt, bad, good, unit) in [
+            ("--speed", ["0.35", "360.1"], ["0.36", "360"], " km/h"),
+            ("--superelevation", ["-1", "200.5"], ["0", "200"], " mm"),
+            ("--radius", ["49", "1e6"], ["50", "1e5"], " m"),
+            ("--passes", ["0", "1000001"], ["1", "1000000"], ""),
+            ("--scale", ["0", "2e9"], ["1e-6", "1e9"], ""),
+            ("--wear-coefficient", ["-1e-6", "0.01"], ["0", "1e-3"], " kg/J"),
+            ("--modes", ["0", "2001"], ["1", "2000"], ""),
+            ("--spacing", ["0", "0.6"], ["1e-4", "0.5"], " m"),
+            ("--analysis-spacing", ["-1", "1"], ["1e-4", "0.5"], " m"),
+            ("--field-wheel", ["0", "5"], ["1", "4"], ""),
+            ("--friction", ["0", "1.5"], ["0.01", "1"], ""),
+            ("--gauge-depth", ["-1", "51"], ["0", "50"], " mm"),
+            ("--back-to-back", ["-1", "1601"], ["0", "1600"], " mm"),
+            ("--window", ["-1", "2e5"], ["0", "1e5"], " m"),
+        ] {
+            for b in bad {
+                let e = err(&format!("{opt} {b}"));
+                assert!(e.starts_with(&format!("run: {opt} ")), "{opt} {b}: {e}");
+                assert!(e.contains(" is outside "), "{opt} {b}: {e}");
+                assert!(e.ends_with(unit) || unit.is_empty(), "{opt} {b}: {e}");
+                assert!(!e.contains('\n'), "{opt} {b}: one line: {e}");
+            }
+            for g in good {
+                assert!(parse(&args(&format!("{opt} {g}"))).is_ok(), "{opt} {g}");
+            }
+        }
+        assert!(err("--passes 2.5").contains("not a whole number (1 to 1000000)"));
+        assert!(err("--passes -3").contains("--passes -3 is outside 1 to 1000000"));
+    }
+
+    /// Rail cant 1:N: N >= 10 (the FMU's 1/N <= 0.1) or 0 (upright); negative refused.
+    #[test]
+    fn cant_ratio() {
+        for bad in ["-5", "-40", "5", "9.9", "inf", "NaN"] {
+            assert!(err(&format!("--cant {bad}")).contains("--cant"), "{bad}");
+        }
+        for good in ["0", "10", "40", "1e6"] {
+            assert!(parse(&args(&format!("--cant {good}"))).is_ok(), "{good}");
+        }
+    }
+
+    /// The CLI's ranges are the FMU variable table's, converted to the options' units.
+    #[test]
+    fn ranges_are_the_fmu_tables() {
+        let t = crate::model::variables::table();
+        let range = |name: &str| {
+            let v = t.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name}"));
+            (v.min.unwrap(), v.max.unwrap())
+        };
+        let close = |a: (f64, f64), b: (f64, f64), f: f64, name: &str| {
+            let ok = |x: f64, y: f64| (x - y * f).abs() <= 1e-9 * (y * f).abs().max(1e-12);
+            assert!(ok(a.0, b.0) && ok(a.1, b.1), "{name}: CLI {a:?}, FMU {b:?} x {f}");
+        };
+        let whole = |r: (usize, usize)| (r.0 as f64, r.1 as f64);
+        close(ranges::SPEED_KMH, range("speed"), 3.6, "speed");
+        close(ranges::SUPERELEVATION_MM, range("superelevation"), 1e3, "superelevation");
+        close(ranges::RADIUS_M, range("curve.radius"), 1.0, "radius");
+        close(whole(ranges::PASSES), range("wear.passes"), 1.0, "passes");
+        close(ranges::SCALE, range("wear.scale"), 1.0, "scale");
+        close(ranges::WEAR_COEFFICIENT, range("wear_coefficient"), 1.0, "wear coefficient");
+        close(whole(ranges::MODES), range("track.modes"), 1.0, "modes");
+        close(ranges::SPACING_M, range("contact.sample_spacing"), 1.0, "spacing");
+        close(ranges::SPACING_M, range("contact.analysis_sample_spacing"), 1.0, "spacing");
+        close(whole(ranges::FIELD_WHEEL), range("fields_wheel"), 1.0, "field wheel");
+        close(ranges::FRICTION, range("friction_coefficient"), 1.0, "friction");
+        close(ranges::GAUGE_DEPTH_MM, range("track.gauge_depth"), 1e3, "gauge depth");
+        close(ranges::BACK_TO_BACK_MM, range("wheelset.back_to_back"), 1e3, "back to back");
+        close(ranges::WINDOW_M, range("wear.window"), 1.0, "window");
+        // Rail cant: 1/N from 0 to 0.1, i.e. N >= 10 or upright.
+        assert_eq!(range("rail_cant"), (0.0, 0.1));
+    }
+
+    /// Unknown options and profiles: one line, in the user's terms.
+    #[test]
+    fn unknown_option_and_profile() {
+        let e = err("--frobnicate 3");
+        assert_eq!(e, "run: unknown option '--frobnicate' (see railwear run --help)");
+        let e = err("--wheel FOO");
+        assert!(e.contains("--wheel FOO") && e.contains("S1002, LMA, LM"), "{e}");
+        let e = err("--rail BAR");
+        assert!(e.contains("--rail BAR") && e.contains("60E1"), "{e}");
+        assert!(err("--speed").contains("--speed needs a value"));
+    }
+
+    /// --set solver.speed below the FMU's least speed is refused before the run.
+    #[test]
+    fn set_speed_below_least_is_refused() {
+        let o = parse(&args("--set solver.speed=0")).unwrap().unwrap();
+        let e = params_of(&o).err().expect("refused");
+        assert!(e.contains("below the least 0.36 km/h"), "{e}");
+    }
+
+    /// --fields: a path that cannot be written is refused before the run; a writable one is
+    /// left as it was.
+    #[test]
+    fn fields_path_checked_before_the_run() {
+        let dir = std::env::temp_dir().join(format!("railwear_cli_fields_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let e = check_writable("--fields", &dir.join("no/such/dir/f.csv")).unwrap_err();
+        assert!(e.starts_with("run: --fields ") && e.contains("cannot write"), "{e}");
+        let e = check_writable("--fields", &dir).unwrap_err();
+        assert!(e.contains("is a directory"), "{e}");
+        let f = dir.join("f.csv");
+        check_writable("--fields", &f).unwrap();
+        assert!(!f.exists(), "the probe leaves no file behind");
+        std::fs::write(&f, "keep").unwrap();
+        check_writable("--fields", &f).unwrap();
+        assert_eq!(std::fs::read_to_string(&f).unwrap(), "keep");
+        // Through run(): refused before any simulation (this would take minutes otherwise).
+        let t = Instant::now();
+        let a = args(&format!("--fields {}", dir.join("no/f.json").display()));
+        assert!(run(&a).unwrap_err().contains("--fields"));
+        assert!(t.elapsed().as_secs_f64() < 30.0);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
