@@ -29,16 +29,17 @@ Track and wheelset (mm unless stated):
   --gauge MM               track gauge (default 1435)
   --gauge-depth MM         depth of the gauge point below the rail top (default: the rail's
                            practice, 16 for CHN60, 14 for any other rail)
-  --cant N                 rail cant 1:N (default 40; 0 = upright rails)
+  --cant N                 rail cant 1:N (default 40; N >= 5, or 0 = upright rails)
   --back-to-back MM        wheel back-to-back distance (default: the wheel's practice, 1353 for
                            LM and LMA, 1360 for any other wheel)
   --datum MM               back of flange to tread datum (default 70)
   --radius MM              nominal rolling radius (default 457.5)
 Sweep:
-  --y-min MM               first wheelset lateral displacement (default -10; + is to the right)
+  --y-min MM               first wheelset lateral displacement (default -10; + is to the right;
+                           -50 to 50, as --y-max)
   --y-max MM               last one (default 10)
   --y-step MM              step (default 0.1)
-  --yaw MRAD               wheelset yaw angle (default 0)
+  --yaw MRAD               wheelset yaw angle (default 0; -200 to 200)
   --amplitudes A1,A2,..    amplitudes in mm for the equivalent conicity (default 1,2,3,4,5,6)
 Other:
   --write-standard DIR     write every built-in profile (S1002, LMA, LM, 60E1, CHN60) as a
@@ -88,6 +89,28 @@ fn number(opt: &str, v: &str) -> Result<f64, String> {
     } else {
         Err(format!("{opt}: '{v}' is not a finite number"))
     }
+}
+
+/// A number of an option within [lo, hi] in the option's unit.
+fn ranged(opt: &str, v: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, String> {
+    let x = number(opt, v)?;
+    if x >= lo && x <= hi {
+        Ok(x)
+    } else {
+        Err(format!("{opt} {x} {unit} is outside {lo} to {hi} {unit}"))
+    }
+}
+
+/// Accepted ranges in the options' units: the placement's and the contact search's
+/// (lateral displacement +-0.05 m, yaw +-0.2 rad) in mm and mrad.
+mod ranges {
+    pub const GAUGE_MM: (f64, f64) = (500.0, 2000.0);
+    pub const GAUGE_DEPTH_MM: (f64, f64) = (0.0, 50.0);
+    pub const BACK_TO_BACK_MM: (f64, f64) = (400.0, 2000.0);
+    pub const DATUM_MM: (f64, f64) = (0.0, 200.0);
+    pub const RADIUS_MM: (f64, f64) = (100.0, 1000.0);
+    pub const LATERAL_MM: (f64, f64) = (-50.0, 50.0);
+    pub const YAW_MRAD: (f64, f64) = (-200.0, 200.0);
 }
 
 fn numbers(opt: &str, v: &str) -> Result<Vec<f64>, String> {
@@ -147,30 +170,38 @@ fn parse(args: &[String]) -> Result<Options, String> {
                 }
                 o.wheel_shift = (n[0] * 1e-3, n[1] * 1e-3);
             }
-            "--gauge" => p.gauge = number(opt, v)? * 1e-3,
-            "--gauge-depth" => o.gauge_depth = Some(number(opt, v)? * 1e-3),
+            "--gauge" => p.gauge = ranged(opt, v, ranges::GAUGE_MM, "mm")? * 1e-3,
+            "--gauge-depth" => {
+                o.gauge_depth = Some(ranged(opt, v, ranges::GAUGE_DEPTH_MM, "mm")? * 1e-3)
+            }
             "--cant" => {
                 let n = number(opt, v)?;
-                if n != 0.0 && n.abs() < 5.0 {
+                if n != 0.0 && n < 5.0 {
                     return Err(format!(
-                        "--cant: 1:{n} is steeper than 1:5; accepted N >= 5 or 0 (upright)"
+                        "--cant {n}: rail cant 1:N accepts N >= 5 (1:5 and flatter) or 0 (upright)"
                     ));
                 }
                 *p = p.with_cant_ratio(n);
             }
-            "--back-to-back" => o.back_to_back = Some(number(opt, v)? * 1e-3),
-            "--datum" => p.flange_back_to_datum = number(opt, v)? * 1e-3,
-            "--radius" => p.nominal_radius = number(opt, v)? * 1e-3,
-            "--y-min" => o.y_min = number(opt, v)?,
-            "--y-max" => o.y_max = number(opt, v)?,
+            "--back-to-back" => {
+                o.back_to_back = Some(ranged(opt, v, ranges::BACK_TO_BACK_MM, "mm")? * 1e-3)
+            }
+            "--datum" => p.flange_back_to_datum = ranged(opt, v, ranges::DATUM_MM, "mm")? * 1e-3,
+            "--radius" => p.nominal_radius = ranged(opt, v, ranges::RADIUS_MM, "mm")? * 1e-3,
+            "--y-min" => o.y_min = ranged(opt, v, ranges::LATERAL_MM, "mm")?,
+            "--y-max" => o.y_max = ranged(opt, v, ranges::LATERAL_MM, "mm")?,
             "--y-step" => o.y_step = number(opt, v)?,
-            "--yaw" => o.yaw = number(opt, v)? * 1e-3,
+            "--yaw" => o.yaw = ranged(opt, v, ranges::YAW_MRAD, "mrad")? * 1e-3,
             "--amplitudes" => o.amplitudes = numbers(opt, v)?,
             "--write-standard" => o.write_standard = Some(v.into()),
             _ => return Err(format!("unknown option '{opt}' (see --help)")),
         }
         i += 2;
     }
+    let rail_opts = [
+        if rail_l.is_some() { "--rail-left" } else { "--rail" },
+        if rail_r.is_some() { "--rail-right" } else { "--rail" },
+    ];
     let r = rail.unwrap_or_else(|| "60E1".into());
     o.rails = [rail_l.unwrap_or_else(|| r.clone()), rail_r.unwrap_or(r)];
     if !(o.y_step > 0.0 && o.y_step <= 10.0) {
@@ -189,6 +220,10 @@ fn parse(args: &[String]) -> Result<Options, String> {
     o.placement.gauge_depth = o.gauge_depth.unwrap_or(pair.gauge_depth);
     o.placement.back_to_back = o.back_to_back.unwrap_or(pair.back_to_back);
     o.placement.validate()?;
+    super::check_profile("", "--wheel", &o.wheel, ProfileKind::Wheel)?;
+    for side in [LEFT, RIGHT] {
+        super::check_profile("", rail_opts[side], &o.rails[side], ProfileKind::Rail)?;
+    }
     Ok(o)
 }
 
@@ -223,7 +258,9 @@ fn load(name: &str, kind: ProfileKind, repair: bool) -> Result<Profile, String> 
     Ok(p)
 }
 
-fn render(o: &Options) -> Result<String, String> {
+/// The CSV and comment lines; the second value is the first failed row's message when every
+/// row of the sweep failed (the caller then exits non-zero).
+fn render(o: &Options) -> Result<(String, Option<String>), String> {
     let wheel = load(&o.wheel, ProfileKind::Wheel, o.repair)?;
     let wheel = wheel.shifted(o.wheel_shift.0, o.wheel_shift.1);
     let mut rails = [
@@ -248,6 +285,8 @@ fn render(o: &Options) -> Result<String, String> {
     let (mut ys, mut drs) = (vec![], vec![]);
     // (y, primary contact angle left and right) of every row that found its contacts.
     let mut flange: Vec<(f64, [f64; 2])> = vec![];
+    // The first failed row's message.
+    let mut failed: Option<String> = None;
     for k in 0..=n {
         let y = o.y_min + o.y_step * k as f64;
         let pose = WheelsetPose { lateral: y * 1e-3, yaw: o.yaw, ..Default::default() };
@@ -276,9 +315,15 @@ fn render(o: &Options) -> Result<String, String> {
                 }
                 out.push('\n');
             }
-            Err(e) => out.push_str(&format!("# {y:.4}: {e}\n")),
+            Err(e) => {
+                // One comment line per failed row, whatever the message holds.
+                let e = e.replace(['\n', '\r'], " ");
+                failed.get_or_insert_with(|| format!("y = {y:.4} mm: {e}"));
+                out.push_str(&format!("# {y:.4}: {e}\n"));
+            }
         }
     }
+    let all_failed = if ys.is_empty() { failed } else { None };
     let source = |given: bool| if given { "given" } else { "the profile pair's" };
     out.push_str(&format!(
         "# placement gauge_mm={:.1} gauge_depth_mm={:.1} ({}) back_to_back_mm={:.1} ({})\n",
@@ -314,7 +359,7 @@ fn render(o: &Options) -> Result<String, String> {
             }
         }
     }
-    Ok(out)
+    Ok((out, all_failed))
 }
 
 /// Run the subcommand.
@@ -328,8 +373,12 @@ pub fn run(args: &[String]) -> Result<(), String> {
         print!("{}", write_standard(dir)?);
         return Ok(());
     }
-    print!("{}", render(&o)?);
-    Ok(())
+    let (out, all_failed) = render(&o)?;
+    print!("{out}");
+    match all_failed {
+        Some(first) => Err(format!("geometry: every row of the sweep failed; first at {first}")),
+        None => Ok(()),
+    }
 }
 
 #[cfg(test)]
@@ -357,7 +406,7 @@ mod tests {
             let e = parse(&args(a)).unwrap_err();
             assert!(e.contains(want), "{a}: {e}");
         }
-        let e = render(&parse(&args("--wheel /nonexistent/w.prw")).unwrap()).unwrap_err();
+        let e = parse(&args("--wheel /nonexistent/w.prw")).unwrap_err();
         assert!(e.contains("/nonexistent/w.prw"), "{e}");
     }
 
@@ -396,7 +445,8 @@ mod tests {
     #[test]
     fn sweep_csv() {
         let o = parse(&args("--y-min -2 --y-max 2 --y-step 1 --amplitudes 1,3")).unwrap();
-        let out = render(&o).unwrap();
+        let (out, failed) = render(&o).unwrap();
+        assert!(failed.is_none());
         let rows: Vec<&str> = out.lines().filter(|l| !l.starts_with('#')).collect();
         assert_eq!(rows.len(), 6);
         let dr: Vec<f64> =
@@ -405,5 +455,61 @@ mod tests {
         assert!((dr[0] + dr[4]).abs() < 1e-6 && (dr[1] + dr[3]).abs() < 1e-6);
         assert!(out.contains("amplitude_mm=1 lambda_e="));
         assert!(out.contains("amplitude_mm=3: "), "3 mm is outside a 2 mm sweep");
+    }
+
+    /// An unknown profile name that is no file lists the built-in names of its kind.
+    #[test]
+    fn unknown_profile_lists_builtin_names() {
+        let e = parse(&args("--wheel FOO")).unwrap_err();
+        assert_eq!(
+            e,
+            "--wheel FOO: not a built-in wheel profile (S1002, LMA, LM) nor an existing file"
+        );
+        let e = parse(&args("--rail-right BAR")).unwrap_err();
+        assert!(e.starts_with("--rail-right BAR: not a built-in rail profile (60E1"), "{e}");
+        let e = parse(&args("--rail BAR")).unwrap_err();
+        assert!(e.starts_with("--rail BAR: "), "{e}");
+    }
+
+    /// Rail cant: negative and steep refused; yaw and lateral range checked at parse time.
+    #[test]
+    fn ranges_at_parse_time() {
+        for a in ["--cant -5", "--cant -40", "--cant 4.9", "--cant -0.1"] {
+            let e = parse(&args(a)).unwrap_err();
+            assert!(e.starts_with("--cant ") && e.contains("N >= 5"), "{a}: {e}");
+        }
+        for a in ["--cant 0", "--cant 5", "--cant 40"] {
+            assert!(parse(&args(a)).is_ok(), "{a}");
+        }
+        for (a, want) in [
+            ("--yaw 500", "--yaw 500 mrad is outside -200 to 200 mrad"),
+            ("--y-min -60", "--y-min -60 mm is outside -50 to 50 mm"),
+            ("--gauge 100", "--gauge 100 mm is outside 500 to 2000 mm"),
+            ("--radius 0", "--radius 0 mm"),
+            ("--datum -1", "--datum -1 mm"),
+        ] {
+            let e = parse(&args(a)).unwrap_err();
+            assert_eq!(&e[..want.len().min(e.len())], want, "{a}");
+        }
+    }
+
+    /// A sweep where every row fails is reported as such (the command exits non-zero), and an
+    /// error row is one comment line without Rust debug structures.
+    #[test]
+    fn every_row_failing_is_an_error() {
+        // The wheel profile shifted 80 mm to the field side: the wheels miss the rails at
+        // 40 to 50 mm.
+        let a = "--y-min 40 --y-max 50 --y-step 5 --wheel-shift 80,0";
+        let (out, failed) = render(&parse(&args(a)).unwrap()).unwrap();
+        let first = failed.expect("every row fails");
+        assert!(first.starts_with("y = 40.0000 mm: contact search: right wheel"), "{first}");
+        assert!(!first.contains('{') && !first.contains("RailOffset"), "{first}");
+        assert_eq!(out.lines().filter(|l| l.starts_with("# 4") || l.starts_with("# 5")).count(), 3);
+        let e = run(&args(a)).unwrap_err();
+        assert!(e.starts_with("geometry: every row of the sweep failed; first at y = 40"), "{e}");
+        assert!(!e.contains('\n'), "{e}");
+        for l in out.lines().filter(|l| l.starts_with("# ") && l.contains(": ")) {
+            assert!(!l.contains("RailOffset") && !l.contains(" { "), "{l}");
+        }
     }
 }

@@ -124,6 +124,9 @@ impl Default for SearchSettings {
 }
 
 /// A geometry error: what was wrong, with the value.
+/// Side names for messages, indexed by LEFT and RIGHT.
+const SIDE_NAMES: [&str; 2] = ["left", "right"];
+
 pub type GeometryError = String;
 
 /// The rolling-contact grid of the undeformed normal gap (Kalker's h, the paper's Fig. 12b).
@@ -444,7 +447,7 @@ impl WheelsetGeometryModel {
             minima = minima_with(&[]).0;
         }
         if minima.is_empty() {
-            return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", pose.lateral, pose.yaw));
+            return Err(format!("contact search: {} wheel is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", SIDE_NAMES[side], pose.lateral, pose.yaw));
         }
         let found = self.contacts(side, &minima);
         // The other wheel's contacts moved to `roll` at the searched wheel's closest distance,
@@ -523,7 +526,7 @@ impl WheelsetGeometryModel {
                 return Ok(None);
             }
             if minima[side].is_empty() {
-                return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", pose.lateral, pose.yaw));
+                return Err(format!("contact search: {} wheel is not above its rail (lateral {} m, yaw {} rad, roll {roll} rad)", SIDE_NAMES[side], pose.lateral, pose.yaw));
             }
         }
         let height = minima[LEFT][0].d.min(minima[RIGHT][0].d);
@@ -766,7 +769,7 @@ impl WheelsetGeometryModel {
                 let probes = self.scan_skipping(pose, phi, side, &frames[side], &skip[side]);
                 let minima = self.local_minima_of(pose, phi, side, &frames[side], &probes);
                 if minima.is_empty() {
-                    return Err(format!("contact search: wheel {side} is not above its rail (lateral {} m, yaw {} rad, rails {:?}, roll {phi} rad)", pose.lateral, pose.yaw, pose.rails));
+                    return Err(format!("contact search: {} wheel is not above its rail (lateral {} m, yaw {} rad, roll {phi} rad; rail offsets lateral {} / {} m, vertical {} / {} m, roll {} / {} rad)", SIDE_NAMES[side], pose.lateral, pose.yaw, pose.rails[0].lateral, pose.rails[1].lateral, pose.rails[0].vertical, pose.rails[1].vertical, pose.rails[0].roll, pose.rails[1].roll));
                 }
                 out[side] = (probes, minima);
             }
