@@ -38,7 +38,9 @@ edge at +x); fx, fy, mz are the forces and moment on body 1 (the wheel) from bod
 a positive longitudinal creepage gives a negative fx; rigid slip w = (xi - phi y, eta + phi x).
 Wear coefficient: the paper's C_w = 1e-9 kg/(N m) reproduces its magnitudes only if read per
 N mm, i.e. 1e-6 kg/J, the default (see docs/physics.md, section Wear coefficient unit).
-Errors (bad input, non-convergence, a patch that does not fit the grid) exit non-zero.";
+Errors (bad input, non-convergence, a patch that does not fit the grid) exit non-zero; an input
+error names the field (e.g. geometry.hertz.b1). A maximum pressure above 10 GPa, far beyond
+steel (a load not in N?), is warned about on stderr.";
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -320,28 +322,147 @@ fn output(
     }
 }
 
+/// Maximum pressure above which a warning goes to stderr: far beyond any steel (rail steels
+/// yield at about 1 GPa; the elastic half-space model is meaningless long before 10 GPa).
+pub const PRESSURE_WARNING: f64 = 10e9;
+
+/// The JSON path (`geometry.hertz.a1`, `[1].grid.nx`) at byte `offset` of `text`: the keys and
+/// array indices open there. Tolerant of anything (used only to name the field of an error).
+fn json_path_at(text: &str, offset: usize) -> Vec<String> {
+    enum Frame {
+        Object { key: Option<String>, expecting_key: bool },
+        Array { index: usize },
+    }
+    let mut stack: Vec<Frame> = vec![];
+    let (mut in_string, mut escape, mut is_key) = (false, false, false);
+    let mut buf: Vec<u8> = vec![];
+    for &b in text.as_bytes().iter().take(offset) {
+        if in_string {
+            if escape {
+                escape = false;
+                buf.push(b);
+            } else if b == b'\\' {
+                escape = true;
+            } else if b == b'"' {
+                in_string = false;
+                if is_key {
+                    if let Some(Frame::Object { key, .. }) = stack.last_mut() {
+                        *key = Some(String::from_utf8_lossy(&buf).into_owned());
+                    }
+                }
+            } else {
+                buf.push(b);
+            }
+            continue;
+        }
+        match b {
+            b'"' => {
+                in_string = true;
+                buf.clear();
+                is_key = matches!(stack.last(), Some(Frame::Object { expecting_key: true, .. }));
+            }
+            b'{' => stack.push(Frame::Object { key: None, expecting_key: true }),
+            b'[' => stack.push(Frame::Array { index: 0 }),
+            b'}' | b']' => {
+                stack.pop();
+            }
+            b':' => {
+                if let Some(Frame::Object { expecting_key, .. }) = stack.last_mut() {
+                    *expecting_key = false;
+                }
+            }
+            b',' => match stack.last_mut() {
+                Some(Frame::Object { key, expecting_key }) => {
+                    *key = None;
+                    *expecting_key = true;
+                }
+                Some(Frame::Array { index }) => *index += 1,
+                None => {}
+            },
+            _ => {}
+        }
+    }
+    stack
+        .iter()
+        .filter_map(|f| match f {
+            Frame::Object { key, .. } => key.clone(),
+            Frame::Array { index } => Some(format!("[{index}]")),
+        })
+        .collect()
+}
+
+/// A serde error of the input in the user's terms: the field's path first, e.g.
+/// `geometry.hertz.b1: invalid type: string "x", expected f64 (line 5, column 40)`; with
+/// `array`, the leading index becomes `case K: `.
+fn input_error(text: &str, e: &serde_json::Error, array: bool) -> String {
+    let full = e.to_string();
+    let message = full.rfind(" at line ").map_or(full.as_str(), |i| &full[..i]);
+    if !matches!(e.classify(), serde_json::error::Category::Data) {
+        return format!("invalid JSON: {full}");
+    }
+    let (line, column) = (e.line(), e.column());
+    let line_start: usize =
+        text.split_inclusive('\n').take(line.saturating_sub(1)).map(str::len).sum();
+    let mut path = json_path_at(text, line_start + column);
+    let mut label = String::new();
+    if array && path.first().is_some_and(|p| p.starts_with('[')) {
+        let k = path.remove(0);
+        label = format!("case {}: ", k.trim_matches(['[', ']']));
+    }
+    let mut field = String::new();
+    for p in &path {
+        if !field.is_empty() && !p.starts_with('[') {
+            field.push('.');
+        }
+        field.push_str(p);
+    }
+    if field.is_empty() {
+        format!("{label}{message} (line {line}, column {column})")
+    } else {
+        format!("{label}{field}: {message} (line {line}, column {column})")
+    }
+}
+
 /// Parse the input text (one case or an array) and solve; returns the output JSON text.
 pub fn run_text(text: &str, fields: bool) -> Result<String, String> {
+    run_text_with_warnings(text, fields).map(|(out, _)| out)
+}
+
+/// As [`run_text`], also returning warnings about implausible results (a maximum pressure
+/// above [`PRESSURE_WARNING`]), one line each.
+pub fn run_text_with_warnings(text: &str, fields: bool) -> Result<(String, Vec<String>), String> {
     let value: serde_json::Value =
         serde_json::from_str(text).map_err(|e| format!("invalid JSON: {e}"))?;
-    let one = |v: serde_json::Value, label: &str| -> Result<CaseOut, String> {
-        let case: CaseIn = serde_json::from_value(v).map_err(|e| format!("{label}{e}"))?;
-        solve_case(&case, fields).map_err(|e| format!("{label}{e}"))
+    let array = matches!(value, serde_json::Value::Array(_));
+    let cases: Vec<CaseIn> = if array {
+        serde_json::from_str(text).map_err(|e| input_error(text, &e, true))?
+    } else {
+        vec![serde_json::from_str(text).map_err(|e| input_error(text, &e, false))?]
     };
-    let out = match value {
-        serde_json::Value::Array(items) => {
-            if items.is_empty() {
-                return Err("the case array is empty".to_string());
-            }
-            let mut outs = Vec::with_capacity(items.len());
-            for (k, v) in items.into_iter().enumerate() {
-                outs.push(one(v, &format!("case {k}: "))?);
-            }
-            serde_json::to_string_pretty(&outs)
+    if cases.is_empty() {
+        return Err("the case array is empty".to_string());
+    }
+    let mut warnings = vec![];
+    let mut outs = Vec::with_capacity(cases.len());
+    for (k, case) in cases.iter().enumerate() {
+        let label = if array { format!("case {k}: ") } else { String::new() };
+        let out = solve_case(case, fields).map_err(|e| format!("{label}{e}"))?;
+        if out.max_pressure > PRESSURE_WARNING {
+            warnings.push(format!(
+                "{label}maximum pressure {:.3} GPa is far beyond steel (above {} GPa): is normal_force = {} N meant in N?",
+                out.max_pressure * 1e-9,
+                PRESSURE_WARNING * 1e-9,
+                case.normal_force
+            ));
         }
-        v => serde_json::to_string_pretty(&one(v, "")?),
+        outs.push(out);
+    }
+    let out = if array {
+        serde_json::to_string_pretty(&outs)
+    } else {
+        serde_json::to_string_pretty(&outs[0])
     };
-    out.map_err(|e| format!("writing JSON: {e}"))
+    out.map(|o| (o, warnings)).map_err(|e| format!("writing JSON: {e}"))
 }
 
 /// Run the subcommand.
@@ -357,12 +478,14 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "--fields" => fields = true,
             p if path.is_none() && (p == "-" || !p.starts_with('-')) => path = Some(p),
             other => {
-                return Err(format!("railwear contact: unexpected argument '{other}'\n\n{HELP}"))
+                return Err(format!(
+                    "railwear contact: unexpected argument '{other}' (see railwear contact --help)"
+                ))
             }
         }
     }
     let path = path.ok_or_else(|| {
-        format!("railwear contact: missing CASE.json (or - for standard input)\n\n{HELP}")
+        "railwear contact: missing CASE.json (or - for standard input; see --help)".to_string()
     })?;
     let text = if path == "-" {
         let mut s = String::new();
@@ -373,7 +496,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
         std::fs::read_to_string(path).map_err(|e| format!("reading {path}: {e}"))?
     };
     let label = if path == "-" { "<stdin>" } else { path };
-    let out = run_text(&text, fields).map_err(|e| format!("{label}: {e}"))?;
+    let (out, warnings) =
+        run_text_with_warnings(&text, fields).map_err(|e| format!("{label}: {e}"))?;
+    for w in warnings {
+        eprintln!("warning: {label}: {w}");
+    }
     let mut stdout = std::io::stdout().lock();
     match std::io::Write::write_all(&mut stdout, format!("{out}\n").as_bytes()) {
         Ok(()) => Ok(()),
@@ -466,5 +593,53 @@ mod tests {
             vec![0.0; 25]
         );
         assert!(run_text(&flat, false).unwrap_err().contains("does not fit the grid"));
+    }
+
+    /// A type error names the field (its JSON path), also inside an array of cases.
+    #[test]
+    fn type_errors_name_the_field() {
+        let bad = |from: &str, to: &str| run_text(&CASE.replace(from, to), false).unwrap_err();
+        let e = bad("\"b1\": 1.6667", "\"b1\": \"x\"");
+        assert!(
+            e.starts_with("geometry.hertz.b1: invalid type: string \"x\", expected f64"),
+            "{e}"
+        );
+        let e = bad("\"nx\": 21,", "\"nx\": 2.5,");
+        assert!(e.starts_with("grid.nx: invalid type: floating point `2.5`"), "{e}");
+        let e = bad("\"spin\": 0.0", "\"spin\": null");
+        assert!(e.starts_with("creepage.spin: invalid type: null"), "{e}");
+        let e = bad("\"b1\": 1.6667", "\"c\": 1");
+        assert!(e.starts_with("geometry.hertz.c: unknown field `c`"), "{e}");
+        let e = bad(", \"b1\": 1.6667", "");
+        assert!(e.starts_with("geometry.hertz: missing field `b1`"), "{e}");
+        let e = bad("\"normal_force\": 70000.0", "\"normal_force\": [1]");
+        assert!(e.starts_with("normal_force: invalid type: sequence"), "{e}");
+        let e = bad("\"steady\"", "\"sliding\"");
+        assert!(e.starts_with("rolling.mode: unknown variant `sliding`"), "{e}");
+        let two = format!("[{CASE}, {}]", CASE.replace("\"poisson\": 0.3", "\"poisson\": true"));
+        let e = run_text(&two, false).unwrap_err();
+        assert!(e.starts_with("case 1: material.poisson: invalid type: boolean `true`"), "{e}");
+        for e in [e, bad("30.0", "\"fast\"")] {
+            assert!(!e.contains('\n') && e.contains("(line "), "{e}");
+        }
+        // A string with braces, quotes and escapes before the error does not confuse the path.
+        let e = run_text(r#"{"normal_force": 1, "x\"{[": 2}"#, false).unwrap_err();
+        assert!(e.starts_with("x\"{[: unknown field `x\"{[`"), "{e}");
+    }
+
+    /// A load giving pressures far beyond steel is warned about (the result is still given).
+    #[test]
+    fn huge_load_warns() {
+        let (out, w) = run_text_with_warnings(&CASE.replace("70000.0", "1e9"), false).unwrap();
+        assert!(out.contains("max_pressure"));
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(w[0].contains("GPa is far beyond steel (above 10 GPa)"), "{}", w[0]);
+        assert!(w[0].contains("normal_force = 1000000000 N"), "{}", w[0]);
+        let (_, w) = run_text_with_warnings(CASE, false).unwrap();
+        assert!(w.is_empty(), "{w:?}");
+        let (_, w) =
+            run_text_with_warnings(&format!("[{CASE}, {}]", CASE.replace("70000.0", "1e9")), false)
+                .unwrap();
+        assert!(w.len() == 1 && w[0].starts_with("case 1: maximum pressure"), "{w:?}");
     }
 }
