@@ -289,7 +289,7 @@ fn params_of(o: &Options) -> Result<CurvingParams, String> {
     p.rail_profile = rail;
     match o.window {
         // 0: the whole route, as the FMU's wear.window = 0.
-        Some(w) if w == 0.0 => {
+        Some(0.0) => {
             p.wear.map.s_begin = 0.0;
             p.wear.map.s_end = p.dynamics.route.length();
         }
@@ -568,7 +568,7 @@ mod tests {
     #[test]
     fn set_speed_below_least_is_refused() {
         let o = parse(&args("--set solver.speed=0")).unwrap().unwrap();
-        let e = params_of(&o).err().expect("refused");
+        let Err(e) = params_of(&o) else { panic!("accepted") };
         assert!(e.contains("below the least 0.36 km/h"), "{e}");
     }
 
