@@ -16,8 +16,8 @@ are the FMU's, refused at once outside them):
   --speed KMH              running speed (default 120; 0.36 to 360)
   --superelevation MM      super-elevation of the circle (default 100; 0 to 200)
   --cant N                 rail cant 1:N (default 40; N >= 10, or 0 for upright rails)
-  --radius M               circle radius (default 800; 50 to 100000, below 104 refused by
-                           the run)
+  --radius M               circle radius (default 800; 50 to 100000; radii too small for
+                           the contact table's yaw range are refused before the run)
   --passes N               simulated vehicle passes (wear.passes, default 1; 1 to 1000000)
   --scale S                real passes per simulated pass (wear.scale, default 1; 1e-6 to 1e9)
   --wear-coefficient C     wear coefficient C_w in kg/J (default 1e-6, see docs/physics.md;
