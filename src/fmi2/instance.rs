@@ -6,7 +6,8 @@ use super::uri::resource_dir_from_uri;
 use super::{LoggerFn, Status};
 use crate::model::snapshot;
 use crate::model::variables::{
-    format_real, Causality, Refusal, Value, VarType, Variability, Variable, VariableTable,
+    format_real, shared_table, Causality, Refusal, Value, VarType, Variability, Variable,
+    VariableTable,
 };
 use crate::model::xml::LOG_CATEGORIES;
 use crate::model::{Model, Params};
@@ -60,7 +61,8 @@ pub struct Instance {
     pub logger: Option<LoggerFn>,
     pub env: *mut c_void,
     pub enabled: [bool; 5],
-    pub table: VariableTable,
+    /// The binary's variable table (built once, shared by every instance).
+    pub table: &'static VariableTable,
     pub resources_dir: Option<PathBuf>,
     pub snap: Snapshot,
     /// Strings returned by fmi2GetString, valid until the next call that fills it again.
@@ -135,7 +137,7 @@ impl Instance {
             logger,
             env,
             enabled,
-            table: VariableTable::default(),
+            table: shared_table(),
             resources_dir: None,
             snap: fresh_snapshot(&None),
             strings: Vec::new(),
@@ -328,7 +330,7 @@ impl Instance {
         Ok(Status::OK)
     }
 
-    fn find(&self, ty: VarType, vr: u32) -> Result<&Variable, String> {
+    fn find(&self, ty: VarType, vr: u32) -> Result<&'static Variable, String> {
         self.table
             .find(ty, vr)
             .ok_or_else(|| format!("unknown value reference {vr} for a {} variable", ty.xml_name()))
@@ -384,8 +386,7 @@ impl Instance {
         for (&vr, value) in vrs.iter().zip(values) {
             let v = self.find(ty, vr)?;
             self.settable_now(v)?;
-            let v = v.clone();
-            v.set_value(&mut self.snap.model, &value).map_err(|e| with_accepted_range(&v, e))?;
+            v.set_value(&mut self.snap.model, &value).map_err(|e| with_accepted_range(v, e))?;
             if self.logs(Category::All) {
                 self.log(
                     Status::OK,

@@ -72,7 +72,7 @@ pub mod test_support {
     /// `c` must be a live instance from [`fmi2Instantiate`].
     #[doc(hidden)]
     pub unsafe fn apply_quick_case(c: Component) -> Result<(), String> {
-        let vars = crate::model::variables::table();
+        let vars = &crate::model::variables::shared_table().vars;
         for (name, x) in crate::model::QUICK_CASE {
             let v = vars
                 .iter()
@@ -284,8 +284,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return Err(format!("fmi2Instantiate: fmuType {fmu_type} refused: RailWear is a Co-Simulation FMU only (fmi2CoSimulation = 1)"));
         }
         let guid = string_in(fmu_guid, "fmuGUID")?;
-        let table = crate::model::variables::VariableTable::default();
-        let own = xml::guid(&table.vars);
+        let own = xml::guid(&crate::model::variables::shared_table().vars);
         if guid != own {
             return Err(format!("fmi2Instantiate: fmuGUID {guid} does not match this binary's {own}: modelDescription.xml and binary are from different builds"));
         }

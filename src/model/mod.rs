@@ -416,7 +416,7 @@ impl Model {
 
     /// Checks every variable of the table against its accepted range, and the state.
     pub fn validate(&self) -> Result<(), String> {
-        for v in variables::table() {
+        for v in &variables::shared_table().vars {
             if v.has_start() && v.set.is_some() {
                 v.check(&(v.get)(self, v.index))
                     .map_err(|e| format!("variable '{}': {}", v.name, e))?;
@@ -446,7 +446,9 @@ impl Model {
         if !t.is_finite() {
             return Err(format!("do_step: time {t} s must be finite"));
         }
-        variables::table()
+        // Only the tunable speed can have changed since initialization: it alone is checked.
+        variables::shared_table()
+            .vars
             .iter()
             .find(|v| v.name == "speed")
             .map_or(Ok(()), |v| v.check(&Value::Real(self.params.speed)))

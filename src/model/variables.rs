@@ -15,6 +15,7 @@
 
 use super::Model;
 use std::collections::HashMap;
+use std::sync::OnceLock;
 
 /// FMI 2.0 base type.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -624,6 +625,14 @@ impl Default for VariableTable {
     fn default() -> Self {
         VariableTable::new(table()).expect("the variable table has unique value references")
     }
+}
+
+/// The variable table of this binary, built once at its first use and immutable afterwards
+/// (the rows never change at run time): what the FMI calls read instead of building
+/// [`table`] again (about 830 rows, 0.2-0.5 ms) at every call.
+pub fn shared_table() -> &'static VariableTable {
+    static TABLE: OnceLock<VariableTable> = OnceLock::new();
+    TABLE.get_or_init(VariableTable::default)
 }
 
 #[cfg(test)]
