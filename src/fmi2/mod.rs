@@ -284,7 +284,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return Err(format!("fmi2Instantiate: fmuType {fmu_type} refused: RailWear is a Co-Simulation FMU only (fmi2CoSimulation = 1)"));
         }
         let guid = string_in(fmu_guid, "fmuGUID")?;
-        let own = xml::guid(&crate::model::variables::shared_table().vars);
+        let own = xml::own_guid();
         if guid != own {
             return Err(format!("fmi2Instantiate: fmuGUID {guid} does not match this binary's {own}: modelDescription.xml and binary are from different builds"));
         }
