@@ -67,6 +67,8 @@ pub struct Instance {
     pub snap: Snapshot,
     /// Strings returned by fmi2GetString, valid until the next call that fills it again.
     pub strings: Vec<CString>,
+    /// Reused buffer of the values of one fmi2Get* / fmi2Set* call (no allocation per call).
+    pub scratch: Vec<Value>,
     /// FMU states handed out and not yet freed (pointers as addresses).
     pub fmu_states: HashSet<usize>,
     /// Set when a step failed after the model had started it: the model's state and outputs
@@ -141,6 +143,7 @@ impl Instance {
             resources_dir: None,
             snap: fresh_snapshot(&None),
             strings: Vec::new(),
+            scratch: Vec::new(),
             fmu_states: HashSet::new(),
             failed_step: None,
             #[cfg(test)]
@@ -338,18 +341,31 @@ impl Instance {
 
     /// Reads the values of `vrs` of type `ty`.
     pub fn get_values(&self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
-        vrs.iter()
-            .map(|&vr| {
-                let v = self.find(ty, vr)?;
-                if let (Some(why), Causality::Output) = (&self.failed_step, v.causality) {
-                    return Err(format!(
-                        "output '{}' (vr {}) is not valid after the failed step ({why}); {RECOVER}",
-                        v.name, v.vr
-                    ));
-                }
-                Ok((v.get)(&self.snap.model, v.index))
-            })
-            .collect()
+        let mut out = Vec::with_capacity(vrs.len());
+        self.get_values_into(ty, vrs, &mut out)?;
+        Ok(out)
+    }
+
+    /// Reads the values of `vrs` of type `ty` into `out` (cleared first; on an error it holds
+    /// the values read before it).
+    pub fn get_values_into(
+        &self,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut Vec<Value>,
+    ) -> Result<(), String> {
+        out.clear();
+        for &vr in vrs {
+            let v = self.find(ty, vr)?;
+            if let (Some(why), Causality::Output) = (&self.failed_step, v.causality) {
+                return Err(format!(
+                    "output '{}' (vr {}) is not valid after the failed step ({why}); {RECOVER}",
+                    v.name, v.vr
+                ));
+            }
+            out.push((v.get)(&self.snap.model, v.index));
+        }
+        Ok(())
     }
 
     /// Whether variable `v` may be set in the current state (FMI 2.0.4, 4.2.4 and 2.2.7).
@@ -381,12 +397,12 @@ impl Instance {
         &mut self,
         ty: VarType,
         vrs: &[u32],
-        values: Vec<Value>,
+        values: &[Value],
     ) -> Result<Status, String> {
         for (&vr, value) in vrs.iter().zip(values) {
             let v = self.find(ty, vr)?;
             self.settable_now(v)?;
-            v.set_value(&mut self.snap.model, &value).map_err(|e| with_accepted_range(v, e))?;
+            v.set_value(&mut self.snap.model, value).map_err(|e| with_accepted_range(v, e))?;
             if self.logs(Category::All) {
                 self.log(
                     Status::OK,

@@ -453,11 +453,11 @@ impl Model {
             .find(|v| v.name == "speed")
             .map_or(Ok(()), |v| v.check(&Value::Real(self.params.speed)))
             .map_err(|e| format!("do_step: speed: {e}"))?;
-        let dir = self.resources_dir.clone();
+        let dir = self.resources_dir.as_deref();
         let (params, wheel, rail) =
             (&self.params, &self.wheel_profile_file, &self.rail_profile_file);
-        let make = || params.curving_params(dir.as_deref(), wheel.as_deref(), rail.as_deref());
-        let run = self.run.live(self.params.speed, make, dir.as_deref())?;
+        let make = || params.curving_params(dir, wheel.as_deref(), rail.as_deref());
+        let run = self.run.live(self.params.speed, make, dir)?;
         run.step(dt)?;
         self.time = t + dt;
         self.after_step()
