@@ -27,7 +27,7 @@ pub fn norm(a: P2) -> f64 {
 pub fn unit(a: P2) -> P2 {
     scale(a, 1.0 / norm(a))
 }
-fn dot(a: P2, b: P2) -> f64 {
+pub fn dot(a: P2, b: P2) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
 

@@ -21,7 +21,7 @@
 //! z up from the crown top; the project's rail convention is z down, so z changes sign.
 
 use super::arcs::{
-    centre_at, internal_tangent_point, line_circle, sample_chain, scale, sub, Element, P2,
+    centre_at, dot, internal_tangent_point, line_circle, sample_chain, scale, sub, Element, P2,
 };
 use super::{Profile, ProfileKind, ProfileSide};
 
@@ -219,10 +219,6 @@ fn lm_chain_through(y_flank: f64) -> WheelChain {
         Element::Arc { centre: c8, radius: 150.0, from: t78, to: end },
     ];
     WheelChain { elements, z_shift }
-}
-
-fn dot(a: P2, b: P2) -> f64 {
-    a[0] * b[0] + a[1] * b[1]
 }
 
 /// The wheel profile of a chain: sampled, shifted so that z(0) = 0, in metres.
