@@ -6,8 +6,7 @@ use super::uri::resource_dir_from_uri;
 use super::{LoggerFn, Status};
 use crate::model::snapshot;
 use crate::model::variables::{
-    format_real, shared_table, Causality, Refusal, Value, VarType, Variability, Variable,
-    VariableTable,
+    format_real, Causality, Refusal, Value, VarType, Variability, Variable, VariableTable,
 };
 use crate::model::xml::LOG_CATEGORIES;
 use crate::model::{Model, Params};
@@ -61,14 +60,11 @@ pub struct Instance {
     pub logger: Option<LoggerFn>,
     pub env: *mut c_void,
     pub enabled: [bool; 5],
-    /// The binary's variable table (built once, shared by every instance).
-    pub table: &'static VariableTable,
+    pub table: VariableTable,
     pub resources_dir: Option<PathBuf>,
     pub snap: Snapshot,
     /// Strings returned by fmi2GetString, valid until the next call that fills it again.
     pub strings: Vec<CString>,
-    /// Reused buffer of the values of one fmi2Get* / fmi2Set* call (no allocation per call).
-    pub scratch: Vec<Value>,
     /// FMU states handed out and not yet freed (pointers as addresses).
     pub fmu_states: HashSet<usize>,
     /// Set when a step failed after the model had started it: the model's state and outputs
@@ -139,11 +135,10 @@ impl Instance {
             logger,
             env,
             enabled,
-            table: shared_table(),
+            table: VariableTable::default(),
             resources_dir: None,
             snap: fresh_snapshot(&None),
             strings: Vec::new(),
-            scratch: Vec::new(),
             fmu_states: HashSet::new(),
             failed_step: None,
             #[cfg(test)]
@@ -333,7 +328,7 @@ impl Instance {
         Ok(Status::OK)
     }
 
-    fn find(&self, ty: VarType, vr: u32) -> Result<&'static Variable, String> {
+    fn find(&self, ty: VarType, vr: u32) -> Result<&Variable, String> {
         self.table
             .find(ty, vr)
             .ok_or_else(|| format!("unknown value reference {vr} for a {} variable", ty.xml_name()))
@@ -341,31 +336,18 @@ impl Instance {
 
     /// Reads the values of `vrs` of type `ty`.
     pub fn get_values(&self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
-        let mut out = Vec::with_capacity(vrs.len());
-        self.get_values_into(ty, vrs, &mut out)?;
-        Ok(out)
-    }
-
-    /// Reads the values of `vrs` of type `ty` into `out` (cleared first; on an error it holds
-    /// the values read before it).
-    pub fn get_values_into(
-        &self,
-        ty: VarType,
-        vrs: &[u32],
-        out: &mut Vec<Value>,
-    ) -> Result<(), String> {
-        out.clear();
-        for &vr in vrs {
-            let v = self.find(ty, vr)?;
-            if let (Some(why), Causality::Output) = (&self.failed_step, v.causality) {
-                return Err(format!(
-                    "output '{}' (vr {}) is not valid after the failed step ({why}); {RECOVER}",
-                    v.name, v.vr
-                ));
-            }
-            out.push((v.get)(&self.snap.model, v.index));
-        }
-        Ok(())
+        vrs.iter()
+            .map(|&vr| {
+                let v = self.find(ty, vr)?;
+                if let (Some(why), Causality::Output) = (&self.failed_step, v.causality) {
+                    return Err(format!(
+                        "output '{}' (vr {}) is not valid after the failed step ({why}); {RECOVER}",
+                        v.name, v.vr
+                    ));
+                }
+                Ok((v.get)(&self.snap.model, v.index))
+            })
+            .collect()
     }
 
     /// Whether variable `v` may be set in the current state (FMI 2.0.4, 4.2.4 and 2.2.7).
@@ -397,12 +379,13 @@ impl Instance {
         &mut self,
         ty: VarType,
         vrs: &[u32],
-        values: &[Value],
+        values: Vec<Value>,
     ) -> Result<Status, String> {
         for (&vr, value) in vrs.iter().zip(values) {
             let v = self.find(ty, vr)?;
             self.settable_now(v)?;
-            v.set_value(&mut self.snap.model, value).map_err(|e| with_accepted_range(v, e))?;
+            let v = v.clone();
+            v.set_value(&mut self.snap.model, &value).map_err(|e| with_accepted_range(&v, e))?;
             if self.logs(Category::All) {
                 self.log(
                     Status::OK,

@@ -430,7 +430,7 @@ impl Model {
 
     /// Checks every variable of the table against its accepted range, and the state.
     pub fn validate(&self) -> Result<(), String> {
-        for v in &variables::shared_table().vars {
+        for v in variables::table() {
             if v.has_start() && v.set.is_some() {
                 v.check(&(v.get)(self, v.index))
                     .map_err(|e| format!("variable '{}': {}", v.name, e))?;
@@ -460,18 +460,16 @@ impl Model {
         if !t.is_finite() {
             return Err(format!("do_step: time {t} s must be finite"));
         }
-        // Only the tunable speed can have changed since initialization: it alone is checked.
-        variables::shared_table()
-            .vars
+        variables::table()
             .iter()
             .find(|v| v.name == "speed")
             .map_or(Ok(()), |v| v.check(&Value::Real(self.params.speed)))
             .map_err(|e| format!("do_step: speed: {e}"))?;
-        let dir = self.resources_dir.as_deref();
+        let dir = self.resources_dir.clone();
         let (params, wheel, rail) =
             (&self.params, &self.wheel_profile_file, &self.rail_profile_file);
-        let make = || params.curving_params(dir, wheel.as_deref(), rail.as_deref());
-        let run = self.run.live(self.params.speed, make, dir)?;
+        let make = || params.curving_params(dir.as_deref(), wheel.as_deref(), rail.as_deref());
+        let run = self.run.live(self.params.speed, make, dir.as_deref())?;
         run.step(dt)?;
         self.time = t + dt;
         self.after_step()

@@ -4,12 +4,11 @@
 //! Element order as the fmi2ModelDescription XSD fixes it: CoSimulation, UnitDefinitions,
 //! LogCategories, DefaultExperiment, ModelVariables, ModelStructure.
 
-use super::variables::{format_real, shared_table, Causality, Initial, Variable, UNITS};
+use super::variables::{format_real, Causality, Initial, Variable, UNITS};
 use super::Params;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 use std::io;
-use std::sync::OnceLock;
 
 /// The model identifier: base name of `binaries/linux64/RailWear.so`.
 pub const MODEL_IDENTIFIER: &str = "RailWear";
@@ -60,13 +59,6 @@ pub fn hash_guid(text: &str) -> String {
 pub fn guid(vars: &[Variable]) -> String {
     let body = render(vars, GUID_PLACEHOLDER).expect("writing XML into memory cannot fail");
     hash_guid(&body)
-}
-
-/// This binary's GUID, [`guid`] of its variable table: rendered once at the first use (about
-/// 2 ms) and kept (immutable), so that fmi2Instantiate only compares it.
-pub fn own_guid() -> &'static str {
-    static GUID: OnceLock<String> = OnceLock::new();
-    GUID.get_or_init(|| guid(&shared_table().vars))
 }
 
 /// The complete modelDescription.xml for the variable table.
@@ -314,15 +306,6 @@ mod tests {
         let mut t2 = t.clone();
         t2[0].description.push('!');
         assert_ne!(guid(&t2), g);
-    }
-
-    /// The GUID kept for fmi2Instantiate is the one the XML carries.
-    #[test]
-    fn own_guid_is_the_xml_guid() {
-        let g = own_guid();
-        assert_eq!(g, guid(&table()));
-        assert!(model_description(&table()).contains(&format!("guid=\"{g}\"")));
-        assert!(std::ptr::eq(g, own_guid()), "computed once");
     }
 
     #[test]
