@@ -164,3 +164,33 @@ def variables(md):
         out.append((sv.get("name"), int(sv.get("valueReference")), t.tag, sv.get("causality", "local"),
                     sv.get("variability", "continuous"), t.get("start")))
     return out
+
+
+SIGNAL_SOURCE = ROOT / "fmu_tests" / "signal_source"
+
+
+@pytest.fixture(scope="session")
+def signal_source_fmu(tmp_path_factory):
+    """SignalSource.fmu, the coupled tests' partner (fmu_tests/signal_source: a speed ramp and a
+    friction factor with a lubricated stretch, functions of time), compiled here with gcc against
+    the FMI 2.0 headers that fmpy ships and zipped with its modelDescription.xml."""
+    import fmpy
+    import shutil
+    import subprocess
+
+    gcc = shutil.which("gcc")
+    if not gcc:
+        pytest.fail("gcc not found: the coupled tests compile their signal source with it (Debian: gcc)")
+    d = tmp_path_factory.mktemp("signal source")
+    lib = d / "binaries" / "linux64" / "SignalSource.so"
+    lib.parent.mkdir(parents=True)
+    include = pathlib.Path(fmpy.__file__).parent / "c-code"
+    r = subprocess.run([gcc, "-std=c99", "-O2", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-fPIC",
+                        "-shared", "-fvisibility=hidden", f"-I{include}", "-o", str(lib),
+                        str(SIGNAL_SOURCE / "signal_source.c")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+    fmu = d / "SignalSource.fmu"
+    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(SIGNAL_SOURCE / "modelDescription.xml", "modelDescription.xml")
+        z.write(lib, "binaries/linux64/SignalSource.so")
+    return str(fmu)
