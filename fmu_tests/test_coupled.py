@@ -4,15 +4,16 @@ The partner is SignalSource (fmu_tests/signal_source, built by the `signal_sourc
 its `speed` output, a ramp from 80 to 120 km/h, drives `speed_input` (with the parameter
 `speed_from_input` true), its `friction` output, 1 but 0.3 on a lubricated stretch in time,
 drives `rail[1].friction_factor` (the high rail). The connections are the masters' own:
-libcosimpy's `connect_real_variables`, ecospy's `make_real_connection`.
+libcosimpy's `connect_real_variables`, ecospy's `make_real_connection`, and the same system
+written as an SSP archive (`make_ssp`) that each of them loads.
 
 Both masters run the fixed-step Jacobi scheme: at each communication point they read the
 source's outputs (those of the step just done) and set them on RailWear's inputs before the
 next step, and before the first step they pass the source's initial outputs during
 initialization. The reference replicates this with fmpy's FMU2Slave on both FMUs: outputs read
 after each step, set as inputs before the next, the initial ones set before
-fmi2ExitInitializationMode; communication points k / 100 s, as the masters form them from
-their integer clocks. Tolerance 1e-12 relative: the step sizes may differ in the last bits.
+fmi2ExitInitializationMode, on the master's own clock (`clock`). Tolerance 1e-12 relative on
+outputs that do not cross zero; measured 18 Dec 2026, the runs were bit-identical.
 
 The route is reduced (tangent 5 m, transitions 30 m, circle 400 m of R = 800 m) on the quick
 case (rigid track, coarse contact table, contact samples every 0.5 m) with the wear loop over
@@ -149,16 +150,41 @@ def reference(fmu, signal_source_fmu, tmp_path_factory):
     return run
 
 
+def libcosim_steps(ex, fmu, source):
+    """The N steps of a libcosim execution holding the slaves "car" and "source"."""
+    from libcosimpy.CosimObserver import CosimObserver
+
+    cv, sv = variables(fmu), variables(source)
+    idx = {n: ex.slave_index_from_instance_name(instance_name=n) for n in ("car", "source")}
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    out_vr = [cv[o].valueReference for o in OUTPUTS]
+    src_vr = [sv[o].valueReference for o, _ in CONNECTIONS]
+    got = {n: [] for n in OUTPUTS + [f"source.{o}" for o, _ in CONNECTIONS]}
+    for _ in range(N):
+        assert ex.step()
+        for n, x in zip(OUTPUTS, obs.last_real_values(slave_index=idx["car"], variable_references=out_vr)):
+            got[n].append(x)
+        for (o, _), x in zip(CONNECTIONS, obs.last_real_values(slave_index=idx["source"], variable_references=src_vr)):
+            got[f"source.{o}"].append(x)
+    return got
+
+
+def libcosim_quiet():
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    log_output_level(CosimLogLevel.WARNING)   # libcosim logs every step at its default level
+
+
 def run_libcosim(fmu, source):
+    """The coupled system set up through libcosimpy's calls."""
     from libcosimpy.CosimConstants import success
     from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
 
-    log_output_level(CosimLogLevel.WARNING)
+    libcosim_quiet()
     cv, sv = variables(fmu), variables(source)
-    ex = CosimExecution.from_step_size(step_size=int(round(H * 1e9)))
+    ex = CosimExecution.from_step_size(step_size=round(H * 1e9))   # nanoseconds
     slaves = {"car": CosimLocalSlave(fmu_path=fmu, instance_name="car"),
               "source": CosimLocalSlave(fmu_path=source, instance_name="source")}
     for n, s in slaves.items():
@@ -176,18 +202,7 @@ def run_libcosim(fmu, source):
     for o, i in CONNECTIONS:
         assert ex.connect_real_variables(idx["source"], sv[o].valueReference, idx["car"],
                                          cv[i].valueReference) == success, (o, i)
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(observer=obs)
-    out_vr = [cv[o].valueReference for o in OUTPUTS]
-    src_vr = [sv[o].valueReference for o, _ in CONNECTIONS]
-    got = {n: [] for n in OUTPUTS + [f"source.{o}" for o, _ in CONNECTIONS]}
-    for _ in range(N):
-        assert ex.step()
-        for n, x in zip(OUTPUTS, obs.last_real_values(slave_index=idx["car"], variable_references=out_vr)):
-            got[n].append(x)
-        for (o, _), x in zip(CONNECTIONS, obs.last_real_values(slave_index=idx["source"], variable_references=src_vr)):
-            got[f"source.{o}"].append(x)
-    return got
+    return libcosim_steps(ex, fmu, source)
 
 
 @pytest.fixture(scope="module")
@@ -195,10 +210,24 @@ def libcosim(fmu, signal_source_fmu):
     return run_libcosim(fmu, signal_source_fmu)
 
 
+def ecospy_steps(sim):
+    got = {n: [] for n in OUTPUTS + [f"source.{o}" for o, _ in CONNECTIONS]}
+    sim.init(parameter_set="coupled")
+    for _ in range(N):
+        sim.step(1)
+        for n in OUTPUTS:
+            got[n].append(sim.get_real(f"car::{n}"))
+        for o, _ in CONNECTIONS:
+            got[f"source.{o}"].append(sim.get_real(f"source::{o}"))
+    assert sim.get_time() == pytest.approx(N * H, rel=1e-12)
+    sim.terminate()
+    return got
+
+
 def run_ecospy(fmu, source):
+    """The coupled system set up through ecospy's calls."""
     from ecospy import EcosSimulation, EcosSimulationStructure
 
-    got = {n: [] for n in OUTPUTS + [f"source.{o}" for o, _ in CONNECTIONS]}
     with EcosSimulationStructure() as ss:
         ss.add_model("car", fmu)
         ss.add_model("source", source)
@@ -208,16 +237,72 @@ def run_ecospy(fmu, source):
         params.update({f"source::{n}": v for n, v in SOURCE.items()})
         ss.add_parameter_set("coupled", params)
         with EcosSimulation(structure=ss, step_size=H) as sim:
-            sim.init(parameter_set="coupled")
-            for _ in range(N):
-                sim.step(1)
-                for n in OUTPUTS:
-                    got[n].append(sim.get_real(f"car::{n}"))
-                for o, _ in CONNECTIONS:
-                    got[f"source.{o}"].append(sim.get_real(f"source::{o}"))
-            assert sim.get_time() == pytest.approx(N * H, rel=1e-12)
-            sim.terminate()
-    return got
+            return ecospy_steps(sim)
+
+
+def need_ecospy():
+    if os.environ.get("RAILWEAR_SKIP_ECOSPY"):  # set by tools/test_all.sh only when not root
+        pytest.skip(f"ecospy: {os.environ['RAILWEAR_SKIP_ECOSPY']}")
+    try:
+        import ecospy  # noqa: F401
+    except OSError as e:  # the native library needs libtbb12 (tools/test_all.sh installs it)
+        pytest.fail(f"ecospy cannot load its library: {e}; apt-get install -y libtbb12")
+
+
+def ssv_value(v):
+    if isinstance(v, bool):
+        return f'<ssv:Boolean value="{str(v).lower()}"/>'
+    if isinstance(v, int):
+        return f'<ssv:Integer value="{v}"/>'
+    return f'<ssv:Real value="{float(v)!r}"/>'   # shortest round-trip digits
+
+
+def ssp_component(name, source, params, connectors):
+    """An ssd:Component with its Real connectors and its parameters bound inline."""
+    from xml.sax.saxutils import quoteattr
+
+    cs = "".join(f'\n        <ssd:Connector name={quoteattr(n)} kind="{k}"><ssc:Real/></ssd:Connector>'
+                 for n, k in connectors)
+    ps = "".join(f"\n          <ssv:Parameter name={quoteattr(n)}>{ssv_value(v)}</ssv:Parameter>"
+                 for n, v in params.items())
+    return f"""
+    <ssd:Component name="{name}" source="{source}">
+      <ssd:Connectors>{cs}
+      </ssd:Connectors>
+      <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+        <ssv:ParameterSet version="1.0" name="coupled"><ssv:Parameters>{ps}
+        </ssv:Parameters></ssv:ParameterSet>
+      </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+    </ssd:Component>"""
+
+
+def make_ssp(fmu, source, path):
+    """The coupled system as an SSP 1.0 archive: SystemStructure.ssd (the two components, their
+    parameters, the two connections) and the FMUs under resources/."""
+    import zipfile
+    from xml.sax.saxutils import quoteattr
+
+    conns = "".join(f'\n      <ssd:Connection startElement="source" startConnector="{o}" endElement="car"'
+                    f" endConnector={quoteattr(i)}/>" for o, i in CONNECTIONS)
+    ssd = f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription version="1.0" name="RailWearCoupled"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
+  <ssd:System name="coupled">
+    <ssd:Elements>{ssp_component("car", "resources/RailWear.fmu", RAILWEAR, [(i, "input") for _, i in CONNECTIONS])}{
+        ssp_component("source", "resources/SignalSource.fmu", SOURCE, [(o, "output") for o, _ in CONNECTIONS])}
+    </ssd:Elements>
+    <ssd:Connections>{conns}
+    </ssd:Connections>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"""
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd)
+        z.write(fmu, "resources/RailWear.fmu")
+        z.write(source, "resources/SignalSource.fmu")
+    return str(path)
 
 
 # Outputs compared with the reference: none crosses zero in the run, so a relative tolerance is
@@ -282,10 +367,6 @@ def window(a, b):
     return range(round(a / H), round(b / H))
 
 
-def mean(xs, ks):
-    return sum(xs[k] for k in ks) / len(ks)
-
-
 def test_coupled_load_difference_follows_unbalanced_acceleration(libcosim, fmu, unzipped):
     """The high rail's wheels (1, 3) minus the low rail's (2, 4), vertical loads, in the circle
     at 80 km/h (3.5-4.5 s) and at 120 km/h (11-12 s). Hand calculation: the half car's roll
@@ -311,7 +392,8 @@ def test_coupled_load_difference_follows_unbalanced_acceleration(libcosim, fmu, 
     bodies = {"carbody.lateral": (params["vehicle.carbody_mass"], params["vehicle.carbody_cg_height"]),
               "bogie.lateral": (params["vehicle.bogie_mass"], params["vehicle.bogie_cg_height"])}
     for i in (1, 2):
-        bodies[f"wheelset[{i}].lateral_displacement"] = (params["vehicle.wheelset_mass"], params["vehicle.wheel_radius"])
+        bodies[f"wheelset[{i}].lateral_displacement"] = (params["vehicle.wheelset_mass"],
+                                                         params["vehicle.wheel_radius"])
     sin_phi = h / s
     cos_phi = math.sqrt(1 - sin_phi ** 2)
 
@@ -331,14 +413,19 @@ def test_coupled_load_difference_follows_unbalanced_acceleration(libcosim, fmu, 
     slow, fast = window(3.5, 4.5), window(11.0, 12.0)
     assert {r["source.speed"][k - 1] for k in slow} == {SOURCE["speed_start"]}
     assert {r["source.speed"][k - 1] for k in fast} == {SOURCE["speed_end"]}
-    assert max(r["position"][k] for k in fast) < 5 + 30 + 400 - 1.25, "the leading wheelset left the circle"
-    change = mean([measured(k) for k in range(N)], fast) - mean([measured(k) for k in range(N)], slow)
-    predicted = mean([hand(k) if k else 0 for k in range(N)], fast) - mean([hand(k) if k else 0 for k in range(N)], slow)
-    rigid = mean([hand(k, False) if k else 0 for k in range(N)], fast) - mean([hand(k, False) if k else 0 for k in range(N)], slow)
-    print(f"load difference change 80 -> 120 km/h: {change:.0f} N; hand {predicted:.0f} N, rigid bodies {rigid:.0f} N")
-    assert change > 0, "the high rail must gain load with the speed"
-    assert change == pytest.approx(predicted, rel=0.05)
-    assert change > 1.1 * rigid, "the suspension's outward lean adds to the rigid-body transfer"
+    circle_end = sum(RAILWEAR[f"curve.{p}_length"] for p in ("tangent", "transition", "circle"))
+    half_wheelbase = params["vehicle.half_wheelbase"]
+    assert max(r["position"][k] for k in fast) < circle_end - half_wheelbase, "the leading wheelset left the circle"
+
+    def change(f):
+        return sum(f(k) for k in fast) / len(fast) - sum(f(k) for k in slow) / len(slow)
+
+    measured_change, predicted, rigid = change(measured), change(hand), change(lambda k: hand(k, False))
+    print(f"load difference change 80 -> 120 km/h: {measured_change:.0f} N; hand {predicted:.0f} N,"
+          f" rigid bodies alone {rigid:.0f} N")
+    assert measured_change > 0, "the high rail must gain load with the speed"
+    assert measured_change == pytest.approx(predicted, rel=0.05)
+    assert measured_change > 1.1 * rigid, "the suspension's outward lean adds to the rigid-body transfer"
 
 
 def test_coupled_lubricated_stretch_lowers_rail1_wear(libcosim):
@@ -373,10 +460,31 @@ def test_coupled_lubricated_stretch_lowers_rail1_wear(libcosim):
 
 
 def test_ecospy_coupled_run_equals_fmpy(fmu, signal_source_fmu, reference):
-    if os.environ.get("RAILWEAR_SKIP_ECOSPY"):  # set by tools/test_all.sh only when not root
-        pytest.skip(f"ecospy: {os.environ['RAILWEAR_SKIP_ECOSPY']}")
-    try:
-        import ecospy  # noqa: F401
-    except OSError as e:  # the native library needs libtbb12 (tools/test_all.sh installs it)
-        pytest.fail(f"ecospy cannot load its library: {e}; apt-get install -y libtbb12")
+    need_ecospy()
     assert_equal_to_reference(run_ecospy(fmu, signal_source_fmu), reference("ecospy"))
+
+
+@pytest.fixture(scope="module")
+def ssp(fmu, signal_source_fmu, tmp_path_factory):
+    return make_ssp(fmu, signal_source_fmu, tmp_path_factory.mktemp("ssp") / "coupled.ssp")
+
+
+def test_ssp_in_libcosim_equals_fmpy(ssp, fmu, signal_source_fmu, reference):
+    """The same system as an SSP archive (parameters bound in the .ssd, the connections
+    declared there), loaded by libcosim."""
+    from libcosimpy.CosimExecution import CosimExecution
+
+    libcosim_quiet()
+    ex = CosimExecution.from_ssp_file(ssp_path=ssp, step_size=round(H * 1e9))
+    assert ex.num_slaves() == 2
+    assert_equal_to_reference(libcosim_steps(ex, fmu, signal_source_fmu), reference("libcosim"))
+
+
+def test_ssp_in_ecospy_equals_fmpy(ssp, reference):
+    """The same SSP archive in ecospy (its parameter set named "coupled" in both components)."""
+    need_ecospy()
+    from ecospy import EcosSimulation
+
+    with EcosSimulation(ssp_path=ssp, step_size=H) as sim:
+        got = ecospy_steps(sim)
+    assert_equal_to_reference(got, reference("ecospy"))
