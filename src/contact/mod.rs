@@ -41,11 +41,14 @@
 pub mod fft;
 pub mod hertz;
 pub mod influence;
+mod linalg;
+mod line_gauss_seidel;
 mod newton;
 pub mod normal;
 pub mod output;
 pub mod steady_slip;
 pub mod tangential;
+mod window;
 
 pub use hertz::Hertz;
 pub use influence::Material;
@@ -176,13 +179,13 @@ pub struct ContactSolver {
     conv: fft::Convolver,
     normal_spectrum: fft::Spectrum,
     /// Kernels shifted by one step length in x, cached by step length (m).
-    shifted: Vec<(f64, tangential::KernelSet)>,
+    shifted: Vec<(f64, window::KernelSet)>,
     /// The steady-state kernel A(x) - A(x + dx), once built.
-    steady: Option<tangential::KernelSet>,
+    steady: Option<window::KernelSet>,
     /// The three-point steady-state kernel (`steady_slip::three_point_kernel`), once built.
-    steady_three_point: Option<tangential::KernelSet>,
+    steady_three_point: Option<window::KernelSet>,
     /// The unshifted tangential kernel with spectra, once built.
-    plain: Option<tangential::KernelSet>,
+    plain: Option<window::KernelSet>,
     /// Convolvers of the contact windows of the products, by window size.
     window_convs: Vec<((usize, usize), fft::Convolver)>,
     /// Spectra of the normal kernel for the windows of the normal iteration, by window size.
@@ -229,14 +232,14 @@ impl ContactSolver {
     }
 
     /// Kernels of the field point shifted by `step` in x (the previous position of a particle).
-    fn shifted_kernels(&mut self, step: f64) -> &tangential::KernelSet {
+    fn shifted_kernels(&mut self, step: f64) -> &window::KernelSet {
         let pos = self.shifted.iter().position(|(s, _)| *s == step);
         let idx = match pos {
             Some(k) => k,
             None => {
                 let g = self.grid;
                 let k = influence::Kernels::new(g.nx, g.ny, g.dx, g.dy, step, &self.material);
-                let k = tangential::KernelSet::new(k);
+                let k = window::KernelSet::new(k);
                 if self.shifted.len() >= 4 {
                     self.shifted.remove(0);
                 }

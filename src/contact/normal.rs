@@ -6,7 +6,7 @@
 //! (Wear 231, 1999, 206-219), the matrix product by FFT convolution.
 
 use super::fft::Placement;
-use super::tangential::{sub_kernel, window_convolver, Window};
+use super::window::{sub_kernel, window_convolver, Window};
 use super::{ContactError, ContactSolver, Grid, GridEdge};
 
 /// Elements of margin around the pressure's support in the window of the normal iteration.
@@ -168,6 +168,20 @@ impl ContactSolver {
         Some(p.iter().map(|v| v * load / total).collect())
     }
 
+    /// The starting pressure: a previous solution on the same grid scaled to `load`, else
+    /// the Hertz-like start, else uniform.
+    fn start_pressure(&mut self, h: &[f64], load: f64, warm: Option<&NormalSolution>) -> Vec<f64> {
+        let g = self.grid;
+        let (n, a0) = (g.len(), g.element_area());
+        match warm {
+            Some(w) if w.grid == g && w.pressure.iter().any(|v| *v > 0.0) => {
+                let s: f64 = w.pressure.iter().sum::<f64>() * a0;
+                w.pressure.iter().map(|v| v * load / s).collect()
+            }
+            _ => self.hertz_like_start(h, load).unwrap_or_else(|| vec![load / (a0 * n as f64); n]),
+        }
+    }
+
     /// Solve the normal problem for undeformed gap `gap` (m), optional rail wear depth `wear` (m,
     /// added to the gap as in eq. 5) and total load `load` (N). `warm` (a previous solution on
     /// the same grid) is the starting pressure. Errors: bad input, non-convergence, or a contact
@@ -182,30 +196,9 @@ impl ContactSolver {
     ) -> Result<NormalSolution, ContactError> {
         let g = self.grid;
         let n = g.len();
-        check_field("gap h", gap, n)?;
-        if let Some(w) = wear {
-            check_field("rail wear depth w", w, n)?;
-        }
-        if !(load.is_finite() && load > 0.0) {
-            let m = format!("normal_force = {load} N: must be finite and > 0");
-            return Err(ContactError::BadInput(m));
-        }
+        let h = normal_gap(gap, wear, load, n)?;
         let a0 = g.element_area();
-        // Eq. 5: h_j + w_j - h_min.
-        let mut h: Vec<f64> = match wear {
-            Some(w) => gap.iter().zip(w).map(|(a, b)| a + b).collect(),
-            None => gap.to_vec(),
-        };
-        let hmin = h.iter().cloned().fold(f64::INFINITY, f64::min);
-        h.iter_mut().for_each(|v| *v -= hmin);
-
-        let mut p = match warm {
-            Some(w) if w.grid == g && w.pressure.iter().any(|v| *v > 0.0) => {
-                let s: f64 = w.pressure.iter().sum::<f64>() * a0;
-                w.pressure.iter().map(|v| v * load / s).collect()
-            }
-            _ => self.hertz_like_start(&h, load).unwrap_or_else(|| vec![load / (a0 * n as f64); n]),
-        };
+        let mut p = self.start_pressure(&h, load, warm);
         let mut u = vec![0.0; n];
         let mut r = vec![0.0; n];
         let mut t = vec![0.0; n];
@@ -233,22 +226,11 @@ impl ContactSolver {
             if !u_valid || it % 8 == 0 {
                 self.normal_product(win, &p, &mut u);
             }
-            // Gap residual, shifted to zero mean over the current contact set (gives q).
-            let mut sum = 0.0;
-            let mut nc = 0usize;
-            for k in 0..n {
-                gres[k] = if inside[k] { u[k] + h[k] } else { 0.0 };
-                if p[k] > 0.0 {
-                    sum += gres[k];
-                    nc += 1;
-                }
-            }
+            let nc = centred_gap(&p, &u, &h, &inside, &mut gres);
             if nc == 0 {
                 let m = "normal problem: contact set became empty".to_string();
                 return Err(ContactError::NotConverged(m));
             }
-            let gbar = sum / nc as f64;
-            gres.iter_mut().for_each(|v| *v -= gbar);
             let gg: f64 = (0..n).filter(|&k| p[k] > 0.0).map(|k| gres[k] * gres[k]).sum();
             let beta = if it == 0 { 0.0 } else { delta * gg / g_old };
             for k in 0..n {
@@ -256,52 +238,13 @@ impl ContactSolver {
             }
             g_old = gg;
             self.normal_product(win, &t, &mut r);
-            let rbar = (0..n).filter(|&k| p[k] > 0.0).map(|k| r[k]).sum::<f64>() / nc as f64;
-            let (mut gt, mut rt) = (0.0, 0.0);
-            for k in 0..n {
-                if p[k] > 0.0 {
-                    gt += gres[k] * t[k];
-                    rt += (r[k] - rbar) * t[k];
-                }
-            }
-            let tau = if rt <= 0.0 || gg == 0.0 {
-                converged = gg == 0.0;
-                if converged {
-                    break;
-                }
-                // A residual at round-off (a start that was already the solution to machine
-                // precision, e.g. the Hertz-like start on a Hertzian gap) leaves t.At of either
-                // sign near 1e-48: no step is left, so take none and let the convergence test
-                // (with its whole-grid check) decide. Anything larger is a real breakdown.
-                let umax = (0..n).filter(|&k| p[k] > 0.0).map(|k| u[k].abs()).fold(0.0, f64::max);
-                if gg > (1e-10 * umax).powi(2) * nc as f64 {
-                    return Err(ContactError::NotConverged(format!(
-                        "normal problem: CG breakdown at iteration {iterations} (t.At = {rt})"
-                    )));
-                }
-                0.0
-            } else {
-                gt / rt
+            let (gt, rt) = step_products(&p, &gres, &t, &r, nc);
+            let Some(tau) = step_length((gg, gt, rt), &p, &u, nc, iterations)? else {
+                converged = true;
+                break;
             };
-            let mut overlap = false;
-            let mut total = 0.0;
-            corrections.clear();
-            for k in 0..n {
-                p_old[k] = p[k];
-                if p[k] > 0.0 {
-                    let trial = p[k] - tau * t[k];
-                    if trial < 0.0 {
-                        corrections.push((k, -trial));
-                    }
-                    p[k] = trial.max(0.0);
-                } else if inside[k] && gres[k] < 0.0 {
-                    // Penetration outside the contact set: let the element enter.
-                    p[k] = -tau * gres[k];
-                    corrections.push((k, p[k]));
-                    overlap = true;
-                }
-                total += p[k];
-            }
+            let (total, overlap) =
+                project_step(&mut p, &mut p_old, &t, &gres, &inside, tau, &mut corrections);
             delta = if overlap { 0.0 } else { 1.0 };
             let scale = load / (a0 * total);
             let mut change = 0.0;
@@ -314,13 +257,8 @@ impl ContactSolver {
             // Each correction costs n operations, an FFT about 10 n log2 n: keep it sparse.
             u_valid = corrections.len() <= 24;
             if u_valid {
-                for k in 0..n {
-                    u[k] -= tau * r[k];
-                }
-                for &(k, c) in &corrections {
-                    add_normal_column(&self.kernels, &g, k, c, &mut u);
-                }
-                u.iter_mut().for_each(|v| *v *= scale);
+                let step = (tau, scale, &r[..], &corrections[..]);
+                update_displacement(&self.kernels, &g, step, &mut u);
             }
             // Follow the support with the window (u is then recomputed on the new one).
             let want = Window::around(&g, |k| p[k] > 0.0, MARGIN);
@@ -357,17 +295,164 @@ impl ContactSolver {
             self.conv.convolve(&self.normal_spectrum, &p, &mut u);
         }
         let approach = mean_gap(&p, &u, &h);
-        // The patch must not reach the edge of the grid.
-        for j in 0..g.ny {
-            for i in 0..g.nx {
-                let edge = i == 0 || j == 0 || i == g.nx - 1 || j == g.ny - 1;
-                if edge && p[j * g.nx + i] > 0.0 {
-                    let edge =
-                        if i == 0 || i == g.nx - 1 { GridEdge::Rolling } else { GridEdge::Lateral };
-                    return Err(ContactError::PatchOffGrid { i, j, edge });
-                }
-            }
-        }
+        patch_on_grid(&g, &p)?;
         Ok(NormalSolution { grid: g, pressure: p, approach, load, iterations })
     }
+}
+
+/// The checked input of the normal problem as the gap of eq. 5, h_j + w_j - h_min (minimum
+/// 0), from the undeformed gap, the optional rail wear depth and the load.
+fn normal_gap(
+    gap: &[f64],
+    wear: Option<&[f64]>,
+    load: f64,
+    n: usize,
+) -> Result<Vec<f64>, ContactError> {
+    check_field("gap h", gap, n)?;
+    if let Some(w) = wear {
+        check_field("rail wear depth w", w, n)?;
+    }
+    if !(load.is_finite() && load > 0.0) {
+        let m = format!("normal_force = {load} N: must be finite and > 0");
+        return Err(ContactError::BadInput(m));
+    }
+    // Eq. 5: h_j + w_j - h_min.
+    let mut h: Vec<f64> = match wear {
+        Some(w) => gap.iter().zip(w).map(|(a, b)| a + b).collect(),
+        None => gap.to_vec(),
+    };
+    let hmin = h.iter().cloned().fold(f64::INFINITY, f64::min);
+    h.iter_mut().for_each(|v| *v -= hmin);
+    Ok(h)
+}
+
+/// The gap residual u + h inside the window (zero outside), shifted to zero mean over the
+/// current contact set p > 0 (the mean is the approach q). Returns the size of the set.
+fn centred_gap(p: &[f64], u: &[f64], h: &[f64], inside: &[bool], gres: &mut [f64]) -> usize {
+    let mut sum = 0.0;
+    let mut nc = 0usize;
+    for k in 0..p.len() {
+        gres[k] = if inside[k] { u[k] + h[k] } else { 0.0 };
+        if p[k] > 0.0 {
+            sum += gres[k];
+            nc += 1;
+        }
+    }
+    if nc == 0 {
+        return 0;
+    }
+    let gbar = sum / nc as f64;
+    gres.iter_mut().for_each(|v| *v -= gbar);
+    nc
+}
+
+/// The products of the CG step length over the contact set (p > 0): g.t and (r - mean r).t,
+/// r = A t, `nc` the set's size.
+fn step_products(p: &[f64], gres: &[f64], t: &[f64], r: &[f64], nc: usize) -> (f64, f64) {
+    let n = p.len();
+    let rbar = (0..n).filter(|&k| p[k] > 0.0).map(|k| r[k]).sum::<f64>() / nc as f64;
+    let (mut gt, mut rt) = (0.0, 0.0);
+    for k in 0..n {
+        if p[k] > 0.0 {
+            gt += gres[k] * t[k];
+            rt += (r[k] - rbar) * t[k];
+        }
+    }
+    (gt, rt)
+}
+
+/// The CG step length tau = g.t / (r - mean r).t from (g.g, g.t, (r - mean r).t); None when
+/// the residual g.g is zero (converged). A residual at round-off (a start that was already the
+/// solution to machine precision, e.g. the Hertz-like start on a Hertzian gap) leaves t.At of
+/// either sign near 1e-48: no step is left, so take none (tau = 0) and let the convergence
+/// test (with its whole-grid check) decide. Anything larger is a real breakdown (error).
+fn step_length(
+    (gg, gt, rt): (f64, f64, f64),
+    p: &[f64],
+    u: &[f64],
+    nc: usize,
+    iterations: usize,
+) -> Result<Option<f64>, ContactError> {
+    if !(rt <= 0.0 || gg == 0.0) {
+        return Ok(Some(gt / rt));
+    }
+    if gg == 0.0 {
+        return Ok(None);
+    }
+    let umax = (0..p.len()).filter(|&k| p[k] > 0.0).map(|k| u[k].abs()).fold(0.0, f64::max);
+    if gg > (1e-10 * umax).powi(2) * nc as f64 {
+        return Err(ContactError::NotConverged(format!(
+            "normal problem: CG breakdown at iteration {iterations} (t.At = {rt})"
+        )));
+    }
+    Ok(Some(0.0))
+}
+
+/// The projected step p - tau t on the contact set, clipped at zero, and the elements inside
+/// the window that penetrate outside the set let in with -tau g (`p_old` keeps p). The
+/// clipped and entering elements' changes go to `corrections`. Returns the new total sum p
+/// and whether an element entered.
+fn project_step(
+    p: &mut [f64],
+    p_old: &mut [f64],
+    t: &[f64],
+    gres: &[f64],
+    inside: &[bool],
+    tau: f64,
+    corrections: &mut Vec<(usize, f64)>,
+) -> (f64, bool) {
+    let mut overlap = false;
+    let mut total = 0.0;
+    corrections.clear();
+    for k in 0..p.len() {
+        p_old[k] = p[k];
+        if p[k] > 0.0 {
+            let trial = p[k] - tau * t[k];
+            if trial < 0.0 {
+                corrections.push((k, -trial));
+            }
+            p[k] = trial.max(0.0);
+        } else if inside[k] && gres[k] < 0.0 {
+            // Penetration outside the contact set: let the element enter.
+            p[k] = -tau * gres[k];
+            corrections.push((k, p[k]));
+            overlap = true;
+        }
+        total += p[k];
+    }
+    (total, overlap)
+}
+
+/// u <- scale (u - tau r + A c) for the step (tau, scale, r = A t, corrections c): the
+/// displacement of the new pressure without another FFT product.
+fn update_displacement(
+    kern: &super::influence::Kernels,
+    g: &Grid,
+    step: (f64, f64, &[f64], &[(usize, f64)]),
+    u: &mut [f64],
+) {
+    let (tau, scale, r, corrections) = step;
+    for k in 0..g.len() {
+        u[k] -= tau * r[k];
+    }
+    for &(k, c) in corrections {
+        add_normal_column(kern, g, k, c, u);
+    }
+    u.iter_mut().for_each(|v| *v *= scale);
+}
+
+/// The patch must not reach the edge of the grid: an element there with pressure is the
+/// error `PatchOffGrid`.
+fn patch_on_grid(g: &Grid, p: &[f64]) -> Result<(), ContactError> {
+    for j in 0..g.ny {
+        for i in 0..g.nx {
+            let edge = i == 0 || j == 0 || i == g.nx - 1 || j == g.ny - 1;
+            if edge && p[j * g.nx + i] > 0.0 {
+                let edge =
+                    if i == 0 || i == g.nx - 1 { GridEdge::Rolling } else { GridEdge::Lateral };
+                return Err(ContactError::PatchOffGrid { i, j, edge });
+            }
+        }
+    }
+    Ok(())
 }

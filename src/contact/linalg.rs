@@ -1,0 +1,265 @@
+//! The small dense linear algebra of the tangential solvers: row-major n x n matrices of one
+//! contact line (n up to the elements of a grid row) or of Anderson mixing's normal equations.
+//!
+//! - [`dot`]: a dot product with four partial sums.
+//! - [`Lu`]: LU factorisation with partial pivoting, P A = L U (Golub & Van Loan, Matrix
+//!   Computations, sec. 3.4), solved by two substitutions of row dot products.
+//! - [`Inverse`]: the explicit inverse by Gauss-Jordan elimination with partial pivoting
+//!   (Golub & Van Loan, sec. 3.2/3.4), applied as a matrix-vector product.
+//!
+//! Why hand-written rather than nalgebra's (a dependency of the crate, the reference of the
+//! tests below): the matrices are built, factorised and applied in the solvers' inner loops
+//! (once per line and active-set change, applied once per GMRES iteration or row solve) on
+//! plain row-major `Vec<f64>` slices of the kernels, without conversion to column-major
+//! storage or an allocation per solve; the explicit inverse is applied as independent row
+//! dot products (no triangular solve whose steps wait for each other), which nalgebra does
+//! not offer as a factorisation; and the solutions' round-off is fixed by this operation
+//! order (the solvers' results are kept bit-identical across changes).
+
+use super::ContactError;
+
+/// Dot product with four independent partial sums (the compiler may then use SIMD lanes and
+/// need not wait for each addition; a strict left-to-right sum is latency bound).
+#[inline]
+pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// Dense LU factorisation with partial pivoting of a small row matrix (n x n, row-major).
+#[derive(Clone, Debug)]
+pub(super) struct Lu {
+    n: usize,
+    a: Vec<f64>,
+    piv: Vec<usize>,
+    /// 1 / U_cc.
+    inv_diag: Vec<f64>,
+}
+
+/// Partial pivoting: the row r >= c of the n x n row-major matrix `a` with the largest
+/// |a[r][c]|; an error naming `what` when that is zero or not finite (singular).
+fn pivot(a: &[f64], n: usize, c: usize, what: &str) -> Result<usize, ContactError> {
+    let (mut best, mut big) = (c, a[c * n + c].abs());
+    for r in c + 1..n {
+        if a[r * n + c].abs() > big {
+            best = r;
+            big = a[r * n + c].abs();
+        }
+    }
+    if big == 0.0 || !big.is_finite() {
+        return Err(ContactError::Singular(format!("tangential problem: singular {what}")));
+    }
+    Ok(best)
+}
+
+impl Lu {
+    pub(super) fn factor(mut a: Vec<f64>, n: usize) -> Result<Lu, ContactError> {
+        let mut piv = vec![0; n];
+        for c in 0..n {
+            let best = pivot(&a, n, c, "row matrix")?;
+            piv[c] = best;
+            if best != c {
+                for k in 0..n {
+                    a.swap(c * n + k, best * n + k);
+                }
+            }
+            let inv = 1.0 / a[c * n + c];
+            for r in c + 1..n {
+                let l = a[r * n + c] * inv;
+                a[r * n + c] = l;
+                if l != 0.0 {
+                    for k in c + 1..n {
+                        a[r * n + k] -= l * a[c * n + k];
+                    }
+                }
+            }
+        }
+        let inv_diag = (0..n).map(|c| 1.0 / a[c * n + c]).collect();
+        Ok(Lu { n, a, piv, inv_diag })
+    }
+
+    #[allow(clippy::needless_range_loop)]
+    pub(super) fn solve(&self, b: &mut [f64]) {
+        let n = self.n;
+        // P A = L U with whole rows swapped in `factor`: permute b, then two substitutions by
+        // row dot products (contiguous).
+        for c in 0..n {
+            b.swap(c, self.piv[c]);
+        }
+        for r in 1..n {
+            let v = dot(&self.a[r * n..r * n + r], &b[..r]);
+            b[r] -= v;
+        }
+        for c in (0..n).rev() {
+            let v = dot(&self.a[c * n + c + 1..(c + 1) * n], &b[c + 1..]);
+            b[c] = (b[c] - v) * self.inv_diag[c];
+        }
+    }
+}
+
+/// The explicit inverse of a small dense matrix (n x n, row-major), by Gauss-Jordan
+/// elimination with partial pivoting (Golub & Van Loan, Matrix Computations, sec. 3.2/3.4).
+#[derive(Clone, Debug)]
+pub(super) struct Inverse {
+    n: usize,
+    /// A^-1, row-major.
+    pub(super) inv: Vec<f64>,
+}
+
+impl Inverse {
+    pub(super) fn new(mut a: Vec<f64>, n: usize) -> Result<Inverse, ContactError> {
+        let mut inv = vec![0.0; n * n];
+        let (mut pa, mut pi) = (vec![0.0; n], vec![0.0; n]);
+        for r in 0..n {
+            inv[r * n + r] = 1.0;
+        }
+        for c in 0..n {
+            let best = pivot(&a, n, c, "line block")?;
+            if best != c {
+                for k in 0..n {
+                    a.swap(c * n + k, best * n + k);
+                    inv.swap(c * n + k, best * n + k);
+                }
+            }
+            let d = 1.0 / a[c * n + c];
+            a[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
+            inv[c * n..(c + 1) * n].iter_mut().for_each(|v| *v *= d);
+            pa.copy_from_slice(&a[c * n..(c + 1) * n]);
+            pi.copy_from_slice(&inv[c * n..(c + 1) * n]);
+            for r in (0..n).filter(|&r| r != c) {
+                let l = a[r * n + c];
+                if l != 0.0 {
+                    // Columns left of c are zero in the pivot row by now.
+                    a[r * n + c..(r + 1) * n]
+                        .iter_mut()
+                        .zip(&pa[c..])
+                        .for_each(|(v, p)| *v -= l * p);
+                    inv[r * n..(r + 1) * n].iter_mut().zip(&pi).for_each(|(v, p)| *v -= l * p);
+                }
+            }
+        }
+        Ok(Inverse { n, inv })
+    }
+
+    /// out = A^-1 b.
+    pub(super) fn apply(&self, b: &[f64], out: &mut [f64]) {
+        let n = self.n;
+        for (o, row) in out[..n].iter_mut().zip(self.inv.chunks_exact(n)) {
+            *o = dot(row, &b[..n]);
+        }
+    }
+
+    /// b <- A^-1 b, `tmp` work space.
+    pub(super) fn apply_in_place(&self, b: &mut [f64], tmp: &mut Vec<f64>) {
+        tmp.clear();
+        tmp.extend_from_slice(&b[..self.n]);
+        self.apply(tmp, b);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{DMatrix, DVector};
+
+    /// A non-symmetric n x n test matrix like the steady kernel's line blocks (row-major),
+    /// with a zero leading entry so that the first column needs a row swap.
+    fn matrix(n: usize) -> Vec<f64> {
+        (0..n * n)
+            .map(|k| {
+                let (r, c) = (k / n, k % n);
+                if r == 0 && c == 0 {
+                    0.0
+                } else {
+                    1.0 / (1.0 + (r as f64 - 0.7 * c as f64).abs()) + if r == c { 2.0 } else { 0.0 }
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn lu_solve_agrees_with_nalgebra() {
+        // Reference: nalgebra's LU with partial pivoting on the same matrix and right-hand
+        // side; tolerance 1e-13 relative to the largest solution entry (round-off of n = 1..30).
+        for n in [1, 2, 5, 13, 30] {
+            let a =
+                matrix(n).iter().map(|v| v + if n == 1 { 1.0 } else { 0.0 }).collect::<Vec<_>>();
+            let b: Vec<f64> = (0..n).map(|r| (r as f64 * 0.37).sin() - 0.2).collect();
+            let mut x = b.clone();
+            Lu::factor(a.clone(), n).expect("regular").solve(&mut x);
+            let want = DMatrix::from_row_slice(n, n, &a)
+                .lu()
+                .solve(&DVector::from_column_slice(&b))
+                .expect("regular");
+            let scale = want.amax();
+            for r in 0..n {
+                assert!(
+                    (x[r] - want[r]).abs() <= 1e-13 * scale,
+                    "n {n}, {r}: {} vs {}",
+                    x[r],
+                    want[r]
+                );
+            }
+        }
+        let singular = Lu::factor(vec![1.0, 2.0, 2.0, 4.0], 2);
+        assert!(matches!(singular, Err(ContactError::Singular(_))));
+    }
+
+    #[test]
+    fn gauss_jordan_inverse_agrees_with_nalgebra() {
+        // Reference: nalgebra's inverse of the same matrix (tolerance 1e-13 relative to its
+        // largest entry, round-off) and A^-1 A = I (1e-12); apply and apply_in_place agree.
+        for n in [1, 3, 5, 24] {
+            let a =
+                matrix(n).iter().map(|v| v + if n == 1 { 1.0 } else { 0.0 }).collect::<Vec<_>>();
+            let inv = Inverse::new(a.clone(), n).expect("regular");
+            let want = DMatrix::from_row_slice(n, n, &a).try_inverse().expect("regular");
+            let scale = want.amax();
+            for r in 0..n {
+                for c in 0..n {
+                    let got = inv.inv[r * n + c];
+                    assert!((got - want[(r, c)]).abs() <= 1e-13 * scale, "n {n} ({r}, {c})");
+                }
+            }
+            let mut tmp = Vec::new();
+            for c in 0..n {
+                let col: Vec<f64> = (0..n).map(|r| a[r * n + c]).collect();
+                let mut out = vec![0.0; n];
+                inv.apply(&col, &mut out);
+                let mut again = col.clone();
+                inv.apply_in_place(&mut again, &mut tmp);
+                assert_eq!(out, again);
+                for (r, v) in out.iter().enumerate() {
+                    let e = if r == c { 1.0 } else { 0.0 };
+                    assert!((v - e).abs() < 1e-12, "({r}, {c}): {v}");
+                }
+            }
+        }
+        assert!(Inverse::new(vec![1.0, 2.0, 2.0, 4.0], 2).is_err(), "singular");
+    }
+
+    #[test]
+    fn dot_agrees_with_the_plain_sum() {
+        // Reference: the left-to-right sum, for lengths around the four-lane chunks;
+        // tolerance 1e-14 relative to the sum of |a_k b_k| (only the order of the sums differs).
+        for n in 0..11 {
+            let a: Vec<f64> = (0..n).map(|k| 1.0 + 0.3 * k as f64).collect();
+            let b: Vec<f64> = (0..n).map(|k| (k as f64).cos()).collect();
+            let plain: f64 = a.iter().zip(&b).map(|(x, y)| x * y).sum();
+            let size: f64 = a.iter().zip(&b).map(|(x, y)| (x * y).abs()).sum();
+            assert!((dot(&a, &b) - plain).abs() <= 1e-14 * size, "n {n}");
+        }
+        // Unequal lengths: the common prefix.
+        assert_eq!(dot(&[1.0, 2.0, 3.0], &[4.0, 5.0]), 14.0);
+    }
+}
