@@ -7,14 +7,15 @@
 //! - [`Inverse`]: the explicit inverse by Gauss-Jordan elimination with partial pivoting
 //!   (Golub & Van Loan, sec. 3.2/3.4), applied as a matrix-vector product.
 //!
-//! Why hand-written rather than nalgebra's (a dependency of the crate, the reference of the
-//! tests below): the matrices are built, factorised and applied in the solvers' inner loops
-//! (once per line and active-set change, applied once per GMRES iteration or row solve) on
-//! plain row-major `Vec<f64>` slices of the kernels, without conversion to column-major
-//! storage or an allocation per solve; the explicit inverse is applied as independent row
-//! dot products (no triangular solve whose steps wait for each other), which nalgebra does
-//! not offer as a factorisation; and the solutions' round-off is fixed by this operation
-//! order (the solvers' results are kept bit-identical across changes).
+//! Why hand-written rather than nalgebra's LU and `try_inverse` (nalgebra is a dependency of
+//! the crate and the reference of the tests below): the matrices are built, factorised and
+//! applied in the solvers' inner loops (per line and active-set change; an inverse once per
+//! GMRES iteration or row solve) on plain row-major slices of the kernels, while nalgebra's
+//! matrices are column-major (a copy per factorisation, and the inverse's rows, applied as
+//! independent dot products rather than a triangular solve whose steps wait for each other,
+//! would be strided columns); and the results' round-off is fixed by this operation order:
+//! nalgebra's factorisations order their operations differently, so a switch would change the
+//! solvers' last bits (kept bit-identical across changes of the code's layout).
 
 use super::ContactError;
 

@@ -54,17 +54,14 @@ fn row_block_size(rows: usize, elements: usize, fft_flops: f64) -> usize {
 }
 
 /// s += K(. - J) d over the contact rows, J = (i, j); K the 2 x 2 tangential kernel.
-#[allow(clippy::too_many_arguments)]
 fn add_column(
     k: &Kernels,
     rows: &[(usize, usize, usize)],
-    i: usize,
-    j: usize,
-    d1: f64,
-    d2: f64,
-    s1: &mut [f64],
-    s2: &mut [f64],
+    (i, j): (usize, usize),
+    [d1, d2]: [f64; 2],
+    s: [&mut [f64]; 2],
 ) {
+    let [s1, s2] = s;
     let (nx, ny) = (k.nx, k.ny);
     for &(jj, lo, hi) in rows {
         let len = hi - lo + 1;
@@ -106,17 +103,16 @@ struct Row<'a> {
 /// s = r + B_row p, |p| <= g. Active-set iterations: stick elements solved exactly by LU,
 /// stick elements over the bound moved to slip, slip elements updated by the exact local
 /// element solution (direction and re-sticking). p, stick in/out (row-local).
-#[allow(clippy::too_many_arguments)]
 fn solve_row(
     row: &Row,
     r: [&[f64]; 2],
     d: [f64; 2],
-    p1: &mut [f64],
-    p2: &mut [f64],
+    p: [&mut [f64]; 2],
     stick: &mut [bool],
     cache: &mut RowCache,
     eps: f64,
 ) -> Result<(), ContactError> {
+    let [p1, p2] = p;
     let m = row.cols.len();
     let mut rhs1 = std::mem::take(&mut cache.rhs1);
     let mut rhs2 = std::mem::take(&mut cache.rhs2);
@@ -379,7 +375,7 @@ impl RowData {
             g_static: &row.gs,
             g_kinetic: &row.gk,
         };
-        solve_row(&view, [r1, r2], row.d, q1, q2, st, &mut row.cache, tol)?;
+        solve_row(&view, [r1, r2], row.d, [&mut q1[..], &mut q2[..]], st, &mut row.cache, tol)?;
         for a in 0..m {
             let e = idx[a];
             let (d1, d2) = (q1[a] - old1[a], q2[a] - old2[a]);
@@ -390,7 +386,7 @@ impl RowData {
             if d1 != 0.0 || d2 != 0.0 {
                 p1[e] = q1[a];
                 p2[e] = q2[a];
-                add_column(k, later, row.cols[a], j, d1, d2, s1, s2);
+                add_column(k, later, (row.cols[a], j), [d1, d2], [&mut *s1, &mut *s2]);
             }
         }
         Ok(status_changed)

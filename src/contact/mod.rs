@@ -8,11 +8,15 @@
 //!   (tangential) or the pressure's support grown by two elements (normal iteration, checked
 //!   over the whole grid at convergence), zero-padded to twice the window, not the grid.
 //! - [`hertz`]: the analytic Hertz solution (the reference of the tests, and grid sizing).
+//! - `window.rs`: the contact window of the products, kernels with the spectra of their
+//!   window sizes, the convolver cache.
 //! - [`normal`]: the normal problem (eqs. 4-6 with eq. 5's wear term), Polonsky-Keer CG.
 //! - [`steady_slip`]: the rigid slip of a rolling step, its spin term at x + dq/6 (CONTACT's).
 //! - [`tangential`]: steady and transient rolling (eqs. 6-8): by default the active-set Newton
-//!   method of `newton.rs` (GMRES with FFT products, line-Jacobi preconditioner); the line
-//!   Gauss-Seidel with the friction disc projection as option, fallback and for f > f'.
+//!   method of `newton.rs` (GMRES with FFT products in `newton/gmres.rs`, line-Jacobi
+//!   preconditioner in `newton/line_blocks.rs`); the line Gauss-Seidel with the friction disc
+//!   projection (`line_gauss_seidel.rs`) as option, fallback and for f > f'. Their small dense
+//!   factorisations are in `linalg.rs`.
 //! - [`output`]: forces, slip (eq. 11), frictional work and power (eq. 10), wear (eq. 12).
 //!
 //! Conventions (Kalker 1990): x is the rolling direction, the contact patch travels in +x over

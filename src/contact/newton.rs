@@ -31,6 +31,10 @@
 //! and then the simplified theory (FASTSIM, [`strip_start`]) for the active set. The stick
 //! blocks' inverses depend on the stick columns of a line only (Toeplitz): the solver keeps
 //! them across solves ([`StickInverses`]).
+//!
+//! Parts: `newton/gmres.rs` (the Krylov solver, hand-written because it is matrix-free and
+//! keeps the basis' slip products, see its doc), `newton/line_blocks.rs` (the line-block
+//! preconditioner and the inverse cache); the dense factorisations are `linalg.rs`'s.
 
 use super::fft::Convolver;
 use super::linalg::dot;

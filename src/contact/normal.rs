@@ -4,6 +4,13 @@
 //! with h the undeformed gap, w the rail's accumulated wear depth, q the approach.
 //! Solved by the projected conjugate gradient method with load constraint of Polonsky and Keer
 //! (Wear 231, 1999, 206-219), the matrix product by FFT convolution.
+//!
+//! Hand-written rather than a library CG: Polonsky and Keer's iteration is not plain CG on a
+//! fixed system. Each iteration projects onto p >= 0, lets penetrating elements enter the
+//! contact set (and then restarts the conjugacy, delta = 0), rescales to the load P and
+//! shifts the gap residual to zero mean over the set (the approach q as a multiplier); the
+//! products are FFT convolutions on a window around the support, between them updated by a
+//! sparse sum over the few clipped or entering elements.
 
 use super::fft::Placement;
 use super::window::{sub_kernel, window_convolver, Window};

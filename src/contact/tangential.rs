@@ -13,8 +13,8 @@
 //!
 //! Solvers (`TangentialOptions::method`): by default the active-set Newton method with GMRES
 //! and FFT products of `newton.rs` (equal bounds f = f'; it falls back to the line
-//! Gauss-Seidel of `line_gauss_seidel.rs`, from its last iterate, if it does not converge in 40 iterations, and
-//! hands f > f' to it: that solution depends on the iteration path). Both stop on the largest
+//! Gauss-Seidel, from its last iterate, if it does not converge in 40 iterations, and hands
+//! f > f' to it: that solution depends on the iteration path). Both stop on the largest
 //! traction change of an iteration (Newton step or sweep) below `tolerance` times the largest
 //! |p_t| with no element changing between stick and slip.
 //!
@@ -128,9 +128,10 @@ pub struct TangentialOptions {
     /// the Newton method's own limit is 40 iterations, then Gauss-Seidel takes over).
     pub max_sweeps: usize,
     /// Rows per block of the line Gauss-Seidel (0: chosen from an operation count, see
-    /// `row_block_size`). Within a block a row's traction change is added to the later rows
-    /// of the block by dense kernel columns; the next block starts from the exact slip by one
-    /// FFT product. Every block size gives the same iterates (up to round-off).
+    /// `row_block_size` in `line_gauss_seidel.rs`). Within a block a row's traction change is
+    /// added to the later rows of the block by dense kernel columns; the next block starts from
+    /// the exact slip by one FFT product. Every block size gives the same iterates (up to
+    /// round-off).
     #[serde(default)]
     pub row_block: usize,
     /// The solver; both stop on the same measure (see `tolerance`).

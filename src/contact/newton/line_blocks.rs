@@ -14,15 +14,15 @@ use super::super::ContactError;
 use super::Unknown;
 use std::sync::Arc;
 
-/// The inverse of one line block of the Jacobian, by its structure: within a line the kernel
-/// has no x-y coupling (A12(di, 0) = 0 up to round-off: the integrand x y / r^3 is odd in y over
-/// the element; the preconditioner leaves the round-off out), so with the stick unknowns ordered (x, y) the block is [[D, E], [F, G]] with
-/// D = diag(B11_HH, B22_HH). Factors: LU of B11_HH and B22_HH and of the slip Schur complement
-/// G - F D^-1 E (Schur complement elimination, e.g. Golub & Van Loan, Matrix Computations,
-/// sec. 3.2): about 2 h^3 / 3 + s^3 / 3 flops instead of (2 h + s)^3 / 3 for h stick and s
-/// slip elements. The three factors are kept as explicit inverses (Gauss-Jordan): applied as
-/// matrix-vector products of independent row dot products, not as triangular solves whose
-/// steps wait for each other (the preconditioner is applied once per GMRES iteration).
+/// The inverse of one line block of the Jacobian, by its structure: within a line the kernel has no
+/// x-y coupling (A12(di, 0) = 0 up to round-off: the integrand x y / r^3 is odd in y over the
+/// element; the preconditioner leaves the round-off out), so with the stick unknowns ordered (x, y)
+/// the block is [[D, E], [F, G]] with D = diag(B11_HH, B22_HH). Factors: LU of B11_HH and B22_HH
+/// and of the slip Schur complement G - F D^-1 E (Schur complement elimination, e.g. Golub & Van
+/// Loan, Matrix Computations, sec. 3.2): about 2 h^3 / 3 + s^3 / 3 flops instead of (2 h + s)^3 / 3
+/// for h stick and s slip elements. The three factors are kept as explicit inverses (Gauss-Jordan):
+/// applied as matrix-vector products of independent row dot products, not as triangular solves
+/// whose steps wait for each other (the preconditioner is applied once per GMRES iteration).
 #[derive(Clone, Debug)]
 pub(super) struct LineFactor {
     /// Local indices of the stick x and y unknowns and of the slip unknowns.
