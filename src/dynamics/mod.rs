@@ -38,6 +38,7 @@
 //!   such a jump can chatter until it loses contact (the default route's exit transition).
 
 pub mod inputs;
+mod outputs;
 pub mod params;
 pub mod quasi_static;
 pub mod standins;
@@ -54,8 +55,9 @@ mod tests_irregularity;
 mod tests_real;
 
 pub use inputs::{CarbodyLoads, ExternalInputs};
+pub use outputs::{Outputs, WheelOutput, WheelsetOutput};
 pub use params::Params;
-pub use system::{Model, Outputs, WheelOutput, WheelsetOutput};
+pub use system::Model;
 
 use crate::geometry::ContactGeometry;
 use crate::track::TrackModel;

@@ -1,11 +1,11 @@
 //! The assembled system: vehicle, contacts and track; its accelerations, outputs, energy and
 //! stable step.
 
+mod contact_forces;
+
 use super::inputs::ExternalInputs;
+use super::outputs::Outputs;
 use super::params::Params;
-use super::wheel_rail::{
-    eq2_rail_forces, hertz_ellipse, hertz_normal_load, hunt_crossley, shen_hedrick_elkins, Creepage,
-};
 use crate::geometry::{
     ContactGeometry, ContactPoint, WheelsetGeometry, WheelsetPose, MAX_CONTACTS,
 };
@@ -14,166 +14,11 @@ use crate::track::irregularity::RailOffsets;
 use crate::track::route::Route;
 use crate::track::{RailMotion, TrackModel, WheelForces, WheelRailForce};
 use crate::vehicle::{
-    self, frame_acceleration, generalised, rw, suspension_energy, suspension_forces, sw, ww, yw,
-    zw, Connection, FrameOffset, NDOF,
+    self, frame_acceleration, rw, suspension_energy, suspension_forces, ww, yw, zw, Connection,
+    FrameOffset, NDOF,
 };
-use serde::{Deserialize, Serialize};
+use contact_forces::{ContactConstants, Evaluation, WheelsetRails};
 use std::sync::Arc;
-
-/// Outputs of one wheel (wheel k = 2 i + side, i.e. the paper's wheels 1..4 in order).
-/// Forces are those on the rail, in the track frame (N, N m); creepages are the primary
-/// (tread) contact's.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct WheelOutput {
-    /// Vertical load P_wrz of eq. (2) (N), all contacts of the wheel.
-    pub vertical_load: f64,
-    /// Normal load P_wrn of eq. (1) (N), all contacts.
-    pub normal_load: f64,
-    /// Normal load of the second (flange) contact (N).
-    pub flange_normal_load: f64,
-    /// Lateral force on the rail F_wry of eq. (2) (N, +Y).
-    pub lateral_force: f64,
-    /// Longitudinal and lateral (contact-plane) creep forces on the wheel (N), spin moment (N m).
-    pub long_creep_force: f64,
-    pub lat_creep_force: f64,
-    pub spin_moment: f64,
-    /// Creepages of the primary contact: longitudinal, lateral (1), spin (1/m).
-    pub creepage_long: f64,
-    pub creepage_lat: f64,
-    pub creepage_spin: f64,
-    /// Contact angle delta_k (rad) and rolling radius (m) of the primary contact.
-    pub contact_angle: f64,
-    pub rolling_radius: f64,
-    /// Contact positions on the wheel and rail profiles (m, the geometry's frames).
-    pub wheel_contact_y: f64,
-    pub rail_contact_y: f64,
-    /// Position of the primary contact relative to the wheelset centre, track frame (m):
-    /// lateral (+right) and vertical (+down).
-    pub contact_arm_y: f64,
-    pub contact_arm_z: f64,
-    /// Roll moment about the wheelset centre's X axis of the rail forces of all this wheel's
-    /// contacts, each at its own arm: sum of (-arm_y vertical + arm_z lateral) (N m). With
-    /// two or three contacts sharing the load, the primary's arm alone misses the others'.
-    #[serde(default)]
-    pub arm_moment: f64,
-    /// Hertz semi-axes of the primary contact (m).
-    pub semi_axis_a: f64,
-    pub semi_axis_b: f64,
-    /// Number of closed contacts.
-    pub contacts: usize,
-    /// Derailment quotient Y/Q: lateral force pushing the rail outwards over the vertical load.
-    pub derailment_quotient: f64,
-    /// Wheel unloading ratio (Q_static - Q) / Q_static.
-    pub unloading_ratio: f64,
-    /// Rail displacement under the wheel (m): vertical (+down), lateral (+right).
-    pub rail_vertical: f64,
-    pub rail_lateral: f64,
-}
-
-/// Outputs of one wheelset.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct WheelsetOutput {
-    /// Lateral displacement from the track centre line Y_wi (m, +right).
-    pub lateral: f64,
-    /// Attack angle (rad): the wheelset's yaw relative to the radial position (the local
-    /// tangent), positive when its front turns towards the high (left, outer) rail, the railway
-    /// convention and the paper's Table 1 (leading wheelset +0.085 deg at 80 km/h, trailing
-    /// -0.087 deg at 120 km/h). It is minus the yaw DOF psi_wi, which is right-handed about +Z
-    /// (down) and so positive towards the curve's centre.
-    pub attack_angle: f64,
-    /// Roll (rad) and vertical displacement (m, +down, from the touching pose).
-    pub roll: f64,
-    pub vertical: f64,
-    /// Spin perturbation rate (rad/s).
-    pub spin_rate: f64,
-    /// Track lateral force: sum of the two wheels' lateral forces on the rails (N, +Y).
-    pub track_lateral_force: f64,
-}
-
-/// Everything the simulation reports at one instant.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Outputs {
-    pub time: f64,
-    /// Bogie centre position along the route (m) and speed (m/s).
-    pub s: f64,
-    pub speed: f64,
-    /// Curvature (1/m) and cant angle (rad) at the bogie centre.
-    pub curvature: f64,
-    pub cant: f64,
-    pub wheels: [WheelOutput; 4],
-    pub wheelsets: [WheelsetOutput; 2],
-    /// Carbody lateral (m), vertical (m), roll (rad).
-    pub carbody: [f64; 3],
-    /// Bogie lateral, vertical (m), roll, pitch, yaw (rad).
-    pub bogie: [f64; 5],
-    /// The forces the wheels apply to the rails, as passed to the track, `[wheelset][side]`.
-    pub rail_forces: WheelForces,
-}
-
-impl Outputs {
-    /// Replace the force-like outputs (loads, forces, creepages, moments, the safety figures
-    /// and the forces on the rails) by their weighted mean over `parts` (weights summing to 1);
-    /// the contact geometry (angles, positions, radii, semi-axes, counts) and the motions stay
-    /// those of `self`. For an equilibrium that balances averaged forces
-    /// (`quasi_static::Equilibrium::averaged_over`).
-    pub fn average_forces(&mut self, parts: &[(f64, Outputs)]) {
-        for k in 0..4 {
-            let w = &mut self.wheels[k];
-            let fields = |o: &WheelOutput| {
-                [
-                    o.vertical_load,
-                    o.normal_load,
-                    o.flange_normal_load,
-                    o.lateral_force,
-                    o.long_creep_force,
-                    o.lat_creep_force,
-                    o.spin_moment,
-                    o.creepage_long,
-                    o.creepage_lat,
-                    o.creepage_spin,
-                    o.derailment_quotient,
-                    o.unloading_ratio,
-                ]
-            };
-            let mut sum = [0.0; 12];
-            for (wt, o) in parts {
-                for (s, v) in sum.iter_mut().zip(fields(&o.wheels[k])) {
-                    *s += wt * v;
-                }
-            }
-            [
-                w.vertical_load,
-                w.normal_load,
-                w.flange_normal_load,
-                w.lateral_force,
-                w.long_creep_force,
-                w.lat_creep_force,
-                w.spin_moment,
-                w.creepage_long,
-                w.creepage_lat,
-                w.creepage_spin,
-                w.derailment_quotient,
-                w.unloading_ratio,
-            ] = sum;
-        }
-        for i in 0..2 {
-            self.wheelsets[i].track_lateral_force =
-                parts.iter().map(|(wt, o)| wt * o.wheelsets[i].track_lateral_force).sum();
-            for side in 0..2 {
-                let f = &mut self.rail_forces[i][side];
-                f.vertical = parts.iter().map(|(wt, o)| wt * o.rail_forces[i][side].vertical).sum();
-                f.lateral = parts.iter().map(|(wt, o)| wt * o.rail_forces[i][side].lateral).sum();
-                let moment: f64 = parts
-                    .iter()
-                    .map(|(wt, o)| {
-                        wt * o.rail_forces[i][side].vertical * o.rail_forces[i][side].contact_offset
-                    })
-                    .sum();
-                f.contact_offset = if f.vertical != 0.0 { moment / f.vertical } else { 0.0 };
-            }
-        }
-    }
-}
 
 /// The assembled model: parameters, suspension and the two plug-in objects.
 pub struct Model {
@@ -491,16 +336,75 @@ impl Model {
         if let Some(i) = first_non_finite(q).or_else(|| first_non_finite(v).map(|i| q.len() + i)) {
             return Err(format!("state is not finite (entry {i}) at t = {time} s, s = {s} m"));
         }
-        let p = &self.params;
-        let veh = &p.vehicle;
         let (qv, qt) = q.split_at(NDOF);
         let (vv, vt) = v.split_at(NDOF);
+        let mut f = self.vehicle_loads(s, speed, qv, vv);
+        // Wheel-rail contact: the rails with the irregularities (the deflection outputs read
+        // the track's own motion).
+        let track_rails = self.track.rail_under_wheels(qt, vt);
+        let rails = self.rails_under_wheels(s, speed, qt, vt);
+        let mut forces: WheelForces = [[WheelRailForce::default(); 2]; 2];
+        let here = self.route.at(s);
+        let mut out = Outputs {
+            time,
+            s,
+            speed,
+            curvature: here.curvature,
+            cant: here.cant,
+            carbody: [qv[vehicle::YC], qv[vehicle::ZC], qv[vehicle::RC]],
+            bogie: [
+                qv[vehicle::YT],
+                qv[vehicle::ZT],
+                qv[vehicle::RT],
+                qv[vehicle::PT],
+                qv[vehicle::WT],
+            ],
+            ..Default::default()
+        };
+        let p = &self.params;
+        let constants = ContactConstants {
+            v_ref: speed.max(p.contact.creep_speed_floor),
+            e_star: p.contact.shear_modulus / (1.0 - p.contact.poisson),
+            q_static: p.static_wheel_load(),
+            // Friction coefficient on each rail: the input factor times f (x 1.0 is exact).
+            friction: self.inputs.friction_factor.map(|k| p.contact.friction * k),
+        };
+        for i in 0..2 {
+            let at = Evaluation { time, s, speed, qv, vv };
+            let wheels = WheelsetRails { rails: &rails[i], track: &track_rails[i] };
+            forces[i] = self.wheelset_loads(
+                i,
+                &at,
+                &wheels,
+                &wear[i],
+                &constants,
+                &mut out,
+                &mut f,
+                links.as_deref_mut(),
+            )?;
+        }
+        for d in 0..NDOF {
+            acc[d] = f[d] / self.mass[d];
+        }
+        self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
+        out.rail_forces = forces;
+        if let Some(d) = first_non_finite(acc) {
+            return Err(format!(
+                "acceleration of DOF {d} is not finite at t = {time} s, s = {s} m"
+            ));
+        }
+        Ok(out)
+    }
+
+    /// The vehicle's generalised forces without the wheel-rail contact: the suspension, the
+    /// frame loads (gravity's and the centrifugal share in the canted, curving frame, the yaw
+    /// inertia of the frame's turning rate V^2 dkappa/ds) and the inputs' loads on the carbody.
+    fn vehicle_loads(&self, s: f64, speed: f64, qv: &[f64], vv: &[f64]) -> [f64; NDOF] {
+        let p = &self.params;
+        let veh = &p.vehicle;
         let mut f = [0.0; NDOF];
         let offsets = self.frame_offsets(s, speed);
         suspension_forces(&self.connections, qv, vv, &offsets, &mut f);
-        // Frame loads: gravity's and the centrifugal share in the canted, curving frame, and
-        // the yaw inertia of the frame's turning rate V^2 dkappa/ds.
-        let here = self.route.at(s);
         let pos = [s, s, s + veh.wheelset_offset(0), s + veh.wheelset_offset(1)];
         let masses = veh.body_masses();
         for body in 0..4 {
@@ -529,250 +433,7 @@ impl Model {
                 f[d] += x;
             }
         }
-        // Wheel-rail contact: the rails with the irregularities (the deflection outputs read
-        // the track's own motion).
-        let track_rails = self.track.rail_under_wheels(qt, vt);
-        let rails = self.rails_under_wheels(s, speed, qt, vt);
-        let mut forces: WheelForces = [[WheelRailForce::default(); 2]; 2];
-        let mut out = Outputs {
-            time,
-            s,
-            speed,
-            curvature: here.curvature,
-            cant: here.cant,
-            carbody: [qv[vehicle::YC], qv[vehicle::ZC], qv[vehicle::RC]],
-            bogie: [
-                qv[vehicle::YT],
-                qv[vehicle::ZT],
-                qv[vehicle::RT],
-                qv[vehicle::PT],
-                qv[vehicle::WT],
-            ],
-            ..Default::default()
-        };
-        let v_ref = speed.max(p.contact.creep_speed_floor);
-        let e_star = p.contact.shear_modulus / (1.0 - p.contact.poisson);
-        let q_static = p.static_wheel_load();
-        // Friction coefficient on each rail: the input factor times f (x 1.0 is exact).
-        let friction = self.inputs.friction_factor.map(|k| p.contact.friction * k);
-        for i in 0..2 {
-            self.check_covered(i, time, s, qv, &rails[i])?;
-            let wc = self.wheelset_contact(i, qv, &rails[i], &wear[i]);
-            let kappa = self.route.at(pos[2 + i]).curvature;
-            let omega = speed / veh.wheel_radius + vv[sw(i)];
-            let torque = self.inputs.brake_torque[i];
-            if torque != 0.0 && omega <= 0.0 {
-                // A brake torque beyond the adhesion limit sum f N r stops the wheelset's
-                // rotation; the model has no sliding-wheel (locked) state: refused, not run on.
-                return Err(format!(
-                    "wheelset {} stopped rolling (angular velocity {omega} rad/s) under the brake torque {torque} N m at t = {time} s, s = {s} m: the torque exceeds the adhesion limit of its wheels (a locked, sliding wheelset is not modelled)",
-                    i + 1
-                ));
-            }
-            let mut gen = [0.0; 5];
-            let mut spin_torque = 0.0;
-            let mut in_contact = 0;
-            for side in 0..2 {
-                let sgn = side_sign(side);
-                let rail = &rails[i][side];
-                let wo = &mut out.wheels[2 * i + side];
-                let mut fr = WheelRailForce::default();
-                for (j, cp) in wc.geo.wheels[side].valid().iter().enumerate() {
-                    let (sd, cd) = cp.contact_angle.sin_cos();
-                    let r = cp.rolling_radius;
-                    let (yk, zk) = self.arm(side, cp, wc.geo.roll);
-                    // Lateral and vertical velocity of the wheel's contact point relative to the
-                    // rail head (track frame), from the wheelset's lateral, vertical and roll
-                    // motion.
-                    let v_lat = vv[yw(i)] - zk * vv[rw(i)] - rail.velocity.lateral;
-                    let v_vert = vv[zw(i)] + yk * vv[rw(i)] - rail.velocity.vertical;
-                    // Normal load, eq. (1), with Hunt and Crossley's damping where set: the rate
-                    // of the approach is that velocity along -n (the approach's gradient); the
-                    // material's flow through the contact does not change the approach.
-                    let elastic =
-                        hertz_normal_load(p.contact.hertz_coefficient, wc.approach[side][j]);
-                    let pn = if p.contact.normal_damping > 0.0 {
-                        hunt_crossley(
-                            elastic,
-                            p.contact.normal_damping,
-                            sgn * sd * v_lat + cd * v_vert,
-                        )
-                    } else {
-                        elastic
-                    };
-                    // Slip velocity of the wheel's contact point relative to the rail (track
-                    // frame): rolling in the turning frame V (1 - kappa y), relative yaw rate,
-                    // spin, the motion above, and the yaw of the rolling direction.
-                    let slip_x =
-                        speed * (1.0 - kappa * (qv[yw(i)] + yk)) - vv[ww(i)] * yk - omega * r;
-                    let slip_y = v_lat - omega * r * qv[ww(i)];
-                    let slip_z = v_vert;
-                    // Normal n (rail to wheel) and lateral tangent tau of the contact plane.
-                    let n = [0.0, -sgn * sd, -cd];
-                    let tau = [0.0, cd, -sgn * sd];
-                    // Spin: wheelset angular velocity (roll, -Omega about Y, absolute yaw rate)
-                    // along the axis m = x * tau = -n that completes (x, tau, m) to Kalker's
-                    // right-handed contact frame (Kalker 1990, sec. 1.2; slip of the wheel,
-                    // body 1, relative to the rail); the spin moment acts about m. The spin then
-                    // pushes a coned wheel towards its cone's apex (outwards), against the
-                    // gravitational stiffness, as Wickens 2003 (sec. 2.5) describes.
-                    let w_abs = [vv[rw(i)], -omega, vv[ww(i)] + speed * kappa];
-                    let creep = Creepage {
-                        long: slip_x / v_ref,
-                        lat: (slip_y * tau[1] + slip_z * tau[2]) / v_ref,
-                        spin: -(w_abs[1] * n[1] + w_abs[2] * n[2]) / v_ref,
-                    };
-                    let el = hertz_ellipse(cp.curvature_a, cp.curvature_b, pn, e_star);
-                    let cf = shen_hedrick_elkins(
-                        &el,
-                        pn,
-                        &creep,
-                        p.contact.shear_modulus,
-                        p.contact.poisson,
-                        friction[side],
-                    );
-                    if let Some(l) = links.as_deref_mut() {
-                        if pn > 0.0 {
-                            // Tangent damping of the lateral creep force in the lateral slip
-                            // velocity: forward difference of SHE in the lateral creepage.
-                            let d = 1e-7;
-                            let bumped = Creepage { lat: creep.lat + d, ..creep };
-                            let cb = shen_hedrick_elkins(
-                                &el,
-                                pn,
-                                &bumped,
-                                p.contact.shear_modulus,
-                                p.contact.poisson,
-                                friction[side],
-                            );
-                            let c = (-(cb.lat - cf.lat) / d / v_ref).max(0.0);
-                            l.push(CreepLink {
-                                wheel: 2 * i + side,
-                                veh: [
-                                    (yw(i), tau[1]),
-                                    (zw(i), tau[2]),
-                                    (rw(i), -zk * tau[1] + yk * tau[2]),
-                                ],
-                                tau: [tau[1], tau[2]],
-                                c,
-                                slip: slip_y * tau[1]
-                                    + slip_z * tau[2]
-                                    + (omega * r * qv[ww(i)]) * tau[1],
-                            });
-                        }
-                    }
-                    // Force on the wheel and its generalised forces about the wheelset centre.
-                    let fw = [cf.long, pn * n[1] + cf.lat * tau[1], pn * n[2] + cf.lat * tau[2]];
-                    let g = generalised(fw, [0.0, yk, zk]);
-                    for c in 0..5 {
-                        gen[c] += g[c];
-                    }
-                    gen[4] -= cf.spin_moment * n[2];
-                    spin_torque -= g[3] - cf.spin_moment * n[1];
-                    let (vert, lat) = eq2_rail_forces(pn, -cf.lat, cp.contact_angle, sgn);
-                    fr.vertical += vert;
-                    fr.lateral += lat;
-                    // `rail_y` is outward from the rail profile's origin (its centre line): the
-                    // lever arm e of Fig. 5 in the track frame is m rail_y.
-                    fr.contact_offset += vert * sgn * cp.rail_y;
-                    wo.arm_moment += -yk * vert + zk * lat;
-                    wo.normal_load += pn;
-                    if pn > 0.0 {
-                        wo.contacts += 1;
-                    }
-                    if j == 0 {
-                        wo.creepage_long = creep.long;
-                        wo.creepage_lat = creep.lat;
-                        wo.creepage_spin = creep.spin;
-                        wo.contact_angle = cp.contact_angle;
-                        wo.rolling_radius = r;
-                        wo.wheel_contact_y = cp.wheel_y;
-                        wo.rail_contact_y = cp.rail_y;
-                        wo.contact_arm_y = yk;
-                        wo.contact_arm_z = zk;
-                        wo.semi_axis_a = el.a;
-                        wo.semi_axis_b = el.b;
-                    } else {
-                        wo.flange_normal_load += pn;
-                    }
-                    wo.long_creep_force += cf.long;
-                    wo.lat_creep_force += cf.lat;
-                    wo.spin_moment += cf.spin_moment;
-                }
-                if fr.vertical.abs() > 0.0 {
-                    fr.contact_offset /= fr.vertical;
-                }
-                in_contact += wo.contacts;
-                wo.vertical_load = fr.vertical;
-                wo.lateral_force = fr.lateral;
-                wo.derailment_quotient =
-                    if fr.vertical > 0.0 { sgn * fr.lateral / fr.vertical } else { 0.0 };
-                wo.unloading_ratio = (q_static - fr.vertical) / q_static;
-                wo.rail_vertical = track_rails[i][side].offset.vertical;
-                wo.rail_lateral = track_rails[i][side].offset.lateral;
-                forces[i][side] = fr;
-            }
-            if in_contact == 0 {
-                // A contact at the flange root or flange (contact angle beyond any tread's): the
-                // known limit of hard two-point flange contact (README).
-                let at_flange = wc
-                    .geo
-                    .wheels
-                    .iter()
-                    .flat_map(|w| w.valid())
-                    .any(|cp| cp.contact_angle > crate::geometry::hybrid::FLANGE_CONTACT_ANGLE);
-                let hint = if at_flange {
-                    let damping = match p.contact.normal_damping {
-                        a if a > 0.0 => format!("the contact damping contact.normal_damping is {a} s/m here"),
-                        _ => "Hunt and Crossley's contact damping (contact.normal_damping, e.g. 1 s/m) steadies it in many such cases".to_string(),
-                    };
-                    format!(
-                        "; the wheelset was at the flange, where in hard two-point contact (sharp curves, high friction \
-                         or cant deficiency) its load can swing between the flange root and the flank across the \
-                         near-conformal arc between them, which single-point Hertz contacts represent poorly: a known \
-                         limit that a smaller step does not remove; {damping} (README, Robustness)"
-                    )
-                } else {
-                    String::new()
-                };
-                return Err(format!(
-                    "wheelset {} lost contact on both wheels at t = {time} s, s = {s} m (lateral {} m){hint}",
-                    i + 1,
-                    qv[yw(i)]
-                ));
-            }
-            let ws = vehicle::wheelset(i);
-            vehicle::add_body_force(ws, gen, &mut f);
-            f[sw(i)] += spin_torque;
-            // The brake torque (input) against the rolling: -T on the spin DOF (x - 0.0 = x).
-            f[sw(i)] -= self.inputs.brake_torque[i];
-            out.wheelsets[i] = WheelsetOutput {
-                lateral: qv[yw(i)],
-                attack_angle: -qv[ww(i)],
-                roll: qv[rw(i)],
-                vertical: qv[zw(i)],
-                spin_rate: vv[sw(i)],
-                track_lateral_force: forces[i][0].lateral + forces[i][1].lateral,
-            };
-            if qv[yw(i)].abs() > 0.1 {
-                return Err(format!(
-                    "wheelset {} diverged: lateral displacement {} m at t = {time} s, s = {s} m",
-                    i + 1,
-                    qv[yw(i)]
-                ));
-            }
-        }
-        for d in 0..NDOF {
-            acc[d] = f[d] / self.mass[d];
-        }
-        self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
-        out.rail_forces = forces;
-        if let Some(d) = first_non_finite(acc) {
-            return Err(format!(
-                "acceleration of DOF {d} is not finite at t = {time} s, s = {s} m"
-            ));
-        }
-        Ok(out)
+        f
     }
 
     /// out += scale M^-1 g for a creep link (g = b, its generalised force direction): the
