@@ -428,56 +428,71 @@ pub fn per_index(
         .collect()
 }
 
-/// Getter and setter of a Real field of the model, as fn pointers.
-macro_rules! real_field {
-    ($($f:ident).+) => {
-        (
-            (|m: &Model, _: usize| Value::Real(m.$($f).+)) as Getter,
-            (|m: &mut Model, _: usize, v: &Value| {
-                if let Value::Real(x) = v {
-                    m.$($f).+ = *x;
-                }
-            }) as Setter,
-        )
-    };
+/// The type of a model field a row reads and writes, as an FMI value: `f64` Real, `i32`
+/// Integer, `bool` Boolean, `String` String. [`field!`] picks the conversion by the field's type.
+trait FieldValue: Sized {
+    fn to_value(&self) -> Value;
+    /// The field's value from `v`, None for a value of another type.
+    fn from_value(v: &Value) -> Option<Self>;
 }
 
-/// Getter and setter of a String field of the model.
-macro_rules! string_field {
-    ($($f:ident).+) => {
-        (
-            (|m: &Model, _: usize| Value::String(m.$($f).+.clone())) as Getter,
-            (|m: &mut Model, _: usize, v: &Value| {
-                if let Value::String(s) = v {
-                    m.$($f).+ = s.clone();
-                }
-            }) as Setter,
-        )
-    };
+impl FieldValue for f64 {
+    fn to_value(&self) -> Value {
+        Value::Real(*self)
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Real(x) => Some(*x),
+            _ => None,
+        }
+    }
 }
 
-/// Getter and setter of an Integer field of the model.
-macro_rules! int_field {
-    ($($f:ident).+) => {
-        (
-            (|m: &Model, _: usize| Value::Integer(m.$($f).+)) as Getter,
-            (|m: &mut Model, _: usize, v: &Value| {
-                if let Value::Integer(x) = v {
-                    m.$($f).+ = *x;
-                }
-            }) as Setter,
-        )
-    };
+impl FieldValue for i32 {
+    fn to_value(&self) -> Value {
+        Value::Integer(*self)
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Integer(x) => Some(*x),
+            _ => None,
+        }
+    }
 }
 
-/// Getter and setter of a Boolean field of the model.
-macro_rules! bool_field {
+impl FieldValue for bool {
+    fn to_value(&self) -> Value {
+        Value::Boolean(*self)
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::Boolean(x) => Some(*x),
+            _ => None,
+        }
+    }
+}
+
+impl FieldValue for String {
+    fn to_value(&self) -> Value {
+        Value::String(self.clone())
+    }
+    fn from_value(v: &Value) -> Option<Self> {
+        match v {
+            Value::String(s) => Some(s.clone()),
+            _ => None,
+        }
+    }
+}
+
+/// Getter and setter of a field of the model (Real, Integer, Boolean or String by the field's
+/// type, [`FieldValue`]), as fn pointers.
+macro_rules! field {
     ($($f:ident).+) => {
         (
-            (|m: &Model, _: usize| Value::Boolean(m.$($f).+)) as Getter,
+            (|m: &Model, _: usize| FieldValue::to_value(&m.$($f).+)) as Getter,
             (|m: &mut Model, _: usize, v: &Value| {
-                if let Value::Boolean(x) = v {
-                    m.$($f).+ = *x;
+                if let Some(x) = FieldValue::from_value(v) {
+                    m.$($f).+ = x;
                 }
             }) as Setter,
         )
@@ -490,98 +505,98 @@ pub fn table() -> Vec<Variable> {
     let mut t = vec![
         real_param("speed", 1, Tunable, "m/s", Some("km/h"), (0.1, 100.0),
             "Vehicle speed v along the route (paper: 80, 100, 120 km/h); tunable between steps; at least 0.1 m/s (the creepages divide by it)",
-            real_field!(params.speed)),
+            field!(params.speed)),
         real_param("superelevation", 2, Fixed, "m", Some("mm"), (0.0, 0.2),
             "Super-elevation h_t of the outer (left, high) rail in the circle (paper: 100-180 mm)",
-            real_field!(params.superelevation)),
+            field!(params.superelevation)),
         real_param("rail_cant", 3, Fixed, "1", None, (0.0, 0.1),
             "Rail cant (inclination) alpha_t as a number 1/N: 0.025 for 1:40 (paper: 1/20, 1/30, 1/40)",
-            real_field!(params.rail_cant)),
+            field!(params.rail_cant)),
         real_param("friction_coefficient", 4, Fixed, "1", None, (0.01, 1.0),
             "Coulomb friction coefficient f = f' between wheel and rail (paper: 0.3); 0.01 to 1",
-            real_field!(params.friction_coefficient)),
+            field!(params.friction_coefficient)),
         real_param("wear_coefficient", 5, Fixed, "kg/J", None, (0.0, 1e-3),
             "Wear coefficient C_w: mass removed per frictional work, kg/J. The paper writes 1e-9 kg/(N m); its Table 1 magnitudes follow only with the work density in N/mm, i.e. 1e-6 kg/J, the default here",
-            real_field!(params.wear_coefficient)),
+            field!(params.wear_coefficient)),
         real_param("curve.radius", 10, Fixed, "m", None, (50.0, 1.0e5),
             "Radius R_0 of the circular curve (paper: 800 m); the curve bends to the right. At least a / psi_max (104 m): below it the leading wheelset's attack angle leaves the contact table (refused at initialization)",
-            real_field!(params.curve.radius)),
+            field!(params.curve.radius)),
         real_param("curve.circle_length", 11, Fixed, "m", None, (0.0, 1.0e4),
             "Length l_c of the circular arc (paper: 200 m)",
-            real_field!(params.curve.circle_length)),
+            field!(params.curve.circle_length)),
         real_param("curve.transition_length", 12, Fixed, "m", None, (0.0, 1.0e3),
             "Length l_ct of each clothoid transition curve (paper: 120 m)",
-            real_field!(params.curve.transition_length)),
+            field!(params.curve.transition_length)),
         real_param("curve.tangent_length", 13, Fixed, "m", None, (0.0, 1.0e4),
             "Length of the tangent track before and after the curve (not in the paper)",
-            real_field!(params.curve.tangent_length)),
+            field!(params.curve.tangent_length)),
         string_param("wheel_profile", 1,
             "Wheel profile: a built-in name (S1002, LMA, or LM: the paper's wheel, APPROXIMATE, built from a digitised copy) or a profile file (resource name or path)",
-            string_field!(params.wheel_profile)),
+            field!(params.wheel_profile)),
         string_param("rail_profile", 2,
             "Rail profile: a built-in name (60E1 or UIC60, or CHN60: the paper's rail) or a profile file (resource name or path)",
-            string_field!(params.rail_profile)),
+            field!(params.rail_profile)),
         real_param("wear.scale", 20, Fixed, "1", None, (1e-6, 1e9),
             "Real vehicle passes each simulated pass stands for (acceleration of the wear prediction); the step guard lowers it when a pass would wear more than 10 um",
-            real_field!(params.wear.scale)),
+            field!(params.wear.scale)),
         real_param("wear.window", 24, Fixed, "m", None, (0.0, 1.0e5),
             "Length of the route interval around the analysis section (middle of the circle) the wear loop covers (contact samples, wear map); a pass ends when the trailing wheelset leaves it; 0: the whole route",
-            real_field!(params.wear.window)),
+            field!(params.wear.window)),
         real_param("contact.element_size", 21, Fixed, "m", Some("mm"), (1e-5, 5e-3),
             "Element size of the rolling-contact grid in both directions (paper: 0.8 mm)",
-            real_field!(params.contact.element_size)),
+            field!(params.contact.element_size)),
         real_param("contact.sample_spacing", 22, Fixed, "m", None, (1e-4, 0.5),
             "Spacing of the rolling-contact samples along the route outside the analysis section (default 0.1 m; at most the 0.5 m wear-map section)",
-            real_field!(params.contact.sample_spacing)),
+            field!(params.contact.sample_spacing)),
         real_param("contact.analysis_sample_spacing", 23, Fixed, "m", Some("mm"), (1e-4, 0.5),
             "Spacing of the rolling-contact samples inside the 0.5 m analysis section at the middle of the circle (default one element, 0.8 mm)",
-            real_field!(params.contact.analysis_sample_spacing)),
+            field!(params.contact.analysis_sample_spacing)),
         real_param("contact.normal_damping", 25, Fixed, "s/m", None, (0.0, 10.0),
             "Hunt and Crossley's damping alpha of the wheel-rail normal contact: load C_H delta^1.5 (1 + 3/2 alpha d(delta)/dt), an impact at normal speed v rebounding with e ~ 1 - alpha v (default 1 s/m: 0.9 at 0.1 m/s; not in the paper). 0: the paper's elastic eq. (1), whose loads in hard two-point flange contact of sharp curves can swing until the wheelset loses contact; the paper's case is unchanged to 4 digits",
-            real_field!(params.contact.normal_damping)),
+            field!(params.contact.normal_damping)),
         real_param("track.gauge", 26, Fixed, "m", Some("mm"), (1.0, 1.7),
             "Track gauge between the gauge points of the two rails (default 1435 mm)",
-            real_field!(params.placement.gauge)),
+            field!(params.placement.gauge)),
         real_param("track.gauge_depth", 27, Fixed, "m", Some("mm"), (0.0, 0.05),
             "Depth of the gauge point below the rail top; 0 (default): the rail profile's practice, 16 mm for CHN60 (Chinese), 14 mm for any other rail (EN 13848-1)",
-            real_field!(params.placement.gauge_depth)),
+            field!(params.placement.gauge_depth)),
         real_param("wheelset.back_to_back", 28, Fixed, "m", Some("mm"), (0.0, 1.6),
             "Back-to-back distance of the wheels' inner faces; 0 (default): the wheel profile's practice, 1353 mm for LM and LMA (Chinese), 1360 mm for any other wheel (EN 13260). The tread datums sit 70 mm outside the inner faces",
-            real_field!(params.placement.back_to_back)),
+            field!(params.placement.back_to_back)),
         typed_param("wear.passes", 1, VarType::Integer, Some((1, 1_000_000)),
             "Simulated vehicle passes of one simulation: the route is run again on the worn rails",
-            int_field!(params.wear.passes)),
+            field!(params.wear.passes)),
         typed_param("track.modes", 2, VarType::Integer, Some((1, 2000)),
             "Modes of each rail beam (vertical, lateral, torsion) of the flexible track (paper: 120)",
-            int_field!(params.track.modes)),
+            field!(params.track.modes)),
         typed_param("contact.nx", 3, VarType::Integer, Some((5, 200)),
             "Elements of the rolling-contact grid in the rolling direction (paper: 21)",
-            int_field!(params.contact.nx)),
+            field!(params.contact.nx)),
         typed_param("contact.ny", 4, VarType::Integer, Some((5, 200)),
             "Elements of the rolling-contact grid across the rail (paper: 21)",
-            int_field!(params.contact.ny)),
+            field!(params.contact.ny)),
         typed_param("fields_wheel", 5, VarType::Integer, Some((1, 4)),
             "Wheel 1..4 whose pressure, traction and stick/slip fields at the analysis section go to fields_file",
-            int_field!(params.fields_wheel)),
+            field!(params.fields_wheel)),
         typed_param("contact.table_points", 6, VarType::Integer, Some((5, 100_001)),
             "Lateral wheelset positions of the contact-geometry table over -12..12 mm (default 241, 0.1 mm apart); fewer build the table faster at ExitInitializationMode but locate the contact jumps less well: on a rigid track 61 ran 500 m of the default route, 21 lost contact after 65 m",
-            int_field!(params.contact.table_points)),
+            field!(params.contact.table_points)),
         typed_param("track.flexible", 1, VarType::Boolean, None,
             "true: the flexible track of the paper (rail beams, sleepers, ballast); false: a rigid track",
-            bool_field!(params.track.flexible)),
+            field!(params.track.flexible)),
         typed_param("contact.transient_at_analysis", 2, VarType::Boolean, None,
             "true: transient rolling from rest in steps of one element (the paper's Fig. 13) at the analysis section; false: steady rolling",
-            bool_field!(params.contact.transient_at_analysis)),
+            field!(params.contact.transient_at_analysis)),
         typed_param("contact.worker_thread", 3, VarType::Boolean, None,
             "true: the contact samples are solved on two worker threads (one per wheelset) beside the dynamics (same results, about 1.4 times as fast on two free cores); false: all on the calling thread",
-            bool_field!(params.contact.worker_thread)),
+            field!(params.contact.worker_thread)),
         typed_param("speed_from_input", 4, VarType::Boolean, None,
             "true: the vehicle runs at the input speed_input, which may change at every step (route positions, contact samples and the wear per metre follow the actual speed); false: at the tunable parameter speed",
-            bool_field!(params.speed_from_input)),
+            field!(params.speed_from_input)),
         {
             let mut v = string_param("fields_file", 3,
                 "File the chosen wheel's pressure, traction and stick/slip fields at the analysis section are written to (CSV, or JSON by the .json extension); empty: none",
-                string_field!(params.fields_file));
+                field!(params.fields_file));
             v.non_empty = false;
             v
         },
@@ -604,29 +619,29 @@ fn irregularity_rows() -> Vec<Variable> {
         {
             let mut v = string_param("track.irregularity_spectrum", 10,
                 "Track irregularity spectrum generated along the route (not in the paper): none (default), fra1 .. fra6 (US FRA track classes, 6 the best), german_low, german_high (vertical profile, alignment and cross-level)",
-                string_field!(params.track.irregularity.spectrum));
+                field!(params.track.irregularity.spectrum));
             v.non_empty = true;
             v
         },
         {
             let mut v = string_param("track.irregularity_file", 11,
                 "CSV file of the rails' irregularities (resource name or path): s, left lateral, left vertical, right lateral, right vertical in m (lateral +right, vertical +down; left = the high rail), linear in s, added to a generated spectrum; empty (default): none",
-                string_field!(params.track.irregularity.file));
+                field!(params.track.irregularity.file));
             v.non_empty = false;
             v
         },
         typed_param("track.irregularity_seed", 10, VarType::Integer, Some((0, i32::MAX)),
             "Seed of the random phases of the generated irregularity: the same seed, spectrum, band and route give the same track",
-            int_field!(params.track.irregularity.seed)),
+            field!(params.track.irregularity.seed)),
         real_param("track.irregularity_wavelength_min", 40, Fixed, "m", None, (0.1, 100.0),
             "Shortest wavelength of the generated irregularity (default 1 m)",
-            real_field!(params.track.irregularity.wavelength_min)),
+            field!(params.track.irregularity.wavelength_min)),
         real_param("track.irregularity_wavelength_max", 41, Fixed, "m", None, (1.0, 1000.0),
             "Longest wavelength of the generated irregularity (default 120 m); above the shortest",
-            real_field!(params.track.irregularity.wavelength_max)),
+            field!(params.track.irregularity.wavelength_max)),
         real_param("track.irregularity_scale", 42, Fixed, "1", None, (0.0, 100.0),
             "Factor on the generated irregularity's amplitudes (default 1: the spectrum as published)",
-            real_field!(params.track.irregularity.scale)),
+            field!(params.track.irregularity.scale)),
     ]
 }
 
