@@ -39,6 +39,15 @@ fn bad_values(v: &Variable) -> Vec<f64> {
     ]
 }
 
+/// The logged reason `why` of refusing `bad` for the Real variable `v` names the variable, the
+/// value and the accepted range.
+fn assert_refusal_names(why: &str, v: &Variable, bad: f64) {
+    let range = format!("[{}, {}]", format_real(v.min.unwrap()), format_real(v.max.unwrap()));
+    assert!(why.contains(&format!("'{}'", v.name)), "{why}");
+    assert!(why.contains(&format_real(bad)), "value {bad} not named: {why}");
+    assert!(why.contains(&range), "range {range} not named: {why}");
+}
+
 /// A valid value different from the start value (the range's midpoint, or a quarter).
 fn other_valid(v: &Variable, start: f64) -> f64 {
     // A value 1e-4 of the way from the start value towards a bound: valid on its own and, unlike
@@ -115,7 +124,6 @@ fn every_real_parameter_refuses_nan_inf_and_out_of_range_and_recovers() {
             Some(railwear::model::variables::Value::Real(x)) => x,
             other => panic!("{}: start {other:?}", v.name),
         };
-        let range = format!("[{}, {}]", format_real(v.min.unwrap()), format_real(v.max.unwrap()));
         let previous = other_valid(v, start);
         for state in settable_states(v) {
             for bad in bad_values(v) {
@@ -127,10 +135,7 @@ fn every_real_parameter_refuses_nan_inf_and_out_of_range_and_recovers() {
                     assert_eq!(set_real(c, v.vr, bad), ERR, "{} = {bad} in {state}", v.name);
                     tried += 1;
                     let why = imp.errors();
-                    // The reason names the variable, the value and the accepted range.
-                    assert!(why.contains(&format!("'{}'", v.name)), "{why}");
-                    assert!(why.contains(&format_real(bad)), "value {bad} not named: {why}");
-                    assert!(why.contains(&range), "range {range} not named: {why}");
+                    assert_refusal_names(&why, v, bad);
                     // Previous value intact and readable in the error state (Get* is allowed
                     // there "for debugging", FMI 2.0.4 4.2.4).
                     assert_eq!(get_real(c, v.vr).to_bits(), previous.to_bits(), "{}", v.name);
@@ -285,17 +290,13 @@ fn bad_profile_files_are_refused_at_exit_initialization() {
     std::fs::create_dir_all(&dir).unwrap();
     let mut cases = bad_profile_cases(&dir);
     // Wrong side: a real rail profile as the wheel profile and the other way round.
-    let shared = std::env::var_os("RAILWEAR_SHARED")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"));
-    let profiles = shared.join("reference/profiles");
-    if profiles.is_dir() {
+    if let Some(profiles) = railwear::profile::test_data::reference_dir() {
         let rail = profiles.join("MBench_UIC60_v3.prr").display().to_string();
         let wheel = profiles.join("MBench_S1002_v3.prw").display().to_string();
         cases.push(("wrong side (rail file)".into(), rail, "wheel_profile"));
         cases.push(("wrong side (wheel file)".into(), wheel, "rail_profile"));
     } else {
-        println!("SKIP wrong-side cases: {} absent", profiles.display());
+        println!("SKIP the wrong-side cases");
     }
     let imp = Importer::new();
     for (label, path, param) in &cases {
@@ -393,7 +394,6 @@ fn every_real_input_refuses_nan_inf_and_out_of_range_in_every_state() {
             Some(railwear::model::variables::Value::Real(x)) => x,
             other => panic!("{}: start {other:?}", v.name),
         };
-        let range = format!("[{}, {}]", format_real(v.min.unwrap()), format_real(v.max.unwrap()));
         for state in ["instantiated", "initializationMode", "stepComplete"] {
             // Before initialization the start value (a carbody roll moment of 50 N m at the
             // start can put the default pair's wheelsets on a contact jump of the table, where
@@ -409,9 +409,7 @@ fn every_real_input_refuses_nan_inf_and_out_of_range_in_every_state() {
                     assert_eq!(set_real(c, v.vr, bad), ERR, "{} = {bad} in {state}", v.name);
                     tried += 1;
                     let why = imp.errors();
-                    assert!(why.contains(&format!("'{}'", v.name)), "{why}");
-                    assert!(why.contains(&format_real(bad)), "value {bad} not named: {why}");
-                    assert!(why.contains(&range), "range {range} not named: {why}");
+                    assert_refusal_names(&why, v, bad);
                     assert_eq!(get_real(c, v.vr).to_bits(), previous.to_bits(), "{}", v.name);
                     assert_eq!(fmi2SetFMUstate(c, saved), OK);
                 }

@@ -555,7 +555,7 @@ fn yawed_contact_is_the_closest_point() {
 /// wheel at 6 mm: 0.333 vs 0.303).
 #[test]
 fn en15302_reference_conicities() {
-    let Some(dir) = crate::profile::tests::reference_dir() else { return };
+    let Some(dir) = crate::profile::test_data::reference_dir() else { return };
     let rail = crate::profile::readers::read_profile(&dir.join("SUIC519A.dat"), ProfileKind::Rail)
         .unwrap();
     // (wheel file, [(amplitude mm, reference tan γe)]).
@@ -706,7 +706,7 @@ fn gap_grid_for_known_geometry() {
 /// the gauge / top placement.
 #[test]
 fn cant_matches_pre_inclined_rail_file() {
-    let Some(dir) = crate::profile::tests::reference_dir() else { return };
+    let Some(dir) = crate::profile::test_data::reference_dir() else { return };
     let file =
         crate::profile::readers::read_profile(&dir.join("MBench_UIC60_v3.prr"), ProfileKind::Rail)
             .unwrap();

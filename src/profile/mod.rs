@@ -456,5 +456,31 @@ pub fn resolve(name: &str, kind: ProfileKind) -> Result<Profile, ProfileError> {
     }
 }
 
+/// The reference profiles outside the repository for the tests (the unit tests, and those in
+/// `tests/` through the `test-support` feature); not in the shipped library.
+#[cfg(any(test, feature = "test-support"))]
+#[doc(hidden)]
+pub mod test_data {
+    use std::path::{Path, PathBuf};
+
+    /// `$RAILWEAR_SHARED/reference/profiles` (by default the `shared` directory beside the
+    /// repository), None with a SKIP message if absent: the one place the tests look for it.
+    pub fn reference_dir() -> Option<PathBuf> {
+        let shared = std::env::var("RAILWEAR_SHARED")
+            .map(PathBuf::from)
+            .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"));
+        let dir = shared.join("reference/profiles");
+        if dir.is_dir() {
+            Some(dir)
+        } else {
+            println!(
+                "SKIP: reference profiles not found at {} (set RAILWEAR_SHARED)",
+                dir.display()
+            );
+            None
+        }
+    }
+}
+
 #[cfg(test)]
 pub(crate) mod tests;

@@ -3,22 +3,9 @@
 
 use super::readers::read_profile;
 use super::standard::{rail_60e1, s1002, s1002_f, shipped};
+use super::test_data::reference_dir;
 use super::*;
 use std::path::{Path, PathBuf};
-
-/// `../shared/reference/profiles` (or `$RAILWEAR_SHARED/reference/profiles`), None if absent.
-pub(crate) fn reference_dir() -> Option<PathBuf> {
-    let shared = std::env::var("RAILWEAR_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared"));
-    let dir = shared.join("reference/profiles");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        println!("SKIP: reference profiles not found at {} (set RAILWEAR_SHARED)", dir.display());
-        None
-    }
-}
 
 fn temp_file(name: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("railwear-profile-tests-{}", std::process::id()));

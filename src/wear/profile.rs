@@ -258,9 +258,9 @@ mod tests {
 
     /// Reads the `y z` rows (mm) between `point.begin` and `point.end` of a SIMPACK profile,
     /// in metres; None (test skipped, with the message of
-    /// [`crate::profile::tests::reference_dir`]) when the reference profiles are absent.
+    /// [`crate::profile::test_data::reference_dir`]) when the reference profiles are absent.
     fn reference_rail() -> Option<Vec<P>> {
-        let path = crate::profile::tests::reference_dir()?.join("MBench_UIC60_v3.prr");
+        let path = crate::profile::test_data::reference_dir()?.join("MBench_UIC60_v3.prr");
         let text =
             std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         let mut inside = false;
