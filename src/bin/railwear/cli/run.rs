@@ -371,13 +371,22 @@ pub fn run(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// One row of the summary table: the label in 44 columns, then each cell right-aligned in 12.
+fn table_row(label: &str, cells: impl IntoIterator<Item = String>) -> String {
+    let mut r = format!("{label:<44}");
+    for c in cells {
+        r.push_str(&format!("{c:>12}"));
+    }
+    r
+}
+
 /// A summary like the paper's Table 1 at the analysis section (rows as in the paper, columns
 /// wheels 1..4, then wheelsets and rails).
 pub fn table(p: &CurvingParams, o: &CurvingOutputs) -> String {
     let w = &o.wheels_at_analysis;
     let d = &o.dynamics_at_analysis;
-    let mut s = format!(
-        "Analysis section s = {:.1} m: v = {:.0} km/h, h = {:.0} mm, rail cant 1:{:.0}, R = {:.0} m; passes {} (real {:.3})\n",
+    let mut lines = vec![format!(
+        "Analysis section s = {:.1} m: v = {:.0} km/h, h = {:.0} mm, rail cant 1:{:.0}, R = {:.0} m; passes {} (real {:.3})",
         p.analysis_position(),
         p.dynamics.solver.speed * 3.6,
         p.dynamics.route.superelevation * 1e3,
@@ -385,70 +394,45 @@ pub fn table(p: &CurvingParams, o: &CurvingOutputs) -> String {
         p.dynamics.route.radius,
         o.passes,
         o.real_passes
-    );
-    s.push_str(&format!(
-        "{:<44}{:>12}{:>12}{:>12}{:>12}\n",
-        "", "wheel 1", "wheel 2", "wheel 3", "wheel 4"
-    ));
-    let row = |name: &str, f: &dyn Fn(usize) -> f64, fmt: &dyn Fn(f64) -> String| {
-        let mut r = format!("{name:<44}");
-        for k in 0..4 {
-            r.push_str(&format!("{:>12}", fmt(f(k))));
-        }
-        r.push('\n');
-        r
-    };
+    )];
+    let header = |names: &[&str]| table_row("", names.iter().map(|n| n.to_string()));
+    lines.push(header(&["wheel 1", "wheel 2", "wheel 3", "wheel 4"]));
     let f1 = |v: f64| format!("{v:.1}");
     let f3 = |v: f64| format!("{v:.3}");
     let e = |v: f64| format!("{v:.3e}");
-    s += &row("Normal load (kN)", &|k| w[k].normal_load * 1e-3, &f1);
-    s += &row("Vertical load, dynamics (kN)", &|k| d.wheels[k].vertical_load * 1e-3, &f1);
-    s += &row("Lateral creep force (kN)", &|k| w[k].creep_force_lat * 1e-3, &f1);
-    s += &row("Longitudinal creep force (kN)", &|k| w[k].creep_force_long * 1e-3, &f1);
-    s += &row("Maximum normal pressure (MPa)", &|k| w[k].max_pressure * 1e-6, &f1);
-    s += &row("Maximum lateral traction (MPa)", &|k| w[k].max_traction_lat * 1e-6, &f1);
-    s += &row("Maximum longitudinal traction (MPa)", &|k| w[k].max_traction_long * 1e-6, &f1);
-    s += &row("Contact / stick / slip area (mm2)", &|k| w[k].contact_area * 1e6, &f1);
-    s += &row("  stick area (mm2)", &|k| w[k].stick_area * 1e6, &f1);
-    s += &row("  slip area (mm2)", &|k| w[k].slip_area * 1e6, &f1);
-    s += &row("Contact angle (rad)", &|k| w[k].contact_angle, &f3);
-    s += &row("Contact position on the rail (mm)", &|k| w[k].rail_y * 1e3, &f1);
-    s += &row("Wear volume, last pass (mm3/mm)", &|k| o.wear_volume_at_analysis[k] * 1e6, &e);
-    s.push_str(&format!("{:<44}{:>12}{:>12}\n", "", "wheelset 1", "wheelset 2"));
+    // A row of the four wheels, or of the two wheelsets or rails: `f(k)` shown by `fmt`.
+    let row = |name: &str, n: usize, f: &dyn Fn(usize) -> f64, fmt: &dyn Fn(f64) -> String| {
+        table_row(name, (0..n).map(|k| fmt(f(k))))
+    };
+    let wheel =
+        |name: &str, f: &dyn Fn(usize) -> f64, fmt: &dyn Fn(f64) -> String| row(name, 4, f, fmt);
+    lines.extend([
+        wheel("Normal load (kN)", &|k| w[k].normal_load * 1e-3, &f1),
+        wheel("Vertical load, dynamics (kN)", &|k| d.wheels[k].vertical_load * 1e-3, &f1),
+        wheel("Lateral creep force (kN)", &|k| w[k].creep_force_lat * 1e-3, &f1),
+        wheel("Longitudinal creep force (kN)", &|k| w[k].creep_force_long * 1e-3, &f1),
+        wheel("Maximum normal pressure (MPa)", &|k| w[k].max_pressure * 1e-6, &f1),
+        wheel("Maximum lateral traction (MPa)", &|k| w[k].max_traction_lat * 1e-6, &f1),
+        wheel("Maximum longitudinal traction (MPa)", &|k| w[k].max_traction_long * 1e-6, &f1),
+        wheel("Contact / stick / slip area (mm2)", &|k| w[k].contact_area * 1e6, &f1),
+        wheel("  stick area (mm2)", &|k| w[k].stick_area * 1e6, &f1),
+        wheel("  slip area (mm2)", &|k| w[k].slip_area * 1e6, &f1),
+        wheel("Contact angle (rad)", &|k| w[k].contact_angle, &f3),
+        wheel("Contact position on the rail (mm)", &|k| w[k].rail_y * 1e3, &f1),
+        wheel("Wear volume, last pass (mm3/mm)", &|k| o.wear_volume_at_analysis[k] * 1e6, &e),
+    ]);
     let ws = &o.wheelsets_at_analysis;
-    s.push_str(&format!(
-        "{:<44}{:>12.3}{:>12.3}\n",
-        "Wheelset lateral displacement (mm)",
-        ws[0].lateral * 1e3,
-        ws[1].lateral * 1e3
-    ));
-    s.push_str(&format!(
-        "{:<44}{:>12.3}{:>12.3}\n",
-        "Wheelset attack angle (deg)",
-        ws[0].attack_angle.to_degrees(),
-        ws[1].attack_angle.to_degrees()
-    ));
-    s.push_str(&format!("{:<44}{:>12}{:>12}\n", "", "left/high", "right/low"));
     let r = &o.rails;
-    s.push_str(&format!(
-        "{:<44}{:>12.3e}{:>12.3e}\n",
-        "Worn area, analysis section (mm2)",
-        r[0].worn_area * 1e6,
-        r[1].worn_area * 1e6
-    ));
-    s.push_str(&format!(
-        "{:<44}{:>12.3e}{:>12.3e}\n",
-        "Largest wear depth (mm)",
-        r[0].max_depth * 1e3,
-        r[1].max_depth * 1e3
-    ));
-    s.push_str(&format!(
-        "{:<44}{:>12.3e}{:>12.3e}",
-        "Cumulative wear volume (mm3)",
-        r[0].cumulative_volume * 1e9,
-        r[1].cumulative_volume * 1e9
-    ));
-    s
+    lines.extend([
+        header(&["wheelset 1", "wheelset 2"]),
+        row("Wheelset lateral displacement (mm)", 2, &|i| ws[i].lateral * 1e3, &f3),
+        row("Wheelset attack angle (deg)", 2, &|i| ws[i].attack_angle.to_degrees(), &f3),
+        header(&["left/high", "right/low"]),
+        row("Worn area, analysis section (mm2)", 2, &|i| r[i].worn_area * 1e6, &e),
+        row("Largest wear depth (mm)", 2, &|i| r[i].max_depth * 1e3, &e),
+        row("Cumulative wear volume (mm3)", 2, &|i| r[i].cumulative_volume * 1e9, &e),
+    ]);
+    lines.join("\n")
 }
 
 #[cfg(test)]
