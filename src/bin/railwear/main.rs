@@ -1,6 +1,8 @@
 //! The `railwear` command-line binary: the calculators of [`cli`] over the library (they are not
 //! part of the library, so the FMU's shared library does not carry them).
 
+#![deny(unsafe_code)]
+
 mod cli;
 
 fn main() {

@@ -10,6 +10,8 @@
 //!    `binaries/linux64/RailWear.so`, `binaries/win64/RailWear.dll`, `resources/` and
 //!    `documentation/index.html` (deflate, forward slashes).
 
+#![deny(unsafe_code)]
+
 mod pe;
 mod win64;
 
