@@ -524,7 +524,7 @@ fn cli_never_hangs_panics_or_rambles() {
             }
         }
     }
-    // Fixed cases: the ones.
+    // Fixed cases: bad values and the start of their messages.
     let fixed: &[(&[&str], &str)] = &[
         (&["run", "--speed", "0"], "error: run: --speed 0 km/h is outside 0.36 to 360 km/h"),
         (&["run", "--speed", "-5"], "error: run: --speed -5 km/h is outside 0.36 to 360 km/h"),

@@ -159,7 +159,7 @@ fn balance_speed_equal_loads() {
     assert!(rigid_shift(&p).abs() < 5e-3 * p.static_wheel_load());
 }
 
-/// Balance speed sqrt(g R h / s) in the circle, the check as stated: left and right
+/// Balance speed sqrt(g R h / s) in the circle, the check as the task states it: left and right
 /// loads (wheels 1 + 3 against 2 + 4) equal within 2 % of their mean. It holds where its
 /// premise does, that the contacts stay at +-s_c / 2 in the track frame: a pure cone
 /// (`tread_radius` 0) touches the crown where the crown's slope equals the cone's, a point

@@ -98,7 +98,7 @@ fn real_static_equilibrium_on_tangent() {
     }
 }
 
-/// Balance speed sqrt(g R h / s) in the circle, each cant. The check, left and right
+/// Balance speed sqrt(g R h / s) in the circle, each cant. The task's check, left and right
 /// loads (wheels 1 + 3 against 2 + 4) equal within 2 % of their mean, is NOT met by the real
 /// geometry: the figures are printed (|L - R| / mean = 3.8 % at 1:40, 3.9 % at 1:30, 3.5 % at
 /// 1:20). The frame load has no roll moment there (`tests::balance_speed_equal_loads`); the
@@ -140,7 +140,7 @@ fn real_balance_speed_loads() {
             .map(|k| o.wheelsets[k / 2].lateral + o.wheels[k].contact_arm_y - side_sign(k % 2) * b)
             .collect();
         println!(
-            "cant 1:{cant}: balance speed {:.2} m/s: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4} (issue's limit 0.02); moment balance expects {expect:.0} N; contacts' shifts from +-s_c/2 {:.1?} mm",
+            "cant 1:{cant}: balance speed {:.2} m/s: left {l:.0} N, right {r:.0} N, |L - R| / mean = {:.4} (the task's limit 0.02); moment balance expects {expect:.0} N; contacts' shifts from +-s_c/2 {:.1?} mm",
             p.solver.speed,
             (l - r).abs() / mean,
             shifts.iter().map(|d| d * 1e3).collect::<Vec<_>>()

@@ -1,7 +1,8 @@
 //! Tests of the search at the actual roll and of the table with search.
 
 use super::*;
-use crate::geometry::tests::{approaches, largest_relative_step, standard_model, vertical_support};
+use crate::geometry::flange_tests::{approaches, largest_relative_step, vertical_support};
+use crate::geometry::tests::standard_model;
 use crate::geometry::{LEFT, RIGHT};
 
 fn model(cant_n: f64) -> WheelsetGeometryModel {

@@ -28,6 +28,8 @@
 //! ```
 
 pub mod conicity;
+#[cfg(test)]
+mod flange_tests;
 pub mod hybrid;
 pub mod placement;
 pub mod search;

@@ -323,11 +323,12 @@ fn lateral_and_torsion_deflections_match_elastic_foundation_solutions() {
     );
     assert!((m.roll / th_ref - 1.0).abs() < 0.10);
 }
+
 /// Modal convergence of the rail's torsion under a concentrated moment (slow: the rotation
 /// has kinks at the load and at the discrete supports, so the modal series converges like a
 /// 1/k^2 Fourier series). Run with `cargo test --release --lib track:: -- --ignored`.
 #[test]
-#[ignore]
+#[ignore = "modal convergence study of the rail torsion up to 960 modes (slow): see this doc comment"]
 fn torsion_modal_convergence_study() {
     let mut last = 0.0;
     let mut th_ref = 0.0;

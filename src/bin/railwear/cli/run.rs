@@ -450,7 +450,7 @@ mod tests {
         }
     }
 
-    /// The message of the issue: option, value and range in the option's unit, one line.
+    /// The refusal names the option, the value and the range in the option's unit, one line.
     #[test]
     fn speed_out_of_range_speaks_km_h() {
         assert_eq!(err("--speed -5"), "run: --speed -5 km/h is outside 0.36 to 360 km/h");
