@@ -429,7 +429,7 @@ pub fn per_index(
 }
 
 /// The type of a model field a row reads and writes, as an FMI value: `f64` Real, `i32`
-/// Integer, `bool` Boolean, `String` String. [`field!`] picks the conversion by the field's type.
+/// Integer, `bool` Boolean, `String` String. `field!` picks the conversion by the field's type.
 trait FieldValue: Sized {
     fn to_value(&self) -> Value;
     /// The field's value from `v`, None for a value of another type.
@@ -485,7 +485,7 @@ impl FieldValue for String {
 }
 
 /// Getter and setter of a field of the model (Real, Integer, Boolean or String by the field's
-/// type, [`FieldValue`]), as fn pointers.
+/// type, `FieldValue`), as fn pointers.
 macro_rules! field {
     ($($f:ident).+) => {
         (
