@@ -70,8 +70,12 @@ fn main() {
         Ok("ElementCentre") => SpinSlipPoint::ElementCentre,
         Ok("HalfStep") => SpinSlipPoint::HalfStep,
         Ok("ThreePoint") => SpinSlipPoint::ThreePoint,
+        Ok("ThreePointCutEdges") => SpinSlipPoint::ThreePointCutEdges,
         Ok("SixthStep") | Err(_) => SpinSlipPoint::SixthStep,
-        Ok(other) => panic!("CONTACT_BENCH_SPIN_SLIP={other}: ElementCentre, SixthStep, HalfStep"),
+        Ok(other) => panic!(
+            "CONTACT_BENCH_SPIN_SLIP={other}: ElementCentre, SixthStep, HalfStep, ThreePoint, \
+             ThreePointCutEdges"
+        ),
     };
     let newton = TangentialOptions { spin_slip, ..Default::default() };
     println!("spin term of the rigid slip at {spin_slip:?}");

@@ -38,6 +38,7 @@
 //! Speed: the measured solve times, where the time goes and what was tried are in
 //! docs/performance.md, section Rolling contact.
 
+mod cut_edges;
 pub mod fft;
 pub mod hertz;
 pub mod influence;
@@ -248,6 +249,10 @@ impl ContactSolver {
     }
 }
 
+#[cfg(test)]
+mod cut_edges_study;
+#[cfg(test)]
+mod cut_edges_tests;
 #[cfg(test)]
 mod spin_tests;
 #[cfg(test)]

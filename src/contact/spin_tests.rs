@@ -4,27 +4,28 @@
 
 use super::*;
 
-const STEEL: Material = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
+pub(super) const STEEL: Material = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
 
 /// Side of the study's square grid (m): the paper's 21 elements of 0.8 mm.
 const EXTENT: f64 = 21.0 * 0.8e-3;
 
 /// A Hertzian patch of the study: gap a1 x^2 + b1 y^2 (1/m) under `load` (N).
 #[derive(Clone, Copy, Debug)]
-struct Patch {
-    name: &'static str,
-    a1: f64,
-    b1: f64,
-    load: f64,
+pub(super) struct Patch {
+    pub(super) name: &'static str,
+    pub(super) a1: f64,
+    pub(super) b1: f64,
+    pub(super) load: f64,
 }
 
 /// The paper's case (R460 wheel on an R300 crown, 70 kN: a = 6.36, b = 4.78 mm, about 16 x 12
 /// elements of 0.8 mm) and a circle of about the same size (a = 6.01 mm).
-const ELLIPSE: Patch = Patch { name: "ellipse", a1: 1.0 / 0.92, b1: 1.0 / 0.6, load: 70e3 };
-const CIRCLE: Patch = Patch { name: "circle", a1: 1.05, b1: 1.05, load: 70e3 };
+pub(super) const ELLIPSE: Patch =
+    Patch { name: "ellipse", a1: 1.0 / 0.92, b1: 1.0 / 0.6, load: 70e3 };
+pub(super) const CIRCLE: Patch = Patch { name: "circle", a1: 1.05, b1: 1.05, load: 70e3 };
 
 /// Solver and normal solution of `patch` on n x n elements over the fixed extent.
-fn normal_on(patch: Patch, n: usize, m: Material) -> (ContactSolver, NormalSolution) {
+pub(super) fn normal_on(patch: Patch, n: usize, m: Material) -> (ContactSolver, NormalSolution) {
     let d = EXTENT / n as f64;
     let grid = Grid { nx: n, ny: n, dx: d, dy: d };
     let mut s = ContactSolver::new(grid, m).unwrap();
@@ -174,9 +175,9 @@ fn spin_anisotropic_refinement_study() {
 
 /// Kalker's creepage coefficients (Kalker 1990, Table E.3; nu = 0.25, a/b = 1), from his
 /// linear theory (no grid): the independent reference of the small-spin regime.
-const C22_025: f64 = 3.67;
-const C23_025: f64 = 1.47;
-const KALKER_MATERIAL: Material = Material { shear_modulus: 8.0e10, poisson: 0.25 };
+pub(super) const C22_025: f64 = 3.67;
+pub(super) const C23_025: f64 = 1.47;
+pub(super) const KALKER_MATERIAL: Material = Material { shear_modulus: 8.0e10, poisson: 0.25 };
 
 /// Linear-regime coefficients (C22, C23) of the circle on n x n elements over the extent, with
 /// the spin term at `point`: Fy = -G c^2 (C22 eta + c C23 phi) at creepages so small that the
@@ -210,7 +211,7 @@ fn kalker_c23_study() {
 }
 
 /// The paper's grid: 21 x 21 elements of 0.8 mm.
-const PAPER_N: usize = 21;
+pub(super) const PAPER_N: usize = 21;
 
 #[test]
 fn pure_spin_gives_no_longitudinal_force_by_symmetry() {
@@ -420,7 +421,7 @@ fn spin_lattice_study() {
 /// and in the ellipse's combined case (its Fx error 0.53 %); see
 /// `docs/physics/spin-discretisation.md`.
 #[rustfmt::skip]
-const CONVERGED: [(Patch, f64, f64, f64, [f64; 2], f64); 16] = [
+pub(super) const CONVERGED: [(Patch, f64, f64, f64, [f64; 2], f64); 16] = [
     (CIRCLE, 0.0, -5e-4, 0.3, [0.0, -0.13408], 0.005),
     (CIRCLE, 0.0, 0.0, 0.02, [0.0, -0.02490], 0.005),
     (CIRCLE, 0.0, 0.0, 0.1, [0.0, -0.12360], 0.005),

@@ -60,6 +60,11 @@ pub enum SpinSlipPoint {
     /// and Coulomb's law all at the element centre (steady rolling only; see
     /// [`three_point_kernel`]).
     ThreePoint,
+    /// [`SpinSlipPoint::ThreePoint`] with each row's first and last element cut at the contact
+    /// edge estimated from the pressure (p^2 quadratic in x along the row), the leading
+    /// element's transport difference taken over its distance to that edge (steady rolling
+    /// only, f = f'; a dense solve, meant for the paper's grid: `cut_edges.rs`).
+    ThreePointCutEdges,
 }
 
 impl SpinSlipPoint {
@@ -69,13 +74,18 @@ impl SpinSlipPoint {
             SpinSlipPoint::SixthStep => 1.0 / 6.0,
             SpinSlipPoint::ElementCentre => 0.0,
             SpinSlipPoint::HalfStep => 0.5,
-            SpinSlipPoint::ThreePoint => 0.0,
+            SpinSlipPoint::ThreePoint | SpinSlipPoint::ThreePointCutEdges => 0.0,
         }
     }
 
     /// Whether the transport difference is the three-point one (steady rolling).
     pub fn three_point(self) -> bool {
         self == SpinSlipPoint::ThreePoint
+    }
+
+    /// Whether the discretisation exists for steady rolling only (the three-point ones).
+    pub fn steady_only(self) -> bool {
+        matches!(self, SpinSlipPoint::ThreePoint | SpinSlipPoint::ThreePointCutEdges)
     }
 }
 

@@ -1097,6 +1097,11 @@ impl ContactSolver {
             }
         }
         let (s1, s2, step_length, sweeps, products, steps) = match rolling.mode {
+            RollingMode::Steady if opts.spin_slip == SpinSlipPoint::ThreePointCutEdges => {
+                return super::cut_edges::solve(
+                    self, normal, creepage, friction, rolling, warm, opts,
+                );
+            }
             RollingMode::Steady => {
                 let three = opts.spin_slip.three_point();
                 if three {
@@ -1118,12 +1123,12 @@ impl ContactSolver {
                     solve_step(k, conv, &step, p, &mut stick, opts, inv)?;
                 (s1, s2, g.dx, sweeps, products, 1)
             }
-            RollingMode::Transient { .. } if opts.spin_slip.three_point() => {
-                return Err(ContactError::BadInput(
-                    "tangential options: spin_slip = ThreePoint is a steady-rolling \
-                     discretisation; transient rolling takes SixthStep, ElementCentre or HalfStep"
-                        .to_string(),
-                ));
+            RollingMode::Transient { .. } if opts.spin_slip.steady_only() => {
+                return Err(ContactError::BadInput(format!(
+                    "tangential options: spin_slip = {:?} is a steady-rolling discretisation; \
+                     transient rolling takes SixthStep, ElementCentre or HalfStep",
+                    opts.spin_slip
+                )));
             }
             RollingMode::Transient { steps, step_length } => {
                 self.shifted_kernels(step_length);
