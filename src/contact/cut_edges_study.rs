@@ -1,4 +1,9 @@
-//! Scratch diagnostics (leading edge).
+//! The study behind `cut_edges.rs` (ignored tests; `docs/physics/spin-discretisation.md`,
+//! section "Cut edge elements"): where on the paper's grid the spin error sits
+//! (`column_error_diagnostic`), the leading-edge variants tried (`leading_edge_variants`, on a
+//! dense solver of its own with every variant as a switch, checked against the model's solver),
+//! and the chosen one on cases outside the 16 of its choice (`cut_edges_*_check`). Run with
+//! `cargo test --release --lib cut_edges_ -- --ignored --nocapture` (about three minutes).
 use super::*;
 
 const STEEL: Material = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
@@ -26,7 +31,7 @@ fn solve(
 }
 
 #[test]
-#[ignore]
+#[ignore = "per-column and per-row Fy error of 21 x 21 against 168 x 168 (seconds)"]
 fn column_error_diagnostic() {
     let patches = [("ellipse", 1.0 / 0.92, 1.0 / 0.6), ("circle", 1.05, 1.05)];
     for (name, a1, b1) in patches {
@@ -115,7 +120,6 @@ struct Variant {
 }
 
 struct Cell {
-    e: usize,
     xc: f64,
     y: f64,
     src_c: f64,
@@ -204,16 +208,8 @@ fn row_edges(
     }
 }
 
-/// Dense steady solve of variant `v`; returns (Fx, Fy, Mz) in N, N m.
-fn dense_solve(
-    g: &Grid,
-    m: &Material,
-    p3: &[f64],
-    c: Creepage,
-    f: f64,
-    v: Variant,
-    ab: (f64, f64),
-) -> (f64, f64, f64, usize) {
+/// The cells of variant `v` on the contact of `p3` (each row one run of elements).
+fn study_cells(g: &Grid, p3: &[f64], f: f64, v: Variant, ab: (f64, f64)) -> Vec<Cell> {
     let dx = g.dx;
     let a0 = g.element_area();
     let mut cells: Vec<Cell> = Vec::new();
@@ -270,7 +266,6 @@ fn dense_solve(
             }
             let bound = f * p3[e] * a0 / area;
             cells.push(Cell {
-                e,
                 xc,
                 y: g.y(j),
                 src_c: (l + r) / 2.0,
@@ -283,6 +278,21 @@ fn dense_solve(
             });
         }
     }
+    cells
+}
+
+/// Dense steady solve of variant `v`; returns (Fx, Fy, Mz) in N, N m, and Newton iterations.
+fn dense_solve(
+    g: &Grid,
+    m: &Material,
+    p3: &[f64],
+    c: Creepage,
+    f: f64,
+    v: Variant,
+    ab: (f64, f64),
+) -> (f64, f64, f64, usize) {
+    let dx = g.dx;
+    let cells = study_cells(g, p3, f, v, ab);
     let n = cells.len();
     // M: 2n x 2n, s = w + M p
     let mut mm = vec![0.0; 4 * n * n];
@@ -329,34 +339,12 @@ fn dense_solve(
         fx += p[2 * a] * ci.area;
         fy += p[2 * a + 1] * ci.area;
         mz += (ci.src_c * p[2 * a + 1] - ci.y * p[2 * a]) * ci.area;
-        let _ = ci.e;
     }
     (fx, fy, mz, sweeps)
 }
 
-type Case = (&'static str, f64, f64, f64, [f64; 2]);
-#[rustfmt::skip]
-const CONV: [Case; 16] = [
-    ("circle", 0.0, -5e-4, 0.3, [0.0, -0.13408]),
-    ("circle", 0.0, 0.0, 0.02, [0.0, -0.02490]),
-    ("circle", 0.0, 0.0, 0.1, [0.0, -0.12360]),
-    ("circle", 0.0, 0.0, 0.3, [0.0, -0.35326]),
-    ("circle", 0.0, 0.0, 1.0, [0.0, -0.55784]),
-    ("circle", 0.0, 0.0, 3.0, [0.0, -0.28791]),
-    ("circle", 0.0, 1e-3, 1.0, [0.0, -0.67683]),
-    ("circle", 3e-3, 1e-3, 1.0, [-0.51452, -0.59047]),
-    ("ellipse", 0.0, -5e-4, 0.3, [0.0, -0.13635]),
-    ("ellipse", 0.0, 0.0, 0.02, [0.0, -0.02418]),
-    ("ellipse", 0.0, 0.0, 0.1, [0.0, -0.12031]),
-    ("ellipse", 0.0, 0.0, 0.3, [0.0, -0.35088]),
-    ("ellipse", 0.0, 0.0, 1.0, [0.0, -0.63269]),
-    ("ellipse", 0.0, 0.0, 3.0, [0.0, -0.34183]),
-    ("ellipse", 0.0, 1e-3, 1.0, [0.0, -0.74252]),
-    ("ellipse", 3e-3, 1e-3, 1.0, [-0.56051, -0.62271]),
-];
-
 #[test]
-#[ignore]
+#[ignore = "the leading-edge variants on the 16 spin cases (a minute)"]
 fn leading_edge_variants() {
     let base2 = Variant {
         three: false,
@@ -424,8 +412,8 @@ fn leading_edge_variants() {
     for (vn, v) in &vs {
         let (mut sq, mut worst, mut within, mut worstx) = (0.0, 0.0f64, 0, 0.0f64);
         let mut line = String::new();
-        for (pn, xi, eta, phi, r) in CONV {
-            let (_, s, nrm, ab) = setups.iter().find(|x| x.0 == pn).unwrap();
+        for (patch, xi, eta, phi, r, _) in super::spin_tests::CONVERGED {
+            let (_, s, nrm, ab) = setups.iter().find(|x| x.0 == patch.name).unwrap();
             let c = Creepage { longitudinal: xi, lateral: eta, spin: phi };
             let d = dense_solve(s.grid(), &STEEL, &nrm.pressure, c, 0.3, *v, *ab);
             let ey = 100.0 * (d.1 / 21e3 - r[1]);
@@ -536,10 +524,9 @@ const BEST: Variant = Variant {
 };
 
 #[test]
-#[ignore]
-fn leading_edge_validation() {
+#[ignore = "all-stick coefficients of the chosen variant on 21 x 21 (seconds)"]
+fn cut_edges_kalker_check() {
     let f = 0.3;
-    // (c) all stick, Kalker's C22 / C23 (nu 0.25, circle)
     {
         let km = Material { shear_modulus: 8.0e10, poisson: 0.25 };
         let d = EXTENT / 21.0;
@@ -588,7 +575,13 @@ fn leading_edge_validation() {
             -fy23 / (g * c.powi(3) * tiny / c)
         );
     }
-    // (b) cases without spin, against ThreePoint 2 F(168) - F(84)
+}
+
+#[test]
+#[ignore = "cases without spin against the fine grids (a minute)"]
+fn cut_edges_no_spin_check() {
+    let f = 0.3;
+    // Reference: three-point 2 F(168) - F(84).
     println!("nospin,patch,xi,eta,sixth21,cut21,three84,three168,ref");
     for (name, a1, b1) in [("circle", 1.05, 1.05), ("ellipse", 1.0 / 0.92, 1.0 / 0.6)] {
         let hz = Hertz::solve(a1, b1, 70e3, STEEL.combined_modulus()).unwrap();
@@ -616,7 +609,13 @@ fn leading_edge_validation() {
             );
         }
     }
-    // (a) lattice sweep
+}
+
+#[test]
+#[ignore = "the paper's grid over patch sizes, 60-80 kN (two minutes)"]
+fn cut_edges_lattice_check() {
+    let f = 0.3;
+    // Reference per load: three-point 2 F(168) - F(84), as `spin_lattice_study`.
     println!("lattice,patch,load,eta,phi,sixth21,three21,cut21,ref");
     let (mut sq, mut sq6, mut sq3, mut cnt, mut worst) = (0.0, 0.0, 0.0, 0, 0.0f64);
     for (name, a1, b1) in [("circle", 1.05, 1.05), ("ellipse", 1.0 / 0.92, 1.0 / 0.6)] {

@@ -10,6 +10,8 @@
 //! - [`hertz`]: the analytic Hertz solution (the reference of the tests, and grid sizing).
 //! - [`normal`]: the normal problem (eqs. 4-6 with eq. 5's wear term), Polonsky-Keer CG.
 //! - [`steady_slip`]: the rigid slip of a rolling step, its spin term at x + dq/6 (CONTACT's).
+//! - `cut_edges`: a study option of steady rolling, each row's end elements cut at the
+//!   pressure's edge (`SpinSlipPoint::ThreePointCutEdges`; dense, for the paper's grid).
 //! - [`tangential`]: steady and transient rolling (eqs. 6-8): by default the active-set Newton
 //!   method of `newton.rs` (GMRES with FFT products, line-Jacobi preconditioner); the line
 //!   Gauss-Seidel with the friction disc projection as option, fallback and for f > f'.

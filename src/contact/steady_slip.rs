@@ -37,6 +37,12 @@
 //! partial slip at moderate spin is dominated by where the discrete leading edge falls within
 //! an element (up to 3 % f N), so it does not meet 0.5 % f N in every case and is not the
 //! default (the doc above, section "The three-point transport difference").
+//!
+//! [`SpinSlipPoint::ThreePointCutEdges`] (steady rolling, f = f', a study option) adds to it
+//! each row's end elements cut at the contact edge estimated from the pressure, and the
+//! leading element's difference over its distance to that edge (`cut_edges.rs`): all 16 spin
+//! cases of the paper's grid within 0.5 % f N (Fy RMS 0.27 %), but not every patch size (the
+//! doc's lattice check: RMS 0.40 %, largest 1.1 %), and a dense solve.
 
 use super::influence::Kernels;
 use super::tangential::Creepage;
