@@ -44,9 +44,9 @@ fn column_error_diagnostic() {
             let fnrm = 0.3 * load;
             let af = sf.grid().element_area();
             let ac = sc.grid().element_area();
-            let mut fine_col = vec![0.0; 21];
-            let mut fine_row = vec![0.0; 21];
-            let mut fine_p = vec![0.0; 21];
+            let mut fine_col = [0.0; 21];
+            let mut fine_row = [0.0; 21];
+            let mut fine_p = [0.0; 21];
             for j in 0..168 {
                 for i in 0..168 {
                     fine_col[i / 8] += tf.py[j * 168 + i] * af / fnrm;
@@ -84,13 +84,10 @@ fn column_error_diagnostic() {
                     }
                 }
                 let mut rows = String::new();
-                for j in 0..21 {
-                    let mut r = 0.0;
-                    for i in 0..21 {
-                        r += t.py[j * 21 + i] * ac / fnrm;
-                    }
-                    if r != 0.0 || fine_row[j] != 0.0 {
-                        rows += &format!(" {j}:{:+.4}", r - fine_row[j]);
+                for (j, fine) in fine_row.iter().enumerate() {
+                    let r: f64 = t.py[j * 21..(j + 1) * 21].iter().sum::<f64>() * ac / fnrm;
+                    if r != 0.0 || *fine != 0.0 {
+                        rows += &format!(" {j}:{:+.4}", r - fine);
                     }
                 }
                 println!(" row diffs:{rows}");
