@@ -12,6 +12,8 @@
 //!   window sizes, the convolver cache.
 //! - [`normal`]: the normal problem (eqs. 4-6 with eq. 5's wear term), Polonsky-Keer CG.
 //! - [`steady_slip`]: the rigid slip of a rolling step, its spin term at x + dq/6 (CONTACT's).
+//! - `cut_edges`: a study option of steady rolling, each row's end elements cut at the
+//!   pressure's edge (`SpinSlipPoint::ThreePointCutEdges`; dense, for the paper's grid).
 //! - [`tangential`]: steady and transient rolling (eqs. 6-8): by default the active-set Newton
 //!   method of `newton.rs` (GMRES with FFT products in `newton/gmres.rs`, line-Jacobi
 //!   preconditioner in `newton/line_blocks.rs`); the line Gauss-Seidel with the friction disc
@@ -42,6 +44,7 @@
 //! Speed: the measured solve times, where the time goes and what was tried are in
 //! docs/performance.md, section Rolling contact.
 
+mod cut_edges;
 pub mod fft;
 pub mod hertz;
 pub mod influence;
@@ -255,6 +258,10 @@ impl ContactSolver {
     }
 }
 
+#[cfg(test)]
+mod cut_edges_study;
+#[cfg(test)]
+mod cut_edges_tests;
 #[cfg(test)]
 mod spin_tests;
 #[cfg(test)]

@@ -37,6 +37,12 @@
 //! partial slip at moderate spin is dominated by where the discrete leading edge falls within
 //! an element (up to 3 % f N), so it does not meet 0.5 % f N in every case and is not the
 //! default (the doc above, section "The three-point transport difference").
+//!
+//! [`SpinSlipPoint::ThreePointCutEdges`] (steady rolling, f = f', a study option) adds to it
+//! each row's end elements cut at the contact edge estimated from the pressure, and the
+//! leading element's difference over its distance to that edge (`cut_edges.rs`): all 16 spin
+//! cases of the paper's grid within 0.5 % f N (Fy RMS 0.27 %), but not every patch size (the
+//! doc's lattice check: RMS 0.40 %, largest 1.1 %), and a dense solve.
 
 use super::influence::Kernels;
 use super::tangential::Creepage;
@@ -60,6 +66,11 @@ pub enum SpinSlipPoint {
     /// and Coulomb's law all at the element centre (steady rolling only; see
     /// [`three_point_kernel`]).
     ThreePoint,
+    /// [`SpinSlipPoint::ThreePoint`] with each row's first and last element cut at the contact
+    /// edge estimated from the pressure (p^2 quadratic in x along the row), the leading
+    /// element's transport difference taken over its distance to that edge (steady rolling
+    /// only, f = f'; a dense solve, meant for the paper's grid: `cut_edges.rs`).
+    ThreePointCutEdges,
 }
 
 impl SpinSlipPoint {
@@ -69,13 +80,18 @@ impl SpinSlipPoint {
             SpinSlipPoint::SixthStep => 1.0 / 6.0,
             SpinSlipPoint::ElementCentre => 0.0,
             SpinSlipPoint::HalfStep => 0.5,
-            SpinSlipPoint::ThreePoint => 0.0,
+            SpinSlipPoint::ThreePoint | SpinSlipPoint::ThreePointCutEdges => 0.0,
         }
     }
 
     /// Whether the transport difference is the three-point one (steady rolling).
     pub fn three_point(self) -> bool {
         self == SpinSlipPoint::ThreePoint
+    }
+
+    /// Whether the discretisation exists for steady rolling only (the three-point ones).
+    pub fn steady_only(self) -> bool {
+        matches!(self, SpinSlipPoint::ThreePoint | SpinSlipPoint::ThreePointCutEdges)
     }
 }
 

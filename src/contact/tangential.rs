@@ -447,13 +447,18 @@ impl ContactSolver {
             }
         }
         let (steady, dq) = match rolling.mode {
+            RollingMode::Steady if opts.spin_slip == SpinSlipPoint::ThreePointCutEdges => {
+                return super::cut_edges::solve(
+                    self, normal, creepage, friction, rolling, warm, opts,
+                );
+            }
             RollingMode::Steady => (true, g.dx),
-            RollingMode::Transient { .. } if opts.spin_slip.three_point() => {
-                return Err(ContactError::BadInput(
-                    "tangential options: spin_slip = ThreePoint is a steady-rolling \
-                     discretisation; transient rolling takes SixthStep, ElementCentre or HalfStep"
-                        .to_string(),
-                ));
+            RollingMode::Transient { .. } if opts.spin_slip.steady_only() => {
+                return Err(ContactError::BadInput(format!(
+                    "tangential options: spin_slip = {:?} is a steady-rolling discretisation; \
+                     transient rolling takes SixthStep, ElementCentre or HalfStep",
+                    opts.spin_slip
+                )));
             }
             RollingMode::Transient { step_length, .. } => (false, step_length),
         };
