@@ -46,13 +46,13 @@ mod system;
 pub mod wheel_rail;
 
 #[cfg(test)]
+mod inputs_tests;
+#[cfg(test)]
+mod irregularity_tests;
+#[cfg(test)]
+mod real_tests;
+#[cfg(test)]
 mod tests;
-#[cfg(test)]
-mod tests_inputs;
-#[cfg(test)]
-mod tests_irregularity;
-#[cfg(test)]
-mod tests_real;
 
 pub use inputs::{CarbodyLoads, ExternalInputs};
 pub use outputs::{Outputs, WheelOutput, WheelsetOutput};

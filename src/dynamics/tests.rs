@@ -168,7 +168,7 @@ fn balance_speed_equal_loads() {
 /// the paper's -6.65 and 0.08 mm at 80 km/h, -7.0 and -4.0 mm at 100 km/h); a smaller conicity
 /// lets the vehicle drift further out, and the weight's moment about the track centre,
 /// m g y, grows with it (0.1: 15 and 11 mm, 3 %). With the real profiles the contacts
-/// themselves move across the rail heads: `tests_real::real_balance_speed_loads`.
+/// themselves move across the rail heads: `real_tests::real_balance_speed_loads`.
 #[test]
 fn balance_speed_equal_loads_with_contacts_fixed_on_the_rails() {
     let mut p = params(0.0);
@@ -388,7 +388,7 @@ fn state_round_trip_through_json() {
 
 /// Bad inputs give errors with reasons: a non-positive step, a lifted wheelset (both wheels off
 /// the rails; on the treads, so without the flange hint of
-/// `tests_real::a_wheelset_lost_at_the_flange_names_the_limit`), a wrong-sized state.
+/// `real_tests::a_wheelset_lost_at_the_flange_names_the_limit`), a wrong-sized state.
 #[test]
 fn errors_name_the_reason() {
     let mut s = sim(params(100.0));
