@@ -241,8 +241,30 @@ fn grid_and_gap(case: &CaseIn) -> Result<GridGap, String> {
     }
 }
 
-/// Solve one case.
-fn solve_case(case: &CaseIn, fields: bool) -> Result<CaseOut, String> {
+/// The solver of `grid` and `material`: the cached one when the previous case had the same
+/// grid and material, else a new one (which replaces it). A solver's kernels, FFT plans and
+/// caches are pure functions of the grid and material, so reusing it across the cases of a
+/// batch gives the same bits as a fresh solver per case, without rebuilding the influence
+/// coefficients (about a third of a 21 x 21 case's time, docs/performance.md).
+fn solver_for(
+    cache: &mut Option<ContactSolver>,
+    grid: Grid,
+    material: Material,
+) -> Result<&mut ContactSolver, String> {
+    let reuse = cache.as_ref().is_some_and(|s| *s.grid() == grid && *s.material() == material);
+    if !reuse {
+        *cache = None;
+        *cache = Some(ContactSolver::new(grid, material)?);
+    }
+    Ok(cache.as_mut().expect("set above"))
+}
+
+/// Solve one case with the solver from `cache` (see [`solver_for`]).
+fn solve_case(
+    case: &CaseIn,
+    fields: bool,
+    cache: &mut Option<ContactSolver>,
+) -> Result<CaseOut, String> {
     finite("normal_force", case.normal_force)?;
     let (grid, h, wear) = grid_and_gap(case)?;
     let mode = match case.rolling.mode {
@@ -258,7 +280,7 @@ fn solve_case(case: &CaseIn, fields: bool) -> Result<CaseOut, String> {
     let rolling = Rolling { speed: case.rolling.speed, mode };
     let law = case.wear.unwrap_or_default();
     law.validate()?;
-    let mut solver = ContactSolver::new(grid, case.material)?;
+    let solver = solver_for(cache, grid, case.material)?;
     let normal = solver.solve_normal(
         &h,
         wear.as_deref(),
@@ -423,6 +445,31 @@ fn input_error(text: &str, e: &serde_json::Error, array: bool) -> String {
     }
 }
 
+/// The cases of the input text (one case or an array) and whether it is an array. The text is
+/// parsed once, straight into the cases (an array when it starts with `[`); only when that
+/// fails is it parsed again as a JSON value, to tell bad JSON from a bad field and to name the
+/// field (the errors are those of parsing the value first, then the cases).
+fn parse_cases(text: &str) -> Result<(Vec<CaseIn>, bool), String> {
+    let array = text.trim_start_matches([' ', '\t', '\n', '\r']).starts_with('[');
+    let typed = if array {
+        serde_json::from_str::<Vec<CaseIn>>(text)
+    } else {
+        serde_json::from_str::<CaseIn>(text).map(|c| vec![c])
+    };
+    if let Ok(cases) = typed {
+        return Ok((cases, array));
+    }
+    let value: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| format!("invalid JSON: {e}"))?;
+    let array = matches!(value, serde_json::Value::Array(_));
+    let cases: Vec<CaseIn> = if array {
+        serde_json::from_str(text).map_err(|e| input_error(text, &e, true))?
+    } else {
+        vec![serde_json::from_str(text).map_err(|e| input_error(text, &e, false))?]
+    };
+    Ok((cases, array))
+}
+
 /// Parse the input text (one case or an array) and solve; returns the output JSON text (for
 /// the tests: the command itself also prints the warnings).
 #[cfg(test)]
@@ -433,22 +480,16 @@ pub fn run_text(text: &str, fields: bool) -> Result<String, String> {
 /// As [`run_text`], also returning warnings about implausible results (a maximum pressure
 /// above [`PRESSURE_WARNING`]), one line each.
 pub fn run_text_with_warnings(text: &str, fields: bool) -> Result<(String, Vec<String>), String> {
-    let value: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| format!("invalid JSON: {e}"))?;
-    let array = matches!(value, serde_json::Value::Array(_));
-    let cases: Vec<CaseIn> = if array {
-        serde_json::from_str(text).map_err(|e| input_error(text, &e, true))?
-    } else {
-        vec![serde_json::from_str(text).map_err(|e| input_error(text, &e, false))?]
-    };
+    let (cases, array) = parse_cases(text)?;
     if cases.is_empty() {
         return Err("the case array is empty".to_string());
     }
     let mut warnings = vec![];
     let mut outs = Vec::with_capacity(cases.len());
+    let mut solver = None;
     for (k, case) in cases.iter().enumerate() {
         let label = if array { format!("case {k}: ") } else { String::new() };
-        let out = solve_case(case, fields).map_err(|e| format!("{label}{e}"))?;
+        let out = solve_case(case, fields, &mut solver).map_err(|e| format!("{label}{e}"))?;
         if out.max_pressure > PRESSURE_WARNING {
             warnings.push(format!(
                 "{label}maximum pressure {:.3} GPa is far beyond steel (above {} GPa): is normal_force = {} N meant in N?",
@@ -568,6 +609,24 @@ mod tests {
         assert!((a - b).abs() < 1e-3 * a.abs(), "{a} vs {b}");
         assert_eq!(out[1]["fields"]["pressure"].as_array().unwrap().len(), 441);
         assert_eq!(out[1]["iterations"]["steps"].as_u64().unwrap(), 126);
+    }
+
+    /// The cases of a batch share the solver of their grid and material: each case's output
+    /// must equal that of the case run alone, to the bit (a gap case on another grid between
+    /// two cases of the fixture's grid, so the cached solver is replaced and rebuilt).
+    #[test]
+    fn batch_cases_equal_single_runs() {
+        let other = CASE.replace("\"nx\": 21, \"ny\": 21", "\"nx\": 19, \"ny\": 23");
+        let spin = CASE.replace("\"spin\": 0.0", "\"spin\": 0.4");
+        let cases = [CASE.to_string(), spin.clone(), other, spin, CASE.to_string()];
+        let batch: serde_json::Value =
+            serde_json::from_str(&run_text(&format!("[{}]", cases.join(",")), true).unwrap())
+                .unwrap();
+        for (k, case) in cases.iter().enumerate() {
+            let alone: serde_json::Value =
+                serde_json::from_str(&run_text(case, true).unwrap()).unwrap();
+            assert_eq!(batch[k], alone, "case {k}");
+        }
     }
 
     #[test]
