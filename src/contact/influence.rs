@@ -52,20 +52,32 @@ impl Material {
     }
 }
 
-/// `a * ln(b + sqrt(a^2 + b^2))`, zero when `a == 0`, computed without cancellation for b < 0.
-fn a_ln_b_plus_r(a: f64, b: f64) -> f64 {
+/// `a * ln(b + r)` for r = sqrt(a^2 + b^2), zero when `a == 0`, computed without
+/// cancellation for b < 0.
+fn a_ln_b_plus_r(a: f64, b: f64, r: f64) -> f64 {
     if a == 0.0 {
         return 0.0;
     }
-    let r = a.hypot(b);
     let s = if b >= 0.0 { b + r } else { a * a / (r - b) };
     a * s.ln()
 }
 
-/// Sum of `f` at the four corners of the rectangle [x - hx, x + hx] x [y - hy, y + hy] with the
-/// signs of a double integral.
-fn corners(x: f64, y: f64, hx: f64, hy: f64, f: impl Fn(f64, f64) -> f64) -> f64 {
-    f(x + hx, y + hy) - f(x - hx, y + hy) - f(x + hx, y - hy) + f(x - hx, y - hy)
+/// The three antiderivatives at one corner (X, Y) of the module doc: X ln(Y + R),
+/// Y ln(X + R) and -R, with R computed once (glibc's hypot orders its arguments by size, so
+/// hypot(X, Y) and hypot(Y, X) are the same number).
+fn corner_terms(xx: f64, yy: f64) -> [f64; 3] {
+    let r = xx.hypot(yy);
+    [a_ln_b_plus_r(xx, yy, r), a_ln_b_plus_r(yy, xx, r), -r]
+}
+
+/// Sums of the corner terms over the four corners of the rectangle [x - hx, x + hx] x
+/// [y - hy, y + hy] with the signs of a double integral.
+fn corners(x: f64, y: f64, hx: f64, hy: f64) -> [f64; 3] {
+    let pp = corner_terms(x + hx, y + hy);
+    let mp = corner_terms(x - hx, y + hy);
+    let pm = corner_terms(x + hx, y - hy);
+    let mm = corner_terms(x - hx, y - hy);
+    std::array::from_fn(|q| pp[q] - mp[q] - pm[q] + mm[q])
 }
 
 /// Influence coefficients at offset (x, y) from the centre of an element of half-sizes (hx, hy),
@@ -87,10 +99,9 @@ pub struct Coefficients {
 pub fn coefficients(x: f64, y: f64, hx: f64, hy: f64, m: &Material) -> Coefficients {
     let nu = m.poisson;
     let scale = 1.0 / (std::f64::consts::PI * m.shear_modulus);
-    let xl = corners(x, y, hx, hy, a_ln_b_plus_r); // int Y^2/r^3
-    let yl = corners(x, y, hx, hy, |xx, yy| a_ln_b_plus_r(yy, xx)); // int X^2/r^3
+    // xl = int Y^2/r^3, yl = int X^2/r^3, xy = int XY/r^3.
+    let [xl, yl, xy] = corners(x, y, hx, hy);
     let inv_r = xl + yl;
-    let xy = corners(x, y, hx, hy, |xx, yy| -xx.hypot(yy));
     Coefficients {
         a33: scale * (1.0 - nu) * inv_r,
         a11: scale * ((1.0 - nu) * inv_r + nu * yl),
