@@ -140,9 +140,11 @@ impl ContactSolver {
     pub(super) fn hertz_like_start(&mut self, h: &[f64], load: f64) -> Option<Vec<f64>> {
         let g = self.grid;
         let a0 = g.element_area();
+        // The 30 % quantile: the element a full sort would put there (a total order, so the
+        // selection finds the same value without sorting).
         let mut sorted = h.to_vec();
-        sorted.sort_by(|a, b| a.total_cmp(b));
-        let hc0 = sorted[(3 * sorted.len()) / 10];
+        let q = (3 * sorted.len()) / 10;
+        let hc0 = *sorted.select_nth_unstable_by(q, |a, b| a.total_cmp(b)).1;
         let shape = |hc: f64| -> Vec<f64> { h.iter().map(|&v| (hc - v).max(0.0).sqrt()).collect() };
         let f = shape(hc0);
         let mut u = vec![0.0; g.len()];
