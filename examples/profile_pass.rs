@@ -4,7 +4,8 @@
 //! transitions 30 m, circle 40 m) with the radius and cant of the default route, contact
 //! samples inline on the calling thread, for `RAILWEAR_PROFILE_TIME` simulated seconds
 //! (default 2 s: through the entry transition into the circle). Prints the internal step, the
-//! samples and each part's time.
+//! samples and each part's time, and a digest of the final state and outputs (FNV-1a of their
+//! bits: equal digests before and after a change mean bit-identical results).
 //! Run: `cargo run --release --example profile_pass`.
 
 use railwear::coupling::CurvingParams;
@@ -53,4 +54,30 @@ fn main() {
         tm.contact,
         tm.wear
     );
+    let st = run.simulation().state();
+    let outputs = serde_json::to_string(run.outputs()).expect("outputs serialize");
+    let mut digest = Fnv::default();
+    for x in st.q.iter().chain(&st.v).chain(&st.a) {
+        digest.add(&x.to_bits().to_le_bytes());
+    }
+    let state_digest = digest.0;
+    digest.add(outputs.as_bytes());
+    println!("digest: state {state_digest:016x}, state and outputs {:016x}", digest.0);
+}
+
+/// FNV-1a (64 bit) over bytes: a digest to compare two runs' results bit for bit.
+struct Fnv(u64);
+
+impl Default for Fnv {
+    fn default() -> Self {
+        Fnv(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fnv {
+    fn add(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
 }

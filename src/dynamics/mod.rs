@@ -93,6 +93,37 @@ pub struct SimState {
     pub inputs: ExternalInputs,
 }
 
+/// Zhai's explicit update of the displacements and velocities over one step h (see
+/// `Simulation::substep`). Compiled also for AVX2: each entry's operations are the same in the
+/// same order (no FMA), so the results are bit-identical on every CPU.
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn zhai_update(
+    q: &mut [f64],
+    v: &mut [f64],
+    a: &[f64],
+    a_prev: &[f64],
+    h: f64,
+    psi: f64,
+    phi: f64,
+) {
+    for (((q, v), &a), &am) in q.iter_mut().zip(v.iter_mut()).zip(a).zip(a_prev) {
+        *q += *v * h + (0.5 + psi) * a * h * h - psi * am * h * h;
+        *v += (1.0 + phi) * a * h - phi * am * h;
+    }
+}
+
+/// The implicit creep update's impulse `dv` applied, v += dv and q += h dv / 2, and `dv` reset
+/// to zeros (so that its work space needs no clearing before the next sub-step). Compiled also
+/// for AVX2, bit-identical as `zhai_update`.
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn apply_impulse(q: &mut [f64], v: &mut [f64], dv: &mut [f64], h: f64) {
+    for ((v, q), d) in v.iter_mut().zip(q.iter_mut()).zip(dv.iter_mut()) {
+        *v += *d;
+        *q += 0.5 * h * *d;
+        *d = 0.0;
+    }
+}
+
 /// A simulation of the half vehicle through the route.
 pub struct Simulation {
     model: Model,
@@ -326,10 +357,16 @@ impl Simulation {
         let h_max = self.internal_step()?;
         let n = (dt / h_max).ceil().max(1.0) as usize;
         let h = dt / n as f64;
+        let mut outputs = None;
         for _ in 0..n {
-            self.substep(h)?;
+            outputs = Some(self.substep(h)?);
         }
-        self.refresh()
+        // The last sub-step evaluated the accelerations (and the creep links) at the new state;
+        // its outputs are those of that state (evaluating again would give the same bits).
+        if let Some(o) = outputs {
+            self.outputs = o;
+        }
+        Ok(())
     }
 
     /// One step of Zhai's explicit method (Zhai 1996):
@@ -347,7 +384,9 @@ impl Simulation {
     /// plus the rail heads' point and transfer inertances), v+ = v* - h M^-1 B C s+, and the
     /// displacement takes half of that impulse, x+ = x~+ - h^2/2 M^-1 B C s+. For one damper it
     /// is implicit Euler, v+ = v / (1 + h c / m): stable for any step.
-    fn substep(&mut self, h: f64) -> Result<(), String> {
+    ///
+    /// Returns the outputs at the new state.
+    fn substep(&mut self, h: f64) -> Result<Outputs, String> {
         let (psi, phi) = if self.state.started {
             (self.model.params.solver.zhai_psi, self.model.params.solver.zhai_phi)
         } else {
@@ -356,10 +395,7 @@ impl Simulation {
         let implicit_on = self.implicit();
         let implicit = implicit_on && !self.links.is_empty();
         let st = &mut self.state;
-        for (((q, v), &a), &am) in st.q.iter_mut().zip(st.v.iter_mut()).zip(&st.a).zip(&st.a_prev) {
-            *q += *v * h + (0.5 + psi) * a * h * h - psi * am * h * h;
-            *v += (1.0 + phi) * a * h - phi * am * h;
-        }
+        zhai_update(&mut st.q, &mut st.v, &st.a, &st.a_prev, h, psi, phi);
         if implicit {
             let m = &self.model;
             let n = self.links.len();
@@ -374,24 +410,25 @@ impl Simulation {
                 }
             }
             let slip = sys.lu().solve(&rhs).ok_or("implicit creep update: singular slip system")?;
+            // The impulse's work space is all zeros between sub-steps (reset as it is applied),
+            // so it is not cleared here.
             let dv = &mut self.impulse;
-            dv.clear();
-            dv.resize(st.v.len(), 0.0);
+            if dv.len() != st.v.len() {
+                dv.clear();
+                dv.resize(st.v.len(), 0.0);
+            }
             m.add_links_response(
                 self.links.iter().zip(slip.iter()).map(|(l, s_new)| (l, -h * l.c * s_new)),
                 dv,
             );
-            for ((v, q), d) in st.v.iter_mut().zip(st.q.iter_mut()).zip(dv.iter()) {
-                *v += d;
-                *q += 0.5 * h * d;
-            }
+            apply_impulse(&mut st.q, &mut st.v, dv, h);
         }
         st.s += st.speed * h;
         st.time += h;
         std::mem::swap(&mut st.a_prev, &mut st.a);
         st.started = true;
         let links = if implicit_on { Some(&mut self.links) } else { None };
-        self.model.evaluate_links(
+        let outputs = self.model.evaluate_links(
             st.time,
             st.s,
             st.speed,
@@ -404,7 +441,7 @@ impl Simulation {
         if implicit_on {
             self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut st.a);
         }
-        Ok(())
+        Ok(outputs)
     }
 
     /// The fast option: the quasi-static curving solution (rigid track, no vibration inertia)

@@ -372,7 +372,17 @@ impl Model {
         qt: &[f64],
         vt: &[f64],
     ) -> [[RailMotion; 2]; 2] {
-        let mut rails = self.track.rail_under_wheels(qt, vt);
+        self.with_irregularity(s, speed, self.track.rail_under_wheels(qt, vt))
+    }
+
+    /// [`Self::rails_under_wheels`] from the track's own motion under the wheels, `rails`
+    /// (`TrackModel::rail_under_wheels`), when the caller has it already.
+    pub fn with_irregularity(
+        &self,
+        s: f64,
+        speed: f64,
+        mut rails: [[RailMotion; 2]; 2],
+    ) -> [[RailMotion; 2]; 2] {
         for (i, r) in rails.iter_mut().enumerate() {
             let s_i = s + self.params.vehicle.wheelset_offset(i);
             let o = self.irregularity_offsets(i, s_i);
@@ -532,7 +542,7 @@ impl Model {
         // Wheel-rail contact: the rails with the irregularities (the deflection outputs read
         // the track's own motion).
         let track_rails = self.track.rail_under_wheels(qt, vt);
-        let rails = self.rails_under_wheels(s, speed, qt, vt);
+        let rails = self.with_irregularity(s, speed, track_rails);
         let mut forces: WheelForces = [[WheelRailForce::default(); 2]; 2];
         let mut out = Outputs {
             time,

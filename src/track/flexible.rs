@@ -162,8 +162,11 @@ struct Workspace {
     fields: Vec<f64>,
     /// The forces of the fastenings on the rails at each sleeper (padded layout).
     seat_forces: Vec<f64>,
-    /// Their projection on the reduced columns.
-    reduced: Vec<[f64; FIELDS]>,
+    /// Their projection on the reduced columns, `[field][column]`.
+    reduced: Vec<f64>,
+    /// One rail's three modal fields before folding, `[motion][mode]` (vertical, lateral,
+    /// torsion).
+    modal: Vec<f64>,
 }
 
 impl Workspace {
@@ -171,7 +174,8 @@ impl Workspace {
         Workspace {
             fields: vec![0.0; padded_len(basis.cols)],
             seat_forces: vec![0.0; padded_len(basis.rows)],
-            reduced: vec![[0.0; FIELDS]; basis.cols],
+            reduced: vec![0.0; FIELDS * basis.cols],
+            modal: vec![0.0; 3 * basis.fold.len()],
         }
     }
 }
@@ -297,6 +301,12 @@ impl FlexibleTrack {
     /// Generalized forces F(q, v) = F_wheels - K q - C v (before division by the mass), into
     /// `out`. `forces = None` means no wheel loads. Allocation-free. `q`, `v` and `out` must
     /// have length `dof()` (it panics otherwise; `accelerations` checks).
+    ///
+    /// In four parts: the rails' motion at the fastenings as folded modal fields
+    /// (`fold_fastening_fields`), the sleepers' and ballast bodies' forces and the fastenings'
+    /// forces on the rails at each sleeper (`support_forces`), those projected on the modes
+    /// with the rails' modal stiffness (`rail_modal_forces`), and the wheels' point loads
+    /// (`add_wheel_loads`).
     pub fn generalized_forces(
         &self,
         q: &[f64],
@@ -304,23 +314,6 @@ impl FlexibleTrack {
         forces: Option<&WheelForces>,
         out: &mut [f64],
     ) {
-        let p = &self.params;
-        let lay = self.layout;
-        let n = lay.modes;
-        let nr = 6 * n;
-        let (qr, vr) = (&q[..nr], &v[..nr]);
-
-        out[nr..].fill(0.0);
-
-        let kpv = 0.5 * p.fastening_vertical_stiffness;
-        let cpv = 0.5 * p.fastening_vertical_damping;
-        let kph = p.fastening_lateral_stiffness;
-        let cph = p.fastening_lateral_damping;
-        let a = p.pad_spring_offset;
-        let d = p.shear_centre_height;
-        let seat_y = [-p.rail_half_spacing, p.rail_half_spacing];
-        let ns = lay.sleepers;
-
         let mut guard = self.scratch.try_lock();
         let mut local;
         let ws: &mut Workspace = match guard.as_mut() {
@@ -330,32 +323,78 @@ impl FlexibleTrack {
                 &mut local
             }
         };
+        let nr = 6 * self.layout.modes;
+        self.fold_fastening_fields(&q[..nr], &v[..nr], ws);
+        // Every sleeper and ballast entry of `out` is written here, every rail entry below.
+        self.support_forces(q, v, ws, out);
+        self.rail_modal_forces(&q[..nr], ws, &mut out[..nr]);
+        if let Some(forces) = forces {
+            self.add_wheel_loads(forces, &mut out[..nr]);
+        }
+    }
+
+    /// The fastening forces are linear in the rail's motion at the seat, so displacement and
+    /// velocity are combined in modal space first (6 fields instead of 12 to sample at the
+    /// sleepers): per rail, the pad's vertical force kpv z + cpv z', its moment
+    /// a (kpv theta + cpv theta') and the lateral force kph (y - d theta) + cph (y' - d theta').
+    /// Modes that sample the sleepers alike are folded onto one reduced column
+    /// (`kernels::SupportBasis`): each column's sum is gathered over its modes in increasing
+    /// order, into `ws.fields` (padded layout; the padding stays zero).
+    fn fold_fastening_fields(&self, qr: &[f64], vr: &[f64], ws: &mut Workspace) {
+        let p = &self.params;
+        let n = self.layout.modes;
+        let kpv = 0.5 * p.fastening_vertical_stiffness;
+        let cpv = 0.5 * p.fastening_vertical_damping;
+        let kph = p.fastening_lateral_stiffness;
+        let cph = p.fastening_lateral_damping;
+        let a = p.pad_spring_offset;
+        let d = p.shear_centre_height;
         let basis = &self.basis;
-        // The fastening forces are linear in the rail's motion at the seat, so combine
-        // displacement and velocity in modal space first (6 fields instead of 12 to sample at
-        // the sleepers): per rail, the pad's vertical force kpv z + cpv z', its moment
-        // a (kpv theta + cpv theta') and the lateral force kph (y - d theta) + cph (y' - d theta').
-        // Modes that sample the sleepers alike are folded onto one reduced column.
-        ws.fields.fill(0.0);
         for side in 0..2 {
             let blk = |m: usize| (3 * side + m) * n;
             let (zq, zv) = (&qr[blk(VERTICAL)..][..n], &vr[blk(VERTICAL)..][..n]);
             let (yq, yv) = (&qr[blk(LATERAL)..][..n], &vr[blk(LATERAL)..][..n]);
             let (tq, tv) = (&qr[blk(TORSION)..][..n], &vr[blk(TORSION)..][..n]);
-            for (k, &(c, sg)) in basis.fold.iter().enumerate() {
-                if sg == 0.0 {
-                    continue;
+            // The three modal fields of this rail, mode by mode (a loop the compiler
+            // vectorises): vertical, lateral, torsion.
+            let (fz, rest) = ws.modal.split_at_mut(n);
+            let (fy, ft) = rest.split_at_mut(n);
+            for k in 0..n {
+                fz[k] = kpv * zq[k] + cpv * zv[k];
+                ft[k] = a * (kpv * tq[k] + cpv * tv[k]);
+                fy[k] = kph * (yq[k] - d * tq[k]) + cph * (yv[k] - d * tv[k]);
+            }
+            let b = 3 * side;
+            for c in 0..basis.cols {
+                let mut sum = [0.0; 3];
+                for &(k, sg) in basis.column_modes(c) {
+                    sum[VERTICAL] += sg * fz[k];
+                    sum[LATERAL] += sg * fy[k];
+                    sum[TORSION] += sg * ft[k];
                 }
-                let b = 3 * side;
-                ws.fields[slot(c, b + VERTICAL)] += sg * (kpv * zq[k] + cpv * zv[k]);
-                ws.fields[slot(c, b + TORSION)] += sg * (a * (kpv * tq[k] + cpv * tv[k]));
-                ws.fields[slot(c, b + LATERAL)] +=
-                    sg * (kph * (yq[k] - d * tq[k]) + cph * (yv[k] - d * tv[k]));
+                for (m, x) in sum.into_iter().enumerate() {
+                    ws.fields[slot(c, b + m)] = x;
+                }
             }
         }
+    }
 
+    /// The sleepers' and ballast bodies' generalized forces into `out` (every entry from the
+    /// sleeper block on), and the forces of the fastenings on the rails at each sleeper into
+    /// `ws.seat_forces`: the rail fields are sampled at each sleeper (`kernels::dots6`).
+    fn support_forces(&self, q: &[f64], v: &[f64], ws: &mut Workspace, out: &mut [f64]) {
+        let p = &self.params;
+        let lay = self.layout;
+        let kpv = 0.5 * p.fastening_vertical_stiffness;
+        let cpv = 0.5 * p.fastening_vertical_damping;
+        let kph = p.fastening_lateral_stiffness;
+        let cph = p.fastening_lateral_damping;
+        let a = p.pad_spring_offset;
+        let d = p.shear_centre_height;
+        let seat_y = [-p.rail_half_spacing, p.rail_half_spacing];
+        let ns = lay.sleepers;
         for i in 0..ns {
-            let r = dots6(basis.support_row(i), &ws.fields);
+            let r = dots6(self.basis.support_row(i), &ws.fields);
             let si = lay.sleeper(i, 0);
             let (zs, ys, ps) = (q[si], q[si + 1], q[si + 2]);
             let (zsd, ysd, psd) = (v[si], v[si + 1], v[si + 2]);
@@ -408,40 +447,61 @@ impl FlexibleTrack {
             out[si + 1] = sleeper_f[1];
             out[si + 2] = sleeper_f[2];
         }
-        // Modal forces of the fastenings: sum over sleepers of F_i sin(k pi x_i / L), as a
-        // product with the transposed mode-shape matrix on the reduced columns (one pass per
-        // column, no scatter), unfolded below.
-        for (c, m) in ws.reduced.iter_mut().enumerate() {
-            *m = dots6(basis.column_row(c), &ws.seat_forces);
-        }
+    }
 
-        // Rail beams: the modal stiffness (diagonal, no internal damping) and the modal
-        // forces of the supports.
-        for b in 0..6 {
+    /// The rails' generalized forces into `out` (the rail block): the modal stiffness
+    /// (diagonal, no internal damping) and the modal forces of the fastenings, sum over
+    /// sleepers of F_i sin(k pi x_i / L), as a product with the transposed mode-shape matrix
+    /// on the reduced columns (one pass per column, no scatter), unfolded.
+    fn rail_modal_forces(&self, qr: &[f64], ws: &mut Workspace, out: &mut [f64]) {
+        let n = self.layout.modes;
+        let basis = &self.basis;
+        let cols = basis.cols;
+        for c in 0..cols {
+            let m = dots6(basis.column_row(c), &ws.seat_forces);
+            for (b, x) in m.into_iter().enumerate() {
+                ws.reduced[b * cols + c] = x;
+            }
+        }
+        for b in 0..FIELDS {
             let motion = b % 3;
             let ks = &self.modal_stiffness[motion * n..(motion + 1) * n];
             let (ob, qb) = (&mut out[b * n..(b + 1) * n], &qr[b * n..(b + 1) * n]);
-            for (k, o) in ob.iter_mut().enumerate() {
-                let (c, sg) = basis.fold[k];
-                *o = sg * ws.reduced[c][b] - ks[k] * qb[k];
+            let rb = &ws.reduced[b * cols..(b + 1) * cols];
+            // Mode k's force sg_k R_c(k) - K_k q_k, run by run of the fold (contiguous columns).
+            for run in &basis.runs {
+                let modes = run.first..run.first + run.len;
+                let (o, k, x) = (&mut ob[modes.clone()], &ks[modes.clone()], &qb[modes]);
+                let (sg, r) = (run.sign, &rb[run.columns()]);
+                let terms = o.iter_mut().zip(k).zip(x);
+                if run.step < 0 {
+                    for (((o, k), x), r) in terms.zip(r.iter().rev()) {
+                        *o = sg * r - k * x;
+                    }
+                } else {
+                    for (((o, k), x), r) in terms.zip(r) {
+                        *o = sg * r - k * x;
+                    }
+                }
             }
         }
+    }
 
-        // The wheels' point loads: F sin(k pi x_w / L) on the modes of their rail.
-        if let Some(forces) = forces {
-            for (wset, pair) in forces.iter().enumerate() {
-                for (side, f) in pair.iter().enumerate() {
-                    let w = wset * 2 + side;
-                    let row = &self.phi_wheel[w * n..(w + 1) * n];
-                    let b = 3 * side;
-                    // Moment about +X of the vertical force at lever e and the lateral force
-                    // at the head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
-                    let moment =
-                        f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
-                    for (m, g) in [(VERTICAL, f.vertical), (LATERAL, f.lateral), (TORSION, moment)]
-                    {
-                        axpy(row, g, &mut out[(b + m) * n..(b + m + 1) * n]);
-                    }
+    /// The wheels' point loads added to the rail block `out`: F sin(k pi x_w / L) on the
+    /// modes of their rail.
+    fn add_wheel_loads(&self, forces: &WheelForces, out: &mut [f64]) {
+        let n = self.layout.modes;
+        for (wset, pair) in forces.iter().enumerate() {
+            for (side, f) in pair.iter().enumerate() {
+                let w = wset * 2 + side;
+                let row = &self.phi_wheel[w * n..(w + 1) * n];
+                let b = 3 * side;
+                // Moment about +X of the vertical force at lever e and the lateral force at the
+                // head top, head_lever above o_r (Fig. 5): M = e P + h F_y + M_x.
+                let moment =
+                    f.contact_offset * f.vertical + self.head_lever * f.lateral + f.roll_moment;
+                for (m, g) in [(VERTICAL, f.vertical), (LATERAL, f.lateral), (TORSION, moment)] {
+                    axpy(row, g, &mut out[(b + m) * n..(b + m + 1) * n]);
                 }
             }
         }

@@ -173,6 +173,49 @@ unsafe fn dots_wheels_avx(rows: &[f64], a: &[f64], c: &[f64]) -> [[f64; WHEELS];
     sums
 }
 
+/// Modes `first..first + len` of a fold, on columns `column + j * step` (j = 0..len, step
+/// +1, -1, or 0 for a single mode) with sign `sign`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FoldRun {
+    pub first: usize,
+    pub len: usize,
+    pub column: usize,
+    pub step: isize,
+    pub sign: f64,
+}
+
+impl FoldRun {
+    /// The runs of `fold` (each mode in exactly one run, in mode order).
+    fn of(fold: &[(usize, f64)]) -> Vec<FoldRun> {
+        let mut runs: Vec<FoldRun> = Vec::new();
+        for (k, &(c, sg)) in fold.iter().enumerate() {
+            if let Some(r) = runs.last_mut() {
+                let last = r.column as isize + (r.len as isize - 1) * r.step;
+                let step = c as isize - last;
+                let joins = r.sign == sg && sg != 0.0 && step.abs() == 1;
+                if joins && (r.len == 1 || step == r.step) {
+                    r.step = step;
+                    r.len += 1;
+                    continue;
+                }
+            }
+            runs.push(FoldRun { first: k, len: 1, column: c, step: 0, sign: sg });
+        }
+        runs
+    }
+
+    /// The run's columns in increasing order (the run's modes visit them in reverse when
+    /// `step` is -1).
+    #[inline]
+    pub fn columns(&self) -> std::ops::Range<usize> {
+        if self.step < 0 {
+            self.column + 1 - self.len..self.column + 1
+        } else {
+            self.column..self.column + self.len
+        }
+    }
+}
+
 /// The mode shapes at the supports in the form the kernels use.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SupportBasis {
@@ -181,6 +224,14 @@ pub struct SupportBasis {
     pub fold: Vec<(usize, f64)>,
     /// Number of reduced columns.
     pub cols: usize,
+    /// The inverse of `fold`: the modes of each reduced column with their signs, by column and
+    /// within a column by mode (`col_start[c]..col_start[c + 1]` indexes `col_modes`); the
+    /// vanishing modes are in none.
+    col_modes: Vec<(usize, f64)>,
+    col_start: Vec<usize>,
+    /// `fold` as runs of consecutive modes whose columns step by +1, -1 or 0 with one sign,
+    /// for the unfolding loops (contiguous slices instead of a gather per mode).
+    pub runs: Vec<FoldRun>,
     /// Number of supports.
     pub rows: usize,
     /// Row-major `[support][reduced column]`, each row padded to a multiple of four.
@@ -219,7 +270,7 @@ impl SupportBasis {
                     s[i * pad + c] = (pi * m as f64 / p as f64).sin();
                 }
             }
-            SupportBasis { fold, cols, rows, s, s_t: Vec::new() }
+            SupportBasis::with_columns(fold, cols, rows, s, Vec::new())
         } else {
             let fold = (0..modes).map(|k| (k, 1.0)).collect();
             let cols = modes;
@@ -233,8 +284,38 @@ impl SupportBasis {
                     s_t[c * pad_r + i] = v;
                 }
             }
-            SupportBasis { fold, cols, rows, s, s_t }
+            SupportBasis::with_columns(fold, cols, rows, s, s_t)
         }
+    }
+
+    /// The basis with the inverse of `fold` (each column's modes in increasing order).
+    fn with_columns(
+        fold: Vec<(usize, f64)>,
+        cols: usize,
+        rows: usize,
+        s: Vec<f64>,
+        s_t: Vec<f64>,
+    ) -> SupportBasis {
+        let mut col_modes = Vec::with_capacity(fold.len());
+        let mut col_start = Vec::with_capacity(cols + 1);
+        for c in 0..cols {
+            col_start.push(col_modes.len());
+            col_modes.extend(
+                fold.iter()
+                    .enumerate()
+                    .filter(|(_, &(fc, sg))| fc == c && sg != 0.0)
+                    .map(|(k, &(_, sg))| (k, sg)),
+            );
+        }
+        col_start.push(col_modes.len());
+        let runs = FoldRun::of(&fold);
+        SupportBasis { fold, cols, col_modes, col_start, runs, rows, s, s_t }
+    }
+
+    /// The modes folded onto reduced column `c` with their signs, in increasing mode order.
+    #[inline]
+    pub fn column_modes(&self, c: usize) -> &[(usize, f64)] {
+        &self.col_modes[self.col_start[c]..self.col_start[c + 1]]
     }
 
     /// Row `i` of S (padded): the reduced mode shapes at support `i`.
@@ -280,6 +361,40 @@ mod tests {
                 let want: f64 = (0..n).map(|j| rows[w * n + j] * a[j]).sum();
                 let scale: f64 = (0..n).map(|j| (rows[w * n + j] * a[j]).abs()).sum();
                 assert!((got[0][w] - want).abs() <= 1e-12 * scale);
+            }
+        }
+    }
+
+    /// The fold's runs cover its modes in order, each mode on the column and with the sign the
+    /// fold gives it (on the grid, where the folding applies, and off it).
+    #[test]
+    fn fold_runs_cover_the_fold() {
+        for (x, modes) in [
+            ((1..=59).map(|i| 0.6 * i as f64).collect::<Vec<_>>(), 120usize),
+            ((1..=59).map(|i| 0.6 * i as f64).collect::<Vec<_>>(), 250usize),
+            ((1..=5).map(|i| 6.0 * i as f64).collect::<Vec<_>>(), 13usize),
+            ((0..50).map(|i| 0.77 + 0.6 * i as f64).collect::<Vec<_>>(), 37usize),
+        ] {
+            let basis = SupportBasis::new(&x, 36.0, modes);
+            let mut k = 0;
+            for r in &basis.runs {
+                assert_eq!(r.first, k);
+                let cols: Vec<usize> =
+                    if r.step < 0 { r.columns().rev().collect() } else { r.columns().collect() };
+                assert_eq!(cols.len(), r.len);
+                for (j, c) in cols.into_iter().enumerate() {
+                    assert_eq!(basis.fold[k + j], (c, r.sign), "mode {}", k + j);
+                }
+                k += r.len;
+            }
+            assert_eq!(k, modes);
+            // And the inverse: each column's modes in increasing order, the vanishing in none.
+            for c in 0..basis.cols {
+                let want: Vec<(usize, f64)> = (0..modes)
+                    .filter(|&k| basis.fold[k].0 == c && basis.fold[k].1 != 0.0)
+                    .map(|k| (k, basis.fold[k].1))
+                    .collect();
+                assert_eq!(basis.column_modes(c), &want[..]);
             }
         }
     }
