@@ -55,7 +55,7 @@ mod tests_real;
 
 pub use inputs::{CarbodyLoads, ExternalInputs};
 pub use params::Params;
-pub use system::{Model, Outputs, WheelOutput, WheelsetOutput};
+pub use system::{zhai_step_limit, Model, Outputs, StepLimitParts, WheelOutput, WheelsetOutput};
 
 use crate::geometry::ContactGeometry;
 use crate::track::TrackModel;

@@ -1,0 +1,376 @@
+//! Study of a partitioned scheme for the coupled run (docs/performance.md, section "The
+//! internal step"): the flexible track integrated implicitly (Newmark's average acceleration,
+//! unconditionally stable for the linear track) with the wheel-rail forces explicit, the
+//! vehicle by Zhai's explicit method as now. Prints
+//!
+//! 1. the pieces of today's internal step (`Model::step_limit_parts`) at the default case's
+//!    start in the circle;
+//! 2. the rail heads' effective point inertance under the implicit track,
+//!    g^T (M + h/2 C + h^2/4 K)^-1 g (g a unit wheel force), and the step the vehicle and the
+//!    contacts alone then allow (the same bounds without the track's own, the rail side with
+//!    that inertance, the creep's rail side explicit), found as a fixed point in h;
+//! 3. a prototype of the scheme (dense Cholesky of M + h/2 C + h^2/4 K, the wheel forces of
+//!    the step's start applied over the step) against the explicit scheme, on the test case of
+//!    `dynamics::tests_real::default_step_matches_small_step_on_the_flexible_track` (from
+//!    the joint equilibrium in the circle, wheelset 1 pushed laterally at 0.05 m/s and the
+//!    carbody lifted 3 mm, 0.15 s sampled every 1 ms), the largest differences of the wheel
+//!    loads and creep forces in the tests' units (1 % of the static load, 1 % of the largest
+//!    creep force), for several steps.
+//!
+//! Run: `cargo run --release --example implicit_track` (about a minute).
+
+use nalgebra::{DMatrix, DVector};
+use railwear::coupling::{CurvingParams, CurvingRun};
+use railwear::dynamics::{Model, SimState, Simulation};
+use railwear::track::{FlexibleTrack, TrackModel, WheelForces, WheelRailForce};
+use railwear::vehicle::{self, NDOF};
+use std::time::Instant;
+
+fn main() {
+    let mut p = CurvingParams::paper_default().expect("default case");
+    p.sampling.contact_thread = false;
+    let run = CurvingRun::new(p.clone(), None).expect("run");
+    let base = run.simulation().model();
+    let mut dp = base.params.clone();
+    dp.solver.start_position = p.analysis_position();
+    let half = dp.vehicle.half_wheelbase;
+    let new_track = || FlexibleTrack::centred(p.track.clone(), half).expect("track");
+    let mut sim =
+        Simulation::new(dp.clone(), Box::new(new_track()), base.geometry.clone()).expect("sim");
+    let mut st = sim.state().clone();
+    st.v[vehicle::yw(0)] += 0.05;
+    st.q[vehicle::ZC] += 0.003;
+    sim.set_state(st.clone()).expect("state");
+    let model = sim.model();
+    let parts =
+        model.step_limit_parts(st.s, st.speed, &st.q, &st.v, &st.wear_depth).expect("parts");
+    let [[a, b], [c, d]] = model.rail_inertance;
+    let explicit_inertance = [a, b, c, d];
+    let (w2, cr) = parts.bounds(&explicit_inertance, true);
+    let h_explicit = parts.safety * railwear::dynamics::zhai_step_limit(w2, cr);
+    println!("1. today's step {h_explicit:.4e} s (safety {}):", parts.safety);
+    println!(
+        "   omega^2: vehicle {:.3e}, track {:.3e} (omega {:.0} rad/s), rail side {:.3e} 1/s^2; \
+         damping: vehicle {:.3e}, track {:.3e}, rail side (Hunt and Crossley) {:.3e} 1/s",
+        parts.vehicle_w2,
+        parts.track_w2,
+        parts.track_w2.sqrt(),
+        w2 - parts.vehicle_w2 - parts.track_w2,
+        parts.vehicle_c,
+        parts.track_c,
+        cr - parts.vehicle_c - parts.track_c
+    );
+    println!("   rail point inertances (1/kg, lateral, vertical): {explicit_inertance:.4?}");
+    let (w2v, cv) = parts.bounds(&explicit_inertance, false);
+    println!(
+        "   without the track's own bounds (rail inertances kept): {:.4e} s",
+        parts.safety * railwear::dynamics::zhai_step_limit(w2v, cv)
+    );
+
+    let track = new_track();
+    let t0 = Instant::now();
+    let (mass, kc) = assemble(&track);
+    println!("   (K and C assembled by probing in {:.2} s)", t0.elapsed().as_secs_f64());
+    for implicit_creep in [false, true] {
+        let mut parts = parts;
+        parts.implicit_creep = implicit_creep;
+        println!(
+            "2. implicit track, explicit contacts, the creep's rail side {}:",
+            if implicit_creep { "implicit (as today)" } else { "explicit" }
+        );
+        let mut h = h_explicit;
+        for _ in 0..12 {
+            let a = newmark_matrix(&mass, &kc, h);
+            let chol = a.cholesky().expect("M + h/2 C + h^2/4 K is SPD");
+            let inertance = effective_inertance(&track, &chol);
+            let (w2, c) = parts.bounds(&inertance, false);
+            let next = parts.safety * railwear::dynamics::zhai_step_limit(w2, c);
+            println!(
+                "   h {h:.4e} s: effective inertances {:.4?} 1/kg (wheel 1) -> omega^2 {w2:.3e}, c {c:.3e}: step {next:.4e} s",
+                inertance[0]
+            );
+            if (next - h).abs() < 1e-3 * h {
+                break;
+            }
+            h = next;
+        }
+    }
+
+    println!("3. prototype against the explicit scheme (0.15 s, every 1 ms):");
+    let q0 = dp.static_wheel_load();
+    let reference = explicit_run(&mut sim, &st);
+    let reference_small = {
+        let mut small = dp.clone();
+        small.solver.step_safety = 0.2;
+        let mut s =
+            Simulation::new(small, Box::new(new_track()), base.geometry.clone()).expect("sim");
+        explicit_run(&mut s, &st)
+    };
+    let (dq, df, f_max) = largest_force_differences(&reference_small, &reference);
+    println!(
+        "   explicit, default step {h_explicit:.3e} s against safety 0.2: loads {:.4} %, creep forces {:.4} % (of {f_max:.0} N)",
+        100.0 * dq / q0,
+        100.0 * df / f_max
+    );
+    let model = sim.model();
+    for steps_per_ms in [40, 20, 10, 5, 4, 2] {
+        let h = 1e-3 / steps_per_ms as f64;
+        let chol = newmark_matrix(&mass, &kc, h).cholesky().expect("SPD");
+        let t = Instant::now();
+        match partitioned_run(model, &track, &chol, &st, h, steps_per_ms) {
+            Ok(out) => {
+                let wall = t.elapsed().as_secs_f64();
+                let (dq, df, _) = largest_force_differences(&reference_small, &out);
+                println!(
+                    "   h {h:.3e} s: loads {:.4} %, creep forces {:.4} % of the explicit small-step run; {:.0} us per step wall (dense solve)",
+                    100.0 * dq / q0,
+                    100.0 * df / f_max,
+                    1e6 * wall / (150 * steps_per_ms) as f64
+                );
+            }
+            Err(e) => println!("   h {h:.3e} s: failed: {e}"),
+        }
+    }
+}
+
+/// The explicit scheme from `st` over 0.15 s, the wheel outputs every 1 ms.
+fn explicit_run(sim: &mut Simulation, st: &SimState) -> Vec<[railwear::dynamics::WheelOutput; 4]> {
+    sim.set_state(st.clone()).expect("state");
+    (0..150)
+        .map(|_| {
+            sim.step(1e-3).expect("explicit step");
+            sim.outputs().wheels
+        })
+        .collect()
+}
+
+/// The track's diagonal mass and its stiffness and damping matrices (dense, by probing the
+/// generalized forces with unit displacements and velocities): (M, (K, C)).
+fn assemble(track: &FlexibleTrack) -> (Vec<f64>, (DMatrix<f64>, DMatrix<f64>)) {
+    let n = track.dof();
+    let zero = vec![0.0; n];
+    let mut unit = vec![0.0; n];
+    let mut col = vec![0.0; n];
+    let mut k = DMatrix::zeros(n, n);
+    let mut c = DMatrix::zeros(n, n);
+    for j in 0..n {
+        unit[j] = 1.0;
+        track.generalized_forces(&unit, &zero, None, &mut col);
+        for i in 0..n {
+            k[(i, j)] = -col[i];
+        }
+        track.generalized_forces(&zero, &unit, None, &mut col);
+        for i in 0..n {
+            c[(i, j)] = -col[i];
+        }
+        unit[j] = 0.0;
+    }
+    (track.mass_diagonal().to_vec(), (k, c))
+}
+
+/// Newmark's (average acceleration) iteration matrix M + h/2 C + h^2/4 K, symmetrised.
+fn newmark_matrix(mass: &[f64], (k, c): &(DMatrix<f64>, DMatrix<f64>), h: f64) -> DMatrix<f64> {
+    let mut a = k * (0.25 * h * h) + c * (0.5 * h);
+    for (i, m) in mass.iter().enumerate() {
+        a[(i, i)] += m;
+    }
+    (&a + a.transpose()) * 0.5
+}
+
+/// The rail heads' acceleration per newton of wheel force under Newmark's scheme, per wheel
+/// (lateral, vertical): g^T A^-1 g for the unit wheel force's generalized force g.
+fn effective_inertance(
+    track: &FlexibleTrack,
+    chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
+) -> [[f64; 2]; 4] {
+    let n = track.dof();
+    let zero = vec![0.0; n];
+    let mut g = vec![0.0; n];
+    let mut out = [[0.0; 2]; 4];
+    for (w, o) in out.iter_mut().enumerate() {
+        for (dir, slot) in o.iter_mut().enumerate() {
+            let mut f: WheelForces = [[WheelRailForce::default(); 2]; 2];
+            if dir == 0 {
+                f[w / 2][w % 2].lateral = 1.0;
+            } else {
+                f[w / 2][w % 2].vertical = 1.0;
+            }
+            track.generalized_forces(&zero, &zero, Some(&f), &mut g);
+            let da = chol.solve(&DVector::from_column_slice(&g));
+            let heads = track.rail_under_wheels(&zero, da.as_slice());
+            let head = heads[w / 2][w % 2].velocity;
+            *slot = if dir == 0 { head.lateral.abs() } else { head.vertical.abs() };
+        }
+    }
+    out
+}
+
+/// The partitioned scheme from `st`: the vehicle by Zhai's formulas (psi = phi = 1/2 after
+/// the first step) with the accelerations of the whole model's evaluation, the track by
+/// Newmark's average acceleration with the wheel forces of the step's start; the lateral
+/// creep forces' damping split off and taken implicitly as in `Simulation::substep`, its
+/// rail side through Newmark's response (v+ = v~+ + h/2 A^-1 g F, so the slips' mutual
+/// inertance has the rail part B^T A^-1 B / 2 in place of B^T M^-1 B); 0.15 s in steps of h,
+/// the wheel outputs every `per_ms` steps (1 ms).
+fn partitioned_run(
+    model: &Model,
+    track: &FlexibleTrack,
+    chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
+    st: &SimState,
+    h: f64,
+    per_ms: usize,
+) -> Result<Vec<[railwear::dynamics::WheelOutput; 4]>, String> {
+    let n = st.q.len();
+    let nt = n - NDOF;
+    // The generalized track forces of unit wheel forces (column 2 w + d: lateral, vertical),
+    // their Newmark responses A^-1 g and the heads' velocities under half of those.
+    let zero = vec![0.0; nt];
+    let mut g_unit = Vec::new();
+    let mut response = Vec::new();
+    let mut cross = [[0.0; 8]; 8];
+    for col in 0..8 {
+        let (w, d) = (col / 2, col % 2);
+        let mut f: WheelForces = [[WheelRailForce::default(); 2]; 2];
+        if d == 0 {
+            f[w / 2][w % 2].lateral = 1.0;
+        } else {
+            f[w / 2][w % 2].vertical = 1.0;
+        }
+        let mut g = vec![0.0; nt];
+        track.generalized_forces(&zero, &zero, Some(&f), &mut g);
+        let r = chol.solve(&DVector::from_column_slice(&g));
+        let heads = track.rail_under_wheels(&zero, r.as_slice());
+        for row_w in 0..4 {
+            let hv = heads[row_w / 2][row_w % 2].velocity;
+            cross[2 * row_w][col] = 0.5 * hv.lateral;
+            cross[2 * row_w + 1][col] = 0.5 * hv.vertical;
+        }
+        g_unit.push(g);
+        response.push(r);
+    }
+    let (mut q, mut v) = (st.q.clone(), st.v.clone());
+    let (mut s, mut time, speed) = (st.s, st.time, st.speed);
+    let mut acc = vec![0.0; n];
+    let mut links = Vec::new();
+    let mut out =
+        model.evaluate_links(time, s, speed, &q, &v, &st.wear_depth, &mut acc, Some(&mut links))?;
+    model.add_links_response(links.iter().map(|l| (l, l.c * l.slip)), &mut acc);
+    let mut a_v: Vec<f64> = acc[..NDOF].to_vec();
+    let mut a_prev = a_v.clone();
+    // The first step's track accelerations: the explicit ones (equilibrium, near zero).
+    let mut a_t: Vec<f64> = acc[NDOF..].to_vec();
+    let (mut qs, mut vs, mut g) = (vec![0.0; nt], vec![0.0; nt], vec![0.0; nt]);
+    let mut samples = Vec::new();
+    for step in 0..150 * per_ms {
+        let (psi, phi) = if step == 0 { (0.0, 0.0) } else { (0.5, 0.5) };
+        for i in 0..NDOF {
+            q[i] += v[i] * h + (0.5 + psi) * a_v[i] * h * h - psi * a_prev[i] * h * h;
+            v[i] += (1.0 + phi) * a_v[i] * h - phi * a_prev[i] * h;
+        }
+        // Newmark: predictors, A a~+ = F~ - K q* - C v* (F~ less the creep damping at the
+        // step's start), correctors.
+        for j in 0..nt {
+            qs[j] = q[NDOF + j] + h * v[NDOF + j] + 0.25 * h * h * a_t[j];
+            vs[j] = v[NDOF + j] + 0.5 * h * a_t[j];
+        }
+        track.generalized_forces(&qs, &vs, Some(&out.rail_forces), &mut g);
+        for l in &links {
+            let cs = l.c * l.slip;
+            let (gl, gv) = (&g_unit[2 * l.wheel], &g_unit[2 * l.wheel + 1]);
+            for j in 0..nt {
+                g[j] -= cs * (l.tau[0] * gl[j] + l.tau[1] * gv[j]);
+            }
+        }
+        let a_new = chol.solve(&DVector::from_column_slice(&g));
+        for j in 0..nt {
+            a_t[j] = a_new[j];
+            q[NDOF + j] = qs[j] + 0.25 * h * h * a_t[j];
+            v[NDOF + j] = vs[j] + 0.5 * h * a_t[j];
+        }
+        // The implicit creep update: (I + h A~ C) s+ = B^T v~+.
+        if !links.is_empty() {
+            let m = links.len();
+            let rails = model.rails_under_wheels(s + speed * h, speed, &q[NDOF..], &v[NDOF..]);
+            let mut sys = DMatrix::<f64>::identity(m, m);
+            let mut rhs = DVector::<f64>::zeros(m);
+            for (r, la) in links.iter().enumerate() {
+                rhs[r] = model.link_slip(la, &v, &rails);
+                for (c, lb) in links.iter().enumerate() {
+                    let mut x = 0.0;
+                    for &(da, ca) in &la.veh {
+                        for &(db, cb) in &lb.veh {
+                            if da == db {
+                                x += ca * cb / model.mass[da];
+                            }
+                        }
+                    }
+                    for (ia, ta) in la.tau.iter().enumerate() {
+                        for (ib, tb) in lb.tau.iter().enumerate() {
+                            x += ta * tb * cross[2 * la.wheel + ia][2 * lb.wheel + ib];
+                        }
+                    }
+                    sys[(r, c)] += h * x * lb.c;
+                }
+            }
+            let slip = sys.lu().solve(&rhs).ok_or("singular slip system")?;
+            for (l, s_new) in links.iter().zip(slip.iter()) {
+                let f = -l.c * s_new;
+                for &(d, b) in &l.veh {
+                    let dv = h * f * b / model.mass[d];
+                    v[d] += dv;
+                    q[d] += 0.5 * h * dv;
+                }
+                // The rail side: generalized force -f (tau0 g_lat + tau1 g_vert).
+                let (rl, rv) = (&response[2 * l.wheel], &response[2 * l.wheel + 1]);
+                for j in 0..nt {
+                    let da = -f * (l.tau[0] * rl[j] + l.tau[1] * rv[j]);
+                    a_t[j] += da;
+                    v[NDOF + j] += 0.5 * h * da;
+                    q[NDOF + j] += 0.25 * h * h * da;
+                }
+            }
+        }
+        s += speed * h;
+        time += h;
+        out = model.evaluate_links(
+            time,
+            s,
+            speed,
+            &q,
+            &v,
+            &st.wear_depth,
+            &mut acc,
+            Some(&mut links),
+        )?;
+        model.add_links_response(links.iter().map(|l| (l, l.c * l.slip)), &mut acc);
+        a_prev.copy_from_slice(&a_v);
+        a_v.copy_from_slice(&acc[..NDOF]);
+        if (step + 1) % per_ms == 0 {
+            samples.push(out.wheels);
+        }
+    }
+    Ok(samples)
+}
+
+/// The largest differences between two runs' samples: (wheel load, longitudinal or lateral
+/// creep force) in N, and the reference's largest creep force (N), as the dynamics' tests.
+fn largest_force_differences(
+    reference: &[[railwear::dynamics::WheelOutput; 4]],
+    other: &[[railwear::dynamics::WheelOutput; 4]],
+) -> (f64, f64, f64) {
+    let f_max = reference
+        .iter()
+        .flatten()
+        .map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs()))
+        .fold(0.0, f64::max);
+    let (mut dq, mut df) = (0.0f64, 0.0f64);
+    for (a, b) in reference.iter().zip(other) {
+        for (x, y) in a.iter().zip(b) {
+            dq = dq.max((x.vertical_load - y.vertical_load).abs());
+            df = df
+                .max((x.lat_creep_force - y.lat_creep_force).abs())
+                .max((x.long_creep_force - y.long_creep_force).abs());
+        }
+    }
+    (dq, df, f_max)
+}
