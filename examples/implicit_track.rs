@@ -19,6 +19,9 @@
 //!
 //! Run: `cargo run --release --example implicit_track` (about a minute).
 
+// The prototype's loops run over DOF indices into several arrays at once.
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::{DMatrix, DVector};
 use railwear::coupling::{CurvingParams, CurvingRun};
 use railwear::dynamics::{Model, SimState, Simulation};
@@ -99,7 +102,12 @@ fn main() {
     println!("3. prototype against the explicit scheme (0.15 s, every 1 ms):");
     let q0 = dp.static_wheel_load();
     let reference = explicit_run(&mut sim, &st);
-    let reference_small = {
+    // RAILWEAR_STUDY_QUICK: one step (0.1 ms) of the prototype against the default explicit
+    // run only (for callgrind: the per-step costs of both schemes).
+    let quick = std::env::var("RAILWEAR_STUDY_QUICK").is_ok();
+    let reference_small = if quick {
+        reference.clone()
+    } else {
         let mut small = dp.clone();
         small.solver.step_safety = 0.2;
         let mut s =
@@ -113,16 +121,25 @@ fn main() {
         100.0 * df / f_max
     );
     let model = sim.model();
-    for steps_per_ms in [40, 20, 10, 5, 4, 2] {
+    let per_ms: &[usize] = if quick { &[10] } else { &[40, 20, 10, 8, 6, 5] };
+    for &steps_per_ms in per_ms {
         let h = 1e-3 / steps_per_ms as f64;
-        let chol = newmark_matrix(&mass, &kc, h).cholesky().expect("SPD");
+        let a = newmark_matrix(&mass, &kc, h);
+        let (blocks, leak) = BlockSolver::new(&track, &a);
+        // The blocks against the dense factor on a test vector.
+        let b: Vec<f64> = (0..a.nrows()).map(|i| ((i * 37 % 101) as f64 - 50.0) * 1e3).collect();
+        let dense = Solver::Dense(a.cholesky().expect("SPD")).solve(&b);
+        let fast = Solver::Blocks(blocks);
+        let x = fast.solve(&b);
+        let err = x.iter().zip(&dense).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+            / dense.iter().map(|y| y.abs()).fold(0.0, f64::max);
         let t = Instant::now();
-        match partitioned_run(model, &track, &chol, &st, h, steps_per_ms) {
+        match partitioned_run(model, &track, &fast, &st, h, steps_per_ms) {
             Ok(out) => {
                 let wall = t.elapsed().as_secs_f64();
                 let (dq, df, _) = largest_force_differences(&reference_small, &out);
                 println!(
-                    "   h {h:.3e} s: loads {:.4} %, creep forces {:.4} % of the explicit small-step run; {:.0} us per step wall (dense solve)",
+                    "   h {h:.3e} s: loads {:.4} %, creep forces {:.4} % of the explicit small-step run; {:.1} us per step wall (block solve: coupling outside the blocks {leak:.1e}, against the dense solve {err:.1e})",
                     100.0 * dq / q0,
                     100.0 * df / f_max,
                     1e6 * wall / (150 * steps_per_ms) as f64
@@ -131,6 +148,12 @@ fn main() {
             Err(e) => println!("   h {h:.3e} s: failed: {e}"),
         }
     }
+    let t = Instant::now();
+    explicit_run(&mut sim, &st);
+    println!(
+        "   (explicit scheme, default step: {:.1} us per step wall)",
+        1e6 * t.elapsed().as_secs_f64() / (0.15 / h_explicit)
+    );
 }
 
 /// The explicit scheme from `st` over 0.15 s, the wheel outputs every 1 ms.
@@ -211,11 +234,12 @@ fn effective_inertance(
 /// creep forces' damping split off and taken implicitly as in `Simulation::substep`, its
 /// rail side through Newmark's response (v+ = v~+ + h/2 A^-1 g F, so the slips' mutual
 /// inertance has the rail part B^T A^-1 B / 2 in place of B^T M^-1 B); 0.15 s in steps of h,
-/// the wheel outputs every `per_ms` steps (1 ms).
+/// the wheel outputs every `per_ms` steps (1 ms). (Not inlined: callgrind counts it apart.)
+#[inline(never)]
 fn partitioned_run(
     model: &Model,
     track: &FlexibleTrack,
-    chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
+    chol: &Solver,
     st: &SimState,
     h: f64,
     per_ms: usize,
@@ -238,8 +262,8 @@ fn partitioned_run(
         }
         let mut g = vec![0.0; nt];
         track.generalized_forces(&zero, &zero, Some(&f), &mut g);
-        let r = chol.solve(&DVector::from_column_slice(&g));
-        let heads = track.rail_under_wheels(&zero, r.as_slice());
+        let r = chol.solve(&g);
+        let heads = track.rail_under_wheels(&zero, &r);
         for row_w in 0..4 {
             let hv = heads[row_w / 2][row_w % 2].velocity;
             cross[2 * row_w][col] = 0.5 * hv.lateral;
@@ -281,7 +305,7 @@ fn partitioned_run(
                 g[j] -= cs * (l.tau[0] * gl[j] + l.tau[1] * gv[j]);
             }
         }
-        let a_new = chol.solve(&DVector::from_column_slice(&g));
+        let a_new = chol.solve(&g);
         for j in 0..nt {
             a_t[j] = a_new[j];
             q[NDOF + j] = qs[j] + 0.25 * h * h * a_t[j];
@@ -373,4 +397,213 @@ fn largest_force_differences(
         }
     }
     (dq, df, f_max)
+}
+
+/// The solve with A = M + h/2 C + h^2/4 K on the uniform sleeper grid, block by block: the
+/// sleepers' and ballast bodies' fields transformed by the orthonormal discrete sine transform
+/// (DST-I, Ŝ_ic = sqrt(2/P) sin(pi (i+1)(c+1) / P)), under which the fastenings (the same at
+/// every sleeper), the sleepers' own springs and the ballast shear chain (fixed bodies beyond
+/// both ends: the Dirichlet second difference) are diagonal, and the rail modes sample the
+/// sleepers as +-Ŝ of their folded column: A falls apart into one block per column (the
+/// rail modes folded onto it, 12 for 120 modes, and the column's 5 support fields) and the
+/// modes that vanish at every sleeper (1 x 1).
+struct BlockSolver {
+    /// Per column: the rail DOFs on it, then the inverse of its block (row-major, size m).
+    rails: Vec<Vec<usize>>,
+    inverse: Vec<Vec<f64>>,
+    /// The vanishing modes: DOF and 1 / A_kk.
+    lone: Vec<(usize, f64)>,
+    /// Ŝ row-major [sleeper][column], and each sleeper's five support DOFs.
+    s_hat: Vec<f64>,
+    support: Vec<[usize; 5]>,
+    cols: usize,
+}
+
+impl BlockSolver {
+    /// The blocks of `a` (dense, from `newmark_matrix`); also returns the largest entry of
+    /// T^T A T outside the blocks relative to the largest inside (the check of the claim).
+    fn new(track: &FlexibleTrack, a: &DMatrix<f64>) -> (BlockSolver, f64) {
+        let lay = track.layout();
+        let (ns, n) = (lay.sleepers, lay.modes);
+        let p = ns + 1;
+        let cols = ns;
+        let scale = (2.0 / p as f64).sqrt();
+        let mut s_hat = vec![0.0; ns * cols];
+        for i in 0..ns {
+            for c in 0..cols {
+                let m = ((i + 1) * (c + 1)) % (2 * p);
+                s_hat[i * cols + c] = scale * (std::f64::consts::PI * m as f64 / p as f64).sin();
+            }
+        }
+        let support: Vec<[usize; 5]> = (0..ns)
+            .map(|i| {
+                [
+                    lay.sleeper(i, 0),
+                    lay.sleeper(i, 1),
+                    lay.sleeper(i, 2),
+                    lay.ballast(i, 0),
+                    lay.ballast(i, 1),
+                ]
+            })
+            .collect();
+        let mut rails = vec![Vec::new(); cols];
+        let mut lone = Vec::new();
+        for side in 0..2 {
+            for motion in 0..3 {
+                for k in 0..n {
+                    let r = (k + 1) % (2 * p);
+                    let dof = lay.rail_mode(side, motion, k);
+                    if r == 0 || r == p {
+                        lone.push((dof, 1.0 / a[(dof, dof)]));
+                    } else {
+                        let c = if r < p { r - 1 } else { 2 * p - r - 1 };
+                        rails[c].push(dof);
+                    }
+                }
+            }
+        }
+        // The transform's columns: unit vectors of the rail DOFs, Ŝ_{:,c} on each support field.
+        let nt = lay.dof();
+        let basis = |c: usize| -> Vec<Vec<f64>> {
+            let mut v: Vec<Vec<f64>> = rails[c]
+                .iter()
+                .map(|&d| {
+                    let mut e = vec![0.0; nt];
+                    e[d] = 1.0;
+                    e
+                })
+                .collect();
+            for f in 0..5 {
+                let mut e = vec![0.0; nt];
+                for i in 0..ns {
+                    e[support[i][f]] = s_hat[i * cols + c];
+                }
+                v.push(e);
+            }
+            v
+        };
+        let t: Vec<Vec<Vec<f64>>> = (0..cols).map(basis).collect();
+        let at =
+            |x: &[f64]| -> Vec<f64> { (a * DVector::from_column_slice(x)).as_slice().to_vec() };
+        let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
+        let mut inverse = Vec::new();
+        let (mut inside, mut outside) = (0.0f64, 0.0f64);
+        let products: Vec<Vec<Vec<f64>>> =
+            t.iter().map(|tc| tc.iter().map(|e| at(e)).collect()).collect();
+        for c in 0..cols {
+            let m = t[c].len();
+            let mut b = DMatrix::<f64>::zeros(m, m);
+            for (j, ae) in products[c].iter().enumerate() {
+                for (i, e) in t[c].iter().enumerate() {
+                    b[(i, j)] = dot(e, ae);
+                    inside = inside.max(b[(i, j)].abs());
+                }
+                // Coupling to the other columns' basis vectors (a sample: the neighbours and one
+                // far column).
+                for c2 in [c + 1, c + 2, c + cols / 2] {
+                    if c2 < cols {
+                        for e in &t[c2] {
+                            outside = outside.max(dot(e, ae).abs());
+                        }
+                    }
+                }
+            }
+            let inv = b.try_inverse().expect("block invertible");
+            // Column-major (nalgebra's storage): column j of B^-1 is contiguous.
+            inverse.push(inv.as_slice().to_vec());
+        }
+        (BlockSolver { rails, inverse, lone, s_hat, support, cols }, outside / inside)
+    }
+
+    /// x = A^-1 b: gather the support fields, transform (row by row, contiguous
+    /// multiply-adds), the blocks (column by column of their inverses), transform back.
+    #[inline(never)]
+    fn solve(&self, b: &[f64], x: &mut [f64]) {
+        let cols = self.cols;
+        let ns = self.support.len();
+        // hat[f * cols + c] = sum_i Ŝ_ic b_f,i.
+        let mut hat = vec![0.0; 5 * cols];
+        for (i, sup) in self.support.iter().enumerate() {
+            let row = &self.s_hat[i * cols..(i + 1) * cols];
+            for (f, &d) in sup.iter().enumerate() {
+                axpy(b[d], row, &mut hat[f * cols..(f + 1) * cols]);
+            }
+        }
+        let mut rhs = [0.0; 32];
+        let mut sol = [0.0; 32];
+        let mut solved = vec![0.0; 5 * cols];
+        for c in 0..cols {
+            let r = &self.rails[c];
+            let m = r.len() + 5;
+            for (j, &d) in r.iter().enumerate() {
+                rhs[j] = b[d];
+            }
+            for f in 0..5 {
+                rhs[r.len() + f] = hat[f * cols + c];
+            }
+            // sol = B^-1 rhs as a sum of B^-1's columns (stored row-major of the transpose).
+            let inv = &self.inverse[c];
+            sol[..m].fill(0.0);
+            for j in 0..m {
+                axpy(rhs[j], &inv[j * m..(j + 1) * m], &mut sol[..m]);
+            }
+            for (j, &d) in r.iter().enumerate() {
+                x[d] = sol[j];
+            }
+            for f in 0..5 {
+                solved[f * cols + c] = sol[r.len() + f];
+            }
+        }
+        for &(d, inv) in &self.lone {
+            x[d] = b[d] * inv;
+        }
+        // Back: x_f,i = sum_c Ŝ_ic solved_f,c (Ŝ symmetric: row i of Ŝ is its column i).
+        for i in 0..ns {
+            let row = &self.s_hat[i * cols..(i + 1) * cols];
+            for f in 0..5 {
+                x[self.support[i][f]] = dot(row, &solved[f * cols..(f + 1) * cols]);
+            }
+        }
+    }
+}
+
+/// y += a x, compiled also for AVX2.
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += a * x;
+    }
+}
+
+/// x . y in four lanes, compiled also for AVX2.
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (xc, yc) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = xc.remainder().iter().zip(yc.remainder()).map(|(a, b)| a * b).sum();
+    for (a, b) in xc.zip(yc) {
+        for l in 0..4 {
+            acc[l] += a[l] * b[l];
+        }
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
+/// The solver of the prototype: the dense Cholesky factor or the blocks.
+enum Solver {
+    Dense(nalgebra::Cholesky<f64, nalgebra::Dyn>),
+    Blocks(BlockSolver),
+}
+
+impl Solver {
+    fn solve(&self, b: &[f64]) -> Vec<f64> {
+        match self {
+            Solver::Dense(c) => c.solve(&DVector::from_column_slice(b)).as_slice().to_vec(),
+            Solver::Blocks(s) => {
+                let mut x = vec![0.0; b.len()];
+                s.solve(b, &mut x);
+                x
+            }
+        }
+    }
 }

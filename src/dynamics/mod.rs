@@ -41,6 +41,7 @@ pub mod inputs;
 pub mod params;
 pub mod quasi_static;
 pub mod standins;
+mod step_limit;
 mod system;
 pub mod wheel_rail;
 
@@ -55,7 +56,8 @@ mod tests_real;
 
 pub use inputs::{CarbodyLoads, ExternalInputs};
 pub use params::Params;
-pub use system::{zhai_step_limit, Model, Outputs, StepLimitParts, WheelOutput, WheelsetOutput};
+pub use step_limit::StepLimitParts;
+pub use system::{zhai_step_limit, Model, Outputs, WheelOutput, WheelsetOutput};
 
 use crate::geometry::ContactGeometry;
 use crate::track::TrackModel;
