@@ -276,6 +276,14 @@ fn first_non_finite(x: &[f64]) -> Option<usize> {
     }
 }
 
+/// `out += t r` entry by entry. Compiled also for AVX2 (no FMA: bit-identical on every CPU).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn add_scaled(t: f64, r: &[f64], out: &mut [f64]) {
+    for (o, r) in out.iter_mut().zip(r) {
+        *o += t * r;
+    }
+}
+
 /// The index ranges of the nonzero entries of `x`.
 fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
     let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
@@ -815,9 +823,7 @@ impl Model {
                 continue;
             }
             for run in runs {
-                for (o, r) in track[run.clone()].iter_mut().zip(&resp[run.clone()]) {
-                    *o += t * r;
-                }
+                add_scaled(t, &resp[run.clone()], &mut track[run.clone()]);
             }
         }
     }
