@@ -9,13 +9,14 @@
 //!    g^T (M + h/2 C + h^2/4 K)^-1 g (g a unit wheel force), and the step the vehicle and the
 //!    contacts alone then allow (the same bounds without the track's own, the rail side with
 //!    that inertance, the creep's rail side explicit), found as a fixed point in h;
-//! 3. a prototype of the scheme (dense Cholesky of M + h/2 C + h^2/4 K, the wheel forces of
-//!    the step's start applied over the step) against the explicit scheme, on the test case of
-//!    `dynamics::tests_real::default_step_matches_small_step_on_the_flexible_track` (from
-//!    the joint equilibrium in the circle, wheelset 1 pushed laterally at 0.05 m/s and the
-//!    carbody lifted 3 mm, 0.15 s sampled every 1 ms), the largest differences of the wheel
+//! 3. a prototype of the scheme (the solve by blocks, `BlockSolver`, checked against a dense
+//!    Cholesky factor of M + h/2 C + h^2/4 K; the wheel forces of the step's start applied
+//!    over the step) against the explicit scheme, disturbed as in the dynamics' step tests
+//!    (from the joint equilibrium in the circle, wheelset 1 pushed laterally at 0.05 m/s and
+//!    the carbody lifted 3 mm, 0.15 s sampled every 1 ms), the largest differences of the wheel
 //!    loads and creep forces in the tests' units (1 % of the static load, 1 % of the largest
-//!    creep force), for several steps.
+//!    creep force), for several steps. `RAILWEAR_STUDY_QUICK=1` runs one step (0.1 ms) only,
+//!    for callgrind.
 //!
 //! Run: `cargo run --release --example implicit_track` (about a minute).
 
