@@ -121,6 +121,14 @@ fn first_non_finite(x: &[f64]) -> Option<usize> {
     }
 }
 
+/// `out += t r` entry by entry. Compiled also for AVX2 (no FMA: bit-identical on every CPU).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn add_scaled(t: f64, r: &[f64], out: &mut [f64]) {
+    for (o, r) in out.iter_mut().zip(r) {
+        *o += t * r;
+    }
+}
+
 /// The index ranges of the nonzero entries of `x`.
 fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
     let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
@@ -217,7 +225,17 @@ impl Model {
         qt: &[f64],
         vt: &[f64],
     ) -> [[RailMotion; 2]; 2] {
-        let mut rails = self.track.rail_under_wheels(qt, vt);
+        self.with_irregularity(s, speed, self.track.rail_under_wheels(qt, vt))
+    }
+
+    /// [`Self::rails_under_wheels`] from the track's own motion under the wheels, `rails`
+    /// (`TrackModel::rail_under_wheels`), when the caller has it already.
+    pub fn with_irregularity(
+        &self,
+        s: f64,
+        speed: f64,
+        mut rails: [[RailMotion; 2]; 2],
+    ) -> [[RailMotion; 2]; 2] {
         for (i, r) in rails.iter_mut().enumerate() {
             let s_i = s + self.params.vehicle.wheelset_offset(i);
             let o = self.irregularity_offsets(i, s_i);
@@ -342,7 +360,7 @@ impl Model {
         // Wheel-rail contact: the rails with the irregularities (the deflection outputs read
         // the track's own motion).
         let track_rails = self.track.rail_under_wheels(qt, vt);
-        let rails = self.rails_under_wheels(s, speed, qt, vt);
+        let rails = self.with_irregularity(s, speed, track_rails);
         let mut forces: WheelForces = [[WheelRailForce::default(); 2]; 2];
         let here = self.route.at(s);
         let mut out = Outputs {
@@ -466,9 +484,7 @@ impl Model {
                 continue;
             }
             for run in runs {
-                for (o, r) in track[run.clone()].iter_mut().zip(&resp[run.clone()]) {
-                    *o += t * r;
-                }
+                add_scaled(t, &resp[run.clone()], &mut track[run.clone()]);
             }
         }
     }
@@ -516,104 +532,6 @@ impl Model {
         let mut out = [0.0; NDOF];
         out.copy_from_slice(&acc[..NDOF]);
         Ok(out)
-    }
-
-    /// The internal step (s): from the highest natural frequency of the assembled system,
-    /// omega^2 <= omega_vehicle^2 + omega_track^2 + omega_rail^2 (Weyl's inequality for the sum
-    /// of the stiffness operators: the vehicle's with the linearised Hertz springs to ground,
-    /// the track's own, and the Hertz springs' rail side, k_H times the rail's point inertance),
-    /// and the fastest damping rate c <= c_vehicle + c_track + c_rail (creep and suspension,
-    /// the track's own, the creep's rail side; Weyl alike), times `solver.step_safety`:
-    /// the limit 2 / (sqrt(omega^2 + c^2) + c) of Zhai's method (psi = phi = 1/2), which meets
-    /// the undamped limit omega dt = 2 (the central difference) and the pure damper's
-    /// c dt = 1 (the velocity update is then the second-order Adams-Bashforth formula). Below
-    /// a safety of 0.9 the scheme is stable for every damping ratio (the amplification
-    /// matrix's spectral radius, a test). The central difference's own damped limit
-    /// 2 / (sqrt(omega^2 + c^2/4) + c/2) (used before) is not: with Zhai's velocity update it
-    /// is unstable from damping ratios near 0.5 at a safety of 0.6.
-    pub fn stable_step(
-        &self,
-        s: f64,
-        speed: f64,
-        q: &[f64],
-        v: &[f64],
-        wear: &[[f64; 2]; 2],
-    ) -> Result<f64, String> {
-        // The base evaluation: accelerations for the differences, loads for the contact damping.
-        let mut acc0 = vec![0.0; q.len()];
-        let out0 = self.evaluate(0.0, s, speed, q, v, wear, &mut acc0)?;
-        let a0 = &acc0[..NDOF];
-        let mut kq = nalgebra::DMatrix::<f64>::zeros(NDOF, NDOF);
-        let mut cv = nalgebra::DMatrix::<f64>::zeros(NDOF, NDOF);
-        for j in 0..NDOF {
-            let hq = 1e-8;
-            let mut qp = q.to_vec();
-            qp[j] += hq;
-            let aq = self.vehicle_acc(s, speed, &qp, v, wear)?;
-            let hv = 1e-6;
-            let mut vp = v.to_vec();
-            vp[j] += hv;
-            let av = self.vehicle_acc(s, speed, q, &vp, wear)?;
-            for i in 0..NDOF {
-                kq[(i, j)] = -(aq[i] - a0[i]) / hq * self.mass[i];
-                cv[(i, j)] = -(av[i] - a0[i]) / hv * self.mass[i];
-            }
-        }
-        let scaled = |m: &nalgebra::DMatrix<f64>| {
-            let mut s = nalgebra::DMatrix::<f64>::zeros(NDOF, NDOF);
-            for i in 0..NDOF {
-                for j in 0..NDOF {
-                    s[(i, j)] =
-                        0.5 * (m[(i, j)] + m[(j, i)]) / (self.mass[i] * self.mass[j]).sqrt();
-                }
-            }
-            s.symmetric_eigenvalues().iter().cloned().fold(0.0f64, f64::max)
-        };
-        // The wheel-rail coupling's rail side: the Hertz and creep rates of each wheel (half of
-        // its wheelset's diagonal terms) times the rail's point inertance under it.
-        let (mut w2_rail, mut c_rail) = (0.0f64, 0.0f64);
-        for i in 0..2 {
-            for side in 0..2 {
-                let [il, iv] = self.rail_inertance[i][side];
-                let (ky, kz) = (0.5 * kq[(yw(i), yw(i))], 0.5 * kq[(zw(i), zw(i))]);
-                let (cy, cz) = (0.5 * cv[(yw(i), yw(i))], 0.5 * cv[(zw(i), zw(i))]);
-                w2_rail = w2_rail.max(ky.abs() * il + kz.abs() * iv);
-                c_rail = c_rail.max(cy.abs() * il + cz.abs() * iv);
-            }
-        }
-        let w2 = scaled(&kq) + self.track.max_circular_frequency().powi(2) + w2_rail;
-        // Hunt and Crossley's normal damping 3/2 alpha P_j along each contact's normal n_j on the
-        // rail side (explicit also with the implicit creep update): the rate 3/2 alpha P_j
-        // (cos^2 delta_j i_v + sin^2 delta_j i_l) with the rail's point inertances, at the
-        // primary contact's angle for the primary's load and bounded by max(i_l, i_v) for the
-        // wheel's other contacts (the tread's normal is nearly vertical, and the rail head is
-        // lighter laterally: the bound with max(i_l, i_v) for all made the main job 30 % slower).
-        let alpha = self.params.contact.normal_damping;
-        let mut c_normal_rail = 0.0f64;
-        if alpha > 0.0 {
-            for i in 0..2 {
-                for side in 0..2 {
-                    let [il, iv] = self.rail_inertance[i][side];
-                    let w = &out0.wheels[2 * i + side];
-                    let (sd, cd) = w.contact_angle.sin_cos();
-                    let primary =
-                        (w.normal_load - w.flange_normal_load) * (cd * cd * iv + sd * sd * il);
-                    c_normal_rail = c_normal_rail
-                        .max(1.5 * alpha * (primary + w.flange_normal_load * il.max(iv)));
-                }
-            }
-        }
-        // With the implicit creep update the rail side of the creep damping is unconditionally
-        // stable (implicit Euler on the slip velocity) and leaves the step.
-        let c = scaled(&cv)
-            + self.track.max_damping_rate()
-            + c_normal_rail
-            + if self.params.solver.implicit_creep > 0.5 { 0.0 } else { c_rail };
-        let limit = zhai_step_limit(w2, c);
-        if !limit.is_finite() || limit <= 0.0 {
-            return Err(format!("no stable step: omega^2 = {w2}, damping rate = {c}"));
-        }
-        Ok(self.params.solver.step_safety * limit)
     }
 
     /// Conservative energy (J): kinetic, suspension, Hertz (2/5 C_H pen^(5/2)), the frame
