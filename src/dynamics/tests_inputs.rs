@@ -190,12 +190,22 @@ fn brake_torque_beyond_adhesion_is_refused_by_the_step() {
 /// centre of gravity) in the start equilibrium on tangent track, against the hand balance of
 /// the whole half vehicle: the vertical loads sum to the weight plus F_z (1e-6), the lateral
 /// forces on the rails to F_y (1e-6), and the roll moments about the track centre at rail
-/// level balance with the bodies and contacts at their displaced positions within 5 % of the
-/// external moment (measured 3.6 %: a residual of 830 N m of 22.8 kN m, not yet traced; the
-/// circle's frame-load balance closes within 1 %). The rigid estimate of the load shift, (Q_R - Q_L) s_c / 2 =
-/// F_y h_c + M over both wheelsets, is printed beside the model's and is exceeded by it
-/// (measured 39.7 kN against 29.3 kN: the bodies lean and shift towards the force, and their
-/// weight's moment adds to the shift).
+/// level, with the bodies and contacts at their displaced positions, leave a residual of
+/// 828 N m of 22.8 kN m (3.6 %). That residual is the suspension's, and it is exact: the
+/// springs are linear, their incremental forces F (the load beyond the static preload P)
+/// acting at the undeflected attachments, while the preload's own P-delta terms are modelled
+/// (`vehicle::suspension_forces`). Summed over all bodies, the internal forces of a spring pair
+/// then leave the moment e x F, e the relative translation of the two bodies' centres and F
+/// the pair's incremental force on the upper body, found here from each lower body's
+/// equilibrium alone (carbody: F = (-F_y, -F_z); wheelset i: minus its rail forces and its
+/// weight, plus the preloads). The balance with these terms closes to 1e-8 of the external
+/// moment (measured 2e-11: round-off and the start solver's tolerance). Of the 828 N m,
+/// 848 N m are the secondary pair's: the added load F_z through the springs' lateral shear,
+/// less F_y through their vertical deflection under F_z; a geometrically nonlinear suspension
+/// would carry them (docs/physics.md, Known limits). The rigid estimate of the load shift,
+/// (Q_R - Q_L) s_c / 2 = F_y h_c + M over both wheelsets, is printed beside the model's and is
+/// exceeded by it (measured 39.7 kN against 29.3 kN: the bodies lean and shift towards the
+/// force, and their weight's moment adds to the shift).
 #[test]
 fn carbody_loads_shift_the_wheel_loads_as_the_balance_says() {
     let p = params(80.0);
@@ -206,7 +216,8 @@ fn carbody_loads_shift_the_wheel_loads_as_the_balance_says() {
     };
     let s = start(&p, &inputs);
     let o = s.outputs();
-    let weight = p.vehicle.total_mass() * p.gravity;
+    let g = p.gravity;
+    let weight = p.vehicle.total_mass() * g;
     let q = loads(o);
     let sum: f64 = q.iter().sum();
     assert!((sum - weight - fz).abs() < 1e-6 * weight, "loads {sum} vs {}", weight + fz);
@@ -216,7 +227,7 @@ fn carbody_loads_shift_the_wheel_loads_as_the_balance_says() {
     let h = p.vehicle.cg_heights();
     let m = p.vehicle.body_masses();
     let y = [o.carbody[0], o.bogie[0], o.wheelsets[0].lateral, o.wheelsets[1].lateral];
-    let gravity: f64 = (0..4).map(|b| m[b] * p.gravity * y[b]).sum();
+    let gravity: f64 = (0..4).map(|b| m[b] * g * y[b]).sum();
     let external = y[0] * fz - (o.carbody[1] - h[0]) * fy + mx;
     let contacts: f64 = o
         .wheels
@@ -229,8 +240,33 @@ fn carbody_loads_shift_the_wheel_loads_as_the_balance_says() {
         })
         .sum();
     let residual = contacts + gravity + external;
-    println!("carbody loads: moment residual {residual:.1} N m of {external:.1} N m");
-    assert!(residual.abs() < 0.05 * external.abs(), "moment residual {residual} of {external}");
+    // The linear suspension's e x F per spring pair (upper body, lower body).
+    let cross = |e: [f64; 2], f: [f64; 2]| e[0] * f[1] - e[1] * f[0];
+    let (yt, zt) = (o.bogie[0], o.bogie[1]);
+    let secondary = cross([o.carbody[0] - yt, o.carbody[1] - zt], [-fy, -fz]);
+    let primary_preload = 0.5 * (m[0] + m[1]) * g;
+    let primary: f64 = (0..2)
+        .map(|i| {
+            let ws = &o.wheelsets[i];
+            let (l, r) = (&o.wheels[2 * i], &o.wheels[2 * i + 1]);
+            let f = [
+                -(l.lateral_force + r.lateral_force),
+                -(l.vertical_load + r.vertical_load) + m[2 + i] * g + primary_preload,
+            ];
+            cross([yt - ws.lateral, zt - ws.vertical], f)
+        })
+        .sum();
+    let suspension = -(secondary + primary);
+    println!(
+        "carbody loads: moment residual {residual:.1} N m of {external:.1} N m; the linear \
+         suspension's e x F {suspension:.1} N m (secondary {:.1}), left {:.1e} N m",
+        -secondary,
+        residual - suspension
+    );
+    assert!(
+        (residual - suspension).abs() < 1e-8 * external.abs(),
+        "moment residual {residual} against the suspension's {suspension} of {external}"
+    );
     let b = 0.5 * p.route.contact_distance;
     let shift = (q[1] + q[3]) - (q[0] + q[2]);
     let rigid = (fy * h[0] + mx) / b;
