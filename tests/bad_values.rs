@@ -451,7 +451,7 @@ fn bad_irregularity_inputs_are_refused_at_exit_initialization() {
         ("track.irregularity_file", dir.join("missing.csv").display().to_string(), "no such file"),
         ("track.irregularity_spectrum", "fra7".to_string(), "fra7"),
     ];
-    let good = file("good.csv", "s,ll,lv,rl,rv\n0,0,0,0,0\n10,0,0.0005,0,0.0005\n");
+    let good = file("good.csv", "s,ll,lv,rl,rv\n0,0,0,0,0\n10,0.001,0,0,0.001\n");
     let imp = Importer::new();
     for (param, value, reason) in &cases {
         unsafe {

@@ -611,7 +611,11 @@ fn curves_too_sharp_for_the_contact_table_are_refused() {
 
 /// A Hertz-like gap h = a x^2 + b y^2 on an nx x ny grid of the loop's element size, centred
 /// like the geometry's gap grids (element centres at (i + 0.5 - n / 2) d).
-fn quadratic_gap(c: &params::ContactLoopParams, nx: usize, ny: usize) -> crate::geometry::GapGrid {
+pub(super) fn quadratic_gap(
+    c: &params::ContactLoopParams,
+    nx: usize,
+    ny: usize,
+) -> crate::geometry::GapGrid {
     let (a, b) = (1.0870, 1.6667);
     let at = |k: usize, n: usize, d: f64| (k as f64 + 0.5 - n as f64 / 2.0) * d;
     crate::geometry::GapGrid {
@@ -747,5 +751,65 @@ fn contact_worker_thread_gives_the_inline_results() {
             st.passes,
             st.outputs.samples
         );
+    }
+}
+
+/// The quick case's run (the FMU's `model::QUICK_CASE`: 61-point table, rigid track) with the
+/// irregularity file `text` (written to a temporary file), or none.
+fn quick_run_with_file(name: &str, text: Option<&str>) -> Result<CurvingRun, String> {
+    let mut m = crate::model::Params::default();
+    m.contact.table_points = 61;
+    m.track.flexible = false;
+    let mut p = m.curving_params(None, None, None)?;
+    let dir = std::env::temp_dir().join(format!("rw-start-{}-{name}", std::process::id()));
+    if let Some(text) = text {
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("irr.csv"), text).unwrap();
+        p.irregularity.file = dir.join("irr.csv").display().to_string();
+    }
+    let run = CurvingRun::new(p, None);
+    std::fs::remove_dir_all(&dir).ok();
+    run
+}
+
+/// A file whose irregularity is already there at the start. A 1 mm lateral offset of both
+/// rails: the start is found on it directly, the wheelsets centred on the rails (1 mm within
+/// 1e-6 m), nothing faded. A 1 mm lateral ramp of the left rail alone over the first 10 m
+/// (a gauge change; the start solve on it fails where the wheelsets sit near the table's
+/// contact jump): the irregularity is faded in after the start instead, the start is the
+/// design track's bit for bit, the fade is in the state, and past it (1.5 s later, the
+/// trailing wheelset 10 m beyond the fade's end) the rails under both wheelsets carry the
+/// file's offsets exactly.
+#[test]
+fn an_irregularity_at_the_start_is_started_on_or_faded_in() {
+    let offset = quick_run_with_file(
+        "offset",
+        Some("s,ll,lv,rl,rv\n-50,0.001,0,0.001,0\n500,0.001,0,0.001,0\n"),
+    )
+    .unwrap();
+    assert_eq!(offset.state().start.irregularity_fade, None);
+    for w in &offset.simulation().outputs().wheelsets {
+        assert!((w.lateral - 1e-3).abs() < 1e-6, "wheelset at {} m", w.lateral);
+    }
+    let plain = quick_run_with_file("plain", None).unwrap();
+    let mut ramp =
+        quick_run_with_file("ramp", Some("s,ll,lv,rl,rv\n0,0,0,0,0\n10,0.001,0,0,0\n")).unwrap();
+    let s0 = plain.state().start.s;
+    let a = plain.params().dynamics.vehicle.half_wheelbase;
+    assert_eq!(
+        ramp.state().start.irregularity_fade,
+        Some((s0 + a, crate::dynamics::IRREGULARITY_FADE))
+    );
+    assert_eq!(ramp.state().start.q, plain.state().start.q, "the start is the design track's");
+    for _ in 0..30 {
+        ramp.step(0.05).unwrap();
+    }
+    let sim = ramp.simulation();
+    let s = sim.state().s;
+    assert!(s - a > s0 + a + crate::dynamics::IRREGULARITY_FADE + 10.0, "at {s} m");
+    for i in 0..2 {
+        let o =
+            sim.model().irregularity_offsets(i, s + sim.model().params.vehicle.wheelset_offset(i));
+        assert_eq!((o.lateral, o.vertical), ([0.001, 0.0], [0.0; 2]), "wheelset {i}");
     }
 }

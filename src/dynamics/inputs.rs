@@ -54,6 +54,26 @@ impl Default for ExternalInputs {
 pub const FRICTION_FACTOR_MAX: f64 = 3.0;
 
 impl ExternalInputs {
+    /// The inputs a fraction `t` of the way from the design case (the default) to `self`:
+    /// factors 1 + t (k - 1), torques, loads and offsets times t (the start's continuation).
+    pub fn towards(&self, t: f64) -> ExternalInputs {
+        let scale = |o: &RailOffsets| RailOffsets {
+            lateral: o.lateral.map(|x| t * x),
+            vertical: o.vertical.map(|x| t * x),
+        };
+        let c = &self.carbody;
+        ExternalInputs {
+            friction_factor: self.friction_factor.map(|k| 1.0 + t * (k - 1.0)),
+            brake_torque: self.brake_torque.map(|x| t * x),
+            carbody: CarbodyLoads {
+                lateral: t * c.lateral,
+                vertical: t * c.vertical,
+                roll_moment: t * c.roll_moment,
+            },
+            rail_offsets: [scale(&self.rail_offsets[0]), scale(&self.rail_offsets[1])],
+        }
+    }
+
     /// Checks every value: finite, friction factors in [0, 3] with factor x `friction` <= 1,
     /// irregularity offsets within 50 mm (beyond, the contact geometry is left anyway).
     pub fn validate(&self, friction: f64) -> Result<(), String> {

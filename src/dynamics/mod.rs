@@ -55,7 +55,7 @@ mod tests_real;
 
 pub use inputs::{CarbodyLoads, ExternalInputs};
 pub use params::Params;
-pub use system::{Model, Outputs, WheelOutput, WheelsetOutput};
+pub use system::{Model, Outputs, WheelOutput, WheelsetOutput, IRREGULARITY_FADE};
 
 use crate::geometry::ContactGeometry;
 use crate::track::TrackModel;
@@ -91,6 +91,10 @@ pub struct SimState {
     /// offsets), held over each step; the default for states written before inputs existed.
     #[serde(default)]
     pub inputs: ExternalInputs,
+    /// Where the generated or measured irregularity is faded in (start, length; m), when the
+    /// start equilibrium could not be found on the irregular track (`Model::irregularity_fade`).
+    #[serde(default)]
+    pub irregularity_fade: Option<(f64, f64)>,
 }
 
 /// A simulation of the half vehicle through the route.
@@ -158,12 +162,13 @@ impl Simulation {
             internal_step: 0.0,
             step_speed: f64::NAN,
             inputs: inputs.clone(),
+            irregularity_fade: None,
         };
         let wear = [[0.0; 2]; 2];
         let mut track_q = vec![0.0; model.track.dof()];
         let mut converged = false;
         for _ in 0..20 {
-            let eq = quasi_static::solve_on_track(&model, state.s, state.speed, &wear, &track_q)?;
+            let eq = quasi_static::solve_start(&mut model, state.s, state.speed, &wear, &track_q)?;
             state.q[..NDOF].copy_from_slice(&eq.q);
             state.v[..NDOF].copy_from_slice(&eq.v);
             state.q[NDOF..].copy_from_slice(&track_q);
@@ -185,6 +190,7 @@ impl Simulation {
             track_q = next;
             converged = change < 1e-9;
         }
+        state.irregularity_fade = model.irregularity_fade;
         if model.track.dof() > 0 && !converged {
             return Err(
                 "start-up: vehicle and track static equilibria did not converge in 20 rounds"
@@ -255,6 +261,7 @@ impl Simulation {
         }
         state.inputs.validate(self.model.params.contact.friction)?;
         self.model.inputs = state.inputs.clone();
+        self.model.irregularity_fade = state.irregularity_fade;
         self.state = state;
         self.refresh()
     }

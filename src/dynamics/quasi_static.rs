@@ -8,6 +8,7 @@
 //! over the contact table's resolution in the wheelsets' lateral positions (see
 //! `smoothed_residual`), for the jumps of the contact point.
 
+use super::inputs::ExternalInputs;
 use super::system::Model;
 use crate::vehicle::{sw, ww, yw, NDOF};
 use nalgebra::{DMatrix, DVector};
@@ -84,22 +85,56 @@ pub fn solve_on_track(
     let p = &model.params;
     let delta0 = (p.static_wheel_load() / p.contact.hertz_coefficient).powf(2.0 / 3.0);
     // On a deflected track the wheelsets start where their wheels touch the displaced rails,
-    // the bodies above them by the mean of it.
+    // the bodies above them by the mean of it; on an irregular track centred on the rails'
+    // mean irregularity (on the design track instead, a rail offset of 1 mm sent Newton's
+    // first step to the flange). The track's own lateral deflection is left out of the guess:
+    // the design case's iterations stay as they were, bit for bit.
     let rails = model.rails_under_wheels(s, 0.0, track_q, &vec![0.0; track_q.len()]);
-    let mut mean = 0.0;
+    let (mut mean, mut mean_y) = (0.0, 0.0);
     for (i, r) in rails.iter().enumerate() {
-        let pose = crate::geometry::WheelsetPose {
-            lateral: 0.0,
-            yaw: 0.0,
-            rails: [r[0].offset, r[1].offset],
-        };
+        let o = model.irregularity_offsets(i, s + p.vehicle.wheelset_offset(i));
+        let lateral = 0.5 * (o.lateral[0] + o.lateral[1]);
+        let pose =
+            crate::geometry::WheelsetPose { lateral, yaw: 0.0, rails: [r[0].offset, r[1].offset] };
         let g = model.geometry.evaluate(&pose);
+        x[yw(i)] = lateral;
         x[crate::vehicle::zw(i)] = g.height + delta0;
         x[crate::vehicle::rw(i)] = g.roll;
         mean += 0.5 * g.height;
+        mean_y += 0.5 * lateral;
     }
+    x[crate::vehicle::YT] = mean_y;
+    x[crate::vehicle::YC] = mean_y;
     x[crate::vehicle::ZT] = mean;
     x[crate::vehicle::ZC] = mean;
+    solve_from_guess(model, s, speed, wear, track_q, x)
+}
+
+/// [`solve_on_track`] from a known nearby equilibrium (a continuation's previous step).
+pub fn solve_from(
+    model: &Model,
+    s: f64,
+    speed: f64,
+    wear: &[[f64; 2]; 2],
+    track_q: &[f64],
+    near: &Equilibrium,
+) -> Result<Equilibrium, String> {
+    let mut x = DVector::<f64>::zeros(NDOF);
+    for d in 0..NDOF {
+        x[d] = if d == sw(0) || d == sw(1) { near.v[d] } else { near.q[d] };
+    }
+    solve_from_guess(model, s, speed, wear, track_q, x)
+}
+
+/// Newton's method from `x`, with the fallback of the averaged contact geometry.
+fn solve_from_guess(
+    model: &Model,
+    s: f64,
+    speed: f64,
+    wear: &[[f64; 2]; 2],
+    track_q: &[f64],
+    x: DVector<f64>,
+) -> Result<Equilibrium, String> {
     let plain = |x: &DVector<f64>| residual(model, s, speed, x, wear, track_q);
     let newton_err = match newton(&plain, s, x.clone(), 1e-9) {
         Ok((x, norm, it)) => return Ok(finish(x, norm, it, track_q)),
@@ -114,6 +149,90 @@ pub fn solve_on_track(
         }
         Err(e) => Err(format!("{newton_err}; with the averaged contact geometry: {e}")),
     }
+}
+
+/// The start equilibrium with the inputs and irregularity in force ([`solve_on_track`]).
+/// Where that fails:
+/// - with a generated or measured irregularity, it is faded in after the start instead
+///   ([`Model::fade_in_irregularity`]: zero under both wheelsets at the start), so that the
+///   start is on the design track and the dynamics run into the irregularity;
+/// - with inputs other than the design case still in the way, by continuation from the design
+///   case: the inputs a growing fraction of the way (steps from 1/4, halved on a failure down
+///   to 1/64, doubled on a success up to 1/2), each solved from the last. A step that moves a
+///   wheelset by more than 1 mm laterally counts as failed (Newton's jump to a far flange
+///   equilibrium, not the continued one).
+///
+/// The model's inputs are restored whatever the outcome; the error names the fraction reached.
+pub fn solve_start(
+    model: &mut Model,
+    s: f64,
+    speed: f64,
+    wear: &[[f64; 2]; 2],
+    track_q: &[f64],
+) -> Result<Equilibrium, String> {
+    let direct = match solve_on_track(model, s, speed, wear, track_q) {
+        Ok(eq) => return Ok(eq),
+        Err(e) => e,
+    };
+    if model.irregularity.is_some() && model.irregularity_fade.is_none() {
+        model.fade_in_irregularity(s);
+        if let Ok(eq) = solve_on_track(model, s, speed, wear, track_q) {
+            return Ok(eq);
+        }
+    }
+    let inputs = model.inputs.clone();
+    if inputs == ExternalInputs::default() {
+        return Err(format!(
+            "start-up: no quasi-static equilibrium at the start position s = {s} m ({direct})"
+        ));
+    }
+    let result = continuation(model, s, speed, wear, track_q, &inputs);
+    model.inputs = inputs;
+    result.map_err(|(t, e)| {
+        format!(
+            "start-up: no quasi-static equilibrium at the start position s = {s} m with the \
+             inputs set before initialization ({direct}); continued from their start values, it \
+             reached {:.1} % of them ({e}). Set the inputs after initialization, between steps, \
+             or start elsewhere (solver.start_position)",
+            100.0 * t
+        )
+    })
+}
+
+/// The continuation of [`solve_start`]: the equilibrium with `target`, or the fraction reached
+/// and the last error.
+fn continuation(
+    model: &mut Model,
+    s: f64,
+    speed: f64,
+    wear: &[[f64; 2]; 2],
+    track_q: &[f64],
+    target: &ExternalInputs,
+) -> Result<Equilibrium, (f64, String)> {
+    model.inputs = ExternalInputs::default();
+    let mut last = solve_on_track(model, s, speed, wear, track_q).map_err(|e| (0.0, e))?;
+    let (mut t, mut dt) = (0.0f64, 0.25f64);
+    while t < 1.0 {
+        let next = (t + dt).min(1.0);
+        model.inputs = target.towards(next);
+        let step = solve_from(model, s, speed, wear, track_q, &last).and_then(|eq| {
+            let jump = (0..2).map(|i| (eq.q[yw(i)] - last.q[yw(i)]).abs()).fold(0.0, f64::max);
+            if jump > 1e-3 {
+                Err(format!("a step of the continuation moved a wheelset by {jump} m laterally"))
+            } else {
+                Ok(eq)
+            }
+        });
+        match step {
+            Ok(eq) => {
+                (last, t) = (eq, next);
+                dt = (2.0 * dt).min(0.5);
+            }
+            Err(e) if dt <= 1.0 / 64.0 => return Err((t, e)),
+            Err(_) => dt *= 0.5,
+        }
+    }
+    Ok(last)
 }
 
 /// Forward-difference Jacobian of a residual (columns with no dependence get a unit diagonal:

@@ -201,7 +201,14 @@ pub struct Model {
     /// A generated or measured track irregularity along the route (none by default), rebuilt
     /// from the parameters with the model: never part of the plain state.
     pub irregularity: Option<Arc<TrackIrregularity>>,
+    /// Where the irregularity is faded in (route position of its start, length; m), when the
+    /// start could not be found on the irregular track; None: in force everywhere.
+    pub irregularity_fade: Option<(f64, f64)>,
 }
+
+/// Length (m) over which an irregularity is faded in after a start that needs it (a few
+/// wheelbases: the wheelsets' lateral modes settle over it at running speed).
+pub const IRREGULARITY_FADE: f64 = 20.0;
 
 /// The linearised damping of one contact's lateral creep force, for the implicit update:
 /// F = F0 - c (s - s0) along the contact plane's lateral tangent tau, with s = b^T v the
@@ -321,6 +328,7 @@ impl Model {
             rail_cross,
             inputs: ExternalInputs::default(),
             irregularity: None,
+            irregularity_fade: None,
         })
     }
 
@@ -354,10 +362,38 @@ impl Model {
     /// (`ExternalInputs::rail_offsets`, held over a step) and the generated or measured
     /// irregularity ([`TrackIrregularity`]). Track frame, m (`RailOffsets`).
     pub fn irregularity_offsets(&self, i: usize, s_wheelset: f64) -> RailOffsets {
-        match &self.irregularity {
+        match self.irregularity_at(s_wheelset) {
             None => self.inputs.rail_offsets[i],
-            Some(irr) => self.inputs.rail_offsets[i].plus(&irr.at(s_wheelset).0),
+            Some((o, _)) => self.inputs.rail_offsets[i].plus(&o),
         }
+    }
+
+    /// The generated or measured irregularity at route position s (m): offsets and their
+    /// slopes d/ds, times the fade-in where one is set ([`Self::fade_in_irregularity`]).
+    fn irregularity_at(&self, s: f64) -> Option<(RailOffsets, RailOffsets)> {
+        let irr = self.irregularity.as_ref()?;
+        let (o, slope) = irr.at(s);
+        let Some((begin, length)) = self.irregularity_fade else { return Some((o, slope)) };
+        // Smoothstep w = 3 x^2 - 2 x^3 of x = (s - begin) / length: C1, so the rails' velocity
+        // under the wheels has no jump (w' = 6 x (1 - x) / length).
+        let x = ((s - begin) / length).clamp(0.0, 1.0);
+        let (w, dw) = (x * x * (3.0 - 2.0 * x), 6.0 * x * (1.0 - x) / length);
+        let both = |f: &dyn Fn(f64, f64) -> f64| RailOffsets {
+            lateral: [0, 1].map(|r| f(o.lateral[r], slope.lateral[r])),
+            vertical: [0, 1].map(|r| f(o.vertical[r], slope.vertical[r])),
+        };
+        Some((both(&|v, _| w * v), both(&|v, d| w * d + dw * v)))
+    }
+
+    /// Fade the generated or measured irregularity in after the bogie position `s_start`
+    /// (m): zero up to the leading wheelset's start position, full [`IRREGULARITY_FADE`] m
+    /// later. For a start the quasi-static solver cannot find on the irregular track
+    /// (`quasi_static::solve_start`); the run is then on the irregularity as given only from
+    /// there on (the FMU logs a warning).
+    pub fn fade_in_irregularity(&mut self, s_start: f64) {
+        let lead =
+            self.params.vehicle.wheelset_offset(0).max(self.params.vehicle.wheelset_offset(1));
+        self.irregularity_fade = Some((s_start + lead, IRREGULARITY_FADE));
     }
 
     /// The rails under the wheels as the contacts see them: the track's own motion
@@ -383,8 +419,7 @@ impl Model {
                     m.offset.vertical += o.vertical[side];
                 }
             }
-            if let Some(irr) = &self.irregularity {
-                let slope = irr.at(s_i).1;
+            if let Some((_, slope)) = self.irregularity_at(s_i) {
                 for (side, m) in r.iter_mut().enumerate() {
                     m.velocity.lateral += speed * slope.lateral[side];
                     m.velocity.vertical += speed * slope.vertical[side];

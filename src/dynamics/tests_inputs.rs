@@ -303,3 +303,32 @@ fn bad_inputs_are_refused() {
         assert_eq!(s.state().inputs, good);
     }
 }
+
+/// A lateral carbody load beyond what the wheels' friction can hold (80 kN against f W = 67.3 kN
+/// for the half vehicle's weight W) set before the start: no quasi-static start
+/// exists (the vehicle would slide off); the direct solve and the continuation from the design
+/// case both fail, and the error says so in the user's terms (the start, the inputs set before
+/// initialization, what to do instead).
+#[test]
+fn carbody_load_beyond_adhesion_is_refused_at_the_start_in_the_users_terms() {
+    let p = params(80.0);
+    let fy = 80e3;
+    let limit = p.contact.friction * p.vehicle.total_mass() * p.gravity;
+    println!("lateral load {fy} N, friction limit f W {limit:.0} N");
+    assert!(fy > limit);
+    let inputs = ExternalInputs {
+        carbody: CarbodyLoads { lateral: fy, ..Default::default() },
+        ..Default::default()
+    };
+    let t = Box::new(RigidTrack::new(p.vehicle.half_wheelbase));
+    let g = Arc::new(ConeOnCrown::from_params(&p));
+    let e = Simulation::with_inputs(p.clone(), t, g, &inputs).err().expect("refused");
+    for part in [
+        "start-up",
+        "start position s = 0 m",
+        "inputs set before initialization",
+        "after initialization",
+    ] {
+        assert!(e.contains(part), "{part}: {e}");
+    }
+}

@@ -453,6 +453,14 @@ impl Model {
                 ));
             }
         }
+        if let Some((begin, length)) = self.run.state().and_then(|st| st.start.irregularity_fade) {
+            notes.push((
+                true,
+                format!(
+                    "track irregularity: no quasi-static start on it at the start position; it is faded in from s = {begin} m over {length} m (the run starts on the design track)"
+                ),
+            ));
+        }
         notes
     }
 

@@ -12,7 +12,7 @@ use serde::Serialize;
 /// First 8 bytes of every blob.
 pub const MAGIC: [u8; 8] = *b"RWSTATE\0";
 /// Bump when the layout of the serialized state changes.
-pub const FORMAT_VERSION: u32 = 4;
+pub const FORMAT_VERSION: u32 = 5;
 const HEADER: usize = 8 + 4 + 8;
 const TRAILER: usize = 4;
 
