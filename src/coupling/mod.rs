@@ -63,6 +63,8 @@ pub mod sample;
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_friction;
 
 pub use params::{ContactLoopParams, CurvingParams, SamplingParams, TableParams, WearLoopParams};
 pub use sample::{ContactFields, SampleInput, WheelSample};
