@@ -45,6 +45,20 @@ are the FMU's, refused at once outside them):
                            --set vehicle.primary_kx=5.84e6; repeatable
   --short                  the reduced test case (short route, rigid track, wear loop over
                            the 4 m around the analysis section)
+Track irregularity (not in the paper; default none: the ideal track):
+  --irregularity-spectrum NAME
+                           spectrum generated along the route: none, fra1 .. fra6 (US FRA
+                           classes, 6 the best), german_low, german_high
+  --irregularity-seed N    seed of the random phases (default 1; 0 to 2147483647)
+  --irregularity-wavelength-min M
+                           shortest generated wavelength (default 1; 0.1 to 100)
+  --irregularity-wavelength-max M
+                           longest generated wavelength (default 120; 1 to 1000; above the
+                           shortest)
+  --irregularity-scale S   factor on the generated amplitudes (default 1; 0 to 100)
+  --irregularity-file PATH CSV of per-rail offsets (s, left lateral, left vertical, right
+                           lateral, right vertical; m), added to a spectrum; read and checked
+                           before the run
 Output:
   --fields PATH            write the field wheel's pressure/traction/stick-slip at the analysis
                            section (CSV, or JSON when PATH ends in .json); checked to be
@@ -141,6 +155,34 @@ mod ranges {
     pub const BACK_TO_BACK_MM: (f64, f64) = (0.0, 1600.0);
     /// wear.window (0: the whole route).
     pub const WINDOW_M: (f64, f64) = (0.0, 1.0e5);
+    /// track.irregularity_seed.
+    pub const SEED: (usize, usize) = (0, i32::MAX as usize);
+    /// track.irregularity_wavelength_min (m).
+    pub const WAVELENGTH_MIN_M: (f64, f64) = (0.1, 100.0);
+    /// track.irregularity_wavelength_max (m).
+    pub const WAVELENGTH_MAX_M: (f64, f64) = (1.0, 1000.0);
+    /// track.irregularity_scale.
+    pub const IRREGULARITY_SCALE: (f64, f64) = (0.0, 100.0);
+}
+
+/// `--irregularity-spectrum NAME`, checked by the spectra's own parser.
+fn spectrum(args: &[String], i: usize, name: &str) -> Result<String, String> {
+    use railwear::track::irregularity::spectra::Spectrum;
+    let v = value(args, i, name)?;
+    Spectrum::parse(v).map_err(|e| format!("run: {name} {v}: {e}"))?;
+    Ok(v.trim().to_ascii_lowercase())
+}
+
+/// `--irregularity-file PATH`: read and checked before the run (line and reason named).
+fn irregularity_file(args: &[String], i: usize, name: &str) -> Result<PathBuf, String> {
+    use railwear::track::irregularity::file::MeasuredIrregularity;
+    let v = value(args, i, name)?;
+    let path = PathBuf::from(v);
+    if !path.is_file() {
+        return Err(format!("run: {name} {v}: no such file"));
+    }
+    MeasuredIrregularity::read(&path).map_err(|e| format!("run: {name} {v}: {e}"))?;
+    Ok(path)
 }
 
 /// Checks before the run that `path` can be written: opens it for appending (an existing file
@@ -187,6 +229,12 @@ struct Options {
     back_to_back: Option<f64>,
     window: Option<f64>,
     set: Vec<(String, f64)>,
+    irregularity_spectrum: Option<String>,
+    irregularity_seed: Option<usize>,
+    wavelength_min: Option<f64>,
+    wavelength_max: Option<f64>,
+    irregularity_scale: Option<f64>,
+    irregularity_file: Option<PathBuf>,
 }
 
 /// `NAME=VALUE` of `--set`.
@@ -251,6 +299,18 @@ fn parse(args: &[String]) -> Result<Option<Options>, String> {
             }
             "--window" => o.window = Some(ranged(args, i, a, ranges::WINDOW_M, "m")?),
             "--set" => o.set.push(assignment(args, i)?),
+            "--irregularity-spectrum" => o.irregularity_spectrum = Some(spectrum(args, i, a)?),
+            "--irregularity-seed" => o.irregularity_seed = Some(count(args, i, a, ranges::SEED)?),
+            "--irregularity-wavelength-min" => {
+                o.wavelength_min = Some(ranged(args, i, a, ranges::WAVELENGTH_MIN_M, "m")?)
+            }
+            "--irregularity-wavelength-max" => {
+                o.wavelength_max = Some(ranged(args, i, a, ranges::WAVELENGTH_MAX_M, "m")?)
+            }
+            "--irregularity-scale" => {
+                o.irregularity_scale = Some(ranged(args, i, a, ranges::IRREGULARITY_SCALE, "")?)
+            }
+            "--irregularity-file" => o.irregularity_file = Some(irregularity_file(args, i, a)?),
             other => {
                 return Err(format!("run: unknown option '{other}' (see railwear run --help)"))
             }
@@ -329,6 +389,7 @@ fn params_of(o: &Options) -> Result<CurvingParams, String> {
     if let Some(k) = o.field_wheel {
         p.sampling.field_wheel = k;
     }
+    irregularity_of(o, &mut p.irregularity)?;
     // --set solver.speed may lower the speed below the FMU's least (the run would not end).
     let v = p.dynamics.solver.speed;
     if v.is_nan() || v < 0.1 {
@@ -339,6 +400,39 @@ fn params_of(o: &Options) -> Result<CurvingParams, String> {
     }
     p.validate().map_err(|e| format!("run: {e}"))?;
     Ok(p)
+}
+
+/// The `--irregularity-*` options onto the run's settings; the band's order is checked here,
+/// naming both options.
+fn irregularity_of(
+    o: &Options,
+    irr: &mut railwear::track::irregularity::source::IrregularitySettings,
+) -> Result<(), String> {
+    if let Some(name) = &o.irregularity_spectrum {
+        irr.spectrum = name.clone();
+    }
+    if let Some(n) = o.irregularity_seed {
+        irr.seed = n as i32;
+    }
+    if let Some(x) = o.wavelength_min {
+        irr.wavelength_min = x;
+    }
+    if let Some(x) = o.wavelength_max {
+        irr.wavelength_max = x;
+    }
+    if irr.wavelength_min >= irr.wavelength_max {
+        return Err(format!(
+            "run: --irregularity-wavelength-min {} m must be below --irregularity-wavelength-max {} m",
+            irr.wavelength_min, irr.wavelength_max
+        ));
+    }
+    if let Some(x) = o.irregularity_scale {
+        irr.scale = x;
+    }
+    if let Some(f) = &o.irregularity_file {
+        irr.file = f.display().to_string();
+    }
+    Ok(())
 }
 
 /// Run the subcommand.
@@ -496,6 +590,10 @@ mod tests {
             ("--gauge-depth", ["-1", "51"], ["0", "50"], " mm"),
             ("--back-to-back", ["-1", "1601"], ["0", "1600"], " mm"),
             ("--window", ["-1", "2e5"], ["0", "1e5"], " m"),
+            ("--irregularity-seed", ["-1", "2147483648"], ["0", "2147483647"], ""),
+            ("--irregularity-wavelength-min", ["0.05", "101"], ["0.1", "100"], " m"),
+            ("--irregularity-wavelength-max", ["0.5", "1001"], ["1", "1000"], " m"),
+            ("--irregularity-scale", ["-0.1", "101"], ["0", "100"], ""),
         ] {
             for b in bad {
                 let e = err(&format!("{opt} {b}"));
@@ -550,6 +648,12 @@ mod tests {
         close(ranges::GAUGE_DEPTH_MM, range("track.gauge_depth"), 1e3, "gauge depth");
         close(ranges::BACK_TO_BACK_MM, range("wheelset.back_to_back"), 1e3, "back to back");
         close(ranges::WINDOW_M, range("wear.window"), 1.0, "window");
+        close(whole(ranges::SEED), range("track.irregularity_seed"), 1.0, "seed");
+        let (wmin, wmax) =
+            ("track.irregularity_wavelength_min", "track.irregularity_wavelength_max");
+        close(ranges::WAVELENGTH_MIN_M, range(wmin), 1.0, "wavelength min");
+        close(ranges::WAVELENGTH_MAX_M, range(wmax), 1.0, "wavelength max");
+        close(ranges::IRREGULARITY_SCALE, range("track.irregularity_scale"), 1.0, "scale");
         // Rail cant: 1/N from 0 to 0.1, i.e. N >= 10 or upright.
         assert_eq!(range("rail_cant"), (0.0, 0.1));
     }
@@ -564,6 +668,60 @@ mod tests {
         let e = err("--rail BAR");
         assert!(e.contains("--rail BAR") && e.contains("60E1"), "{e}");
         assert!(err("--speed").contains("--speed needs a value"));
+    }
+
+    /// The irregularity options reach the run's settings; a bad spectrum, a missing or bad file
+    /// and a band in the wrong order are refused before the run, one line naming the option.
+    #[test]
+    fn irregularity_options() {
+        let dir = std::env::temp_dir().join(format!("railwear_cli_irr_{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let good = dir.join("good.csv");
+        std::fs::write(&good, "s,ll,lv,rl,rv\n0,0,0,0,0\n10,0.001,0,0,0.001\n").unwrap();
+        let bad = dir.join("bad.csv");
+        std::fs::write(&bad, "s,ll,lv,rl,rv\n0,0,0,0,0\n-1,0,0,0\n").unwrap();
+        let line = format!(
+            "--short --irregularity-spectrum FRA4 --irregularity-seed 7 --irregularity-wavelength-min 2 \
+             --irregularity-wavelength-max 80 --irregularity-scale 0.5 --irregularity-file {}",
+            good.display()
+        );
+        let p = params_of(&parse(&args(&line)).unwrap().unwrap()).unwrap();
+        let i = &p.irregularity;
+        assert_eq!((i.spectrum.as_str(), i.seed), ("fra4", 7));
+        assert_eq!((i.wavelength_min, i.wavelength_max, i.scale), (2.0, 80.0, 0.5));
+        assert_eq!(i.file, good.display().to_string());
+        let d = params_of(&parse(&args("--short")).unwrap().unwrap()).unwrap();
+        assert_eq!(d.irregularity, Default::default(), "none by default");
+        for (line, words) in [
+            (
+                "--irregularity-spectrum fra7".to_string(),
+                vec!["--irregularity-spectrum fra7", "german_low"],
+            ),
+            (
+                "--irregularity-file /no/such.csv".to_string(),
+                vec!["--irregularity-file /no/such.csv", "no such file"],
+            ),
+            (
+                format!("--irregularity-file {}", bad.display()),
+                vec!["--irregularity-file", "line 3"],
+            ),
+            (
+                "--irregularity-seed x".to_string(),
+                vec!["--irregularity-seed 'x' is not a whole number"],
+            ),
+        ] {
+            let e = err(&line);
+            for w in words {
+                assert!(
+                    e.starts_with("run: ") && e.contains(w) && !e.contains('\n'),
+                    "{line}: {e}"
+                );
+            }
+        }
+        let o = parse(&args("--irregularity-wavelength-min 50 --irregularity-wavelength-max 20"));
+        let e = params_of(&o.unwrap().unwrap()).err().expect("refused");
+        assert!(e.contains("--irregularity-wavelength-min 50 m must be below --irregularity-wavelength-max 20 m"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     /// --set solver.speed below the FMU's least speed is refused before the run.
