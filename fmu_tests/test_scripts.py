@@ -376,3 +376,61 @@ def test_contact_patches_are_counted_on_the_whole_grid():
     groups = paper_study.patches(x, y, inside)
     assert [len(g) for g in groups] == [10, 4]
     assert len(paper_study.patches(x, y, [e for e in inside if e < 10])) == 1
+
+
+# ---------------------------------------------------------------- paper_study.py --irregularity
+
+@pytest.mark.parametrize("args,words", [
+    (["--irregularity", "fra7"], ["--irregularity fra7", "german_low"]),
+    (["--irregularity", "fra4", "--seeds", "0"], ["--seeds 0", "1 or more"]),
+    (["--seeds", "3"], ["--seeds", "only with --irregularity"]),
+])
+def test_paper_study_irregularity_arguments_are_checked(args, words):
+    with pytest.raises(sweep.UsageError) as e:
+        paper_study.arguments(args)
+    for w in words:
+        assert w in str(e.value), str(e.value)
+    a = paper_study.arguments(["--irregularity", "german_high"])
+    assert (a.irregularity, a.seeds) == ("german_high", 5)
+    a = paper_study.arguments([])
+    assert (a.irregularity, a.seeds) == (None, None), "the default: the ideal track"
+
+
+def test_paper_study_means_and_spreads_over_seeds():
+    rows = {("c1", 1): {"wheel[1].normal_load": 50e3, "error": None, "wall_time_s": 1.0},
+            ("c1", 2): {"wheel[1].normal_load": 54e3, "error": None, "wall_time_s": 2.0},
+            ("c1", 3): {"wheel[1].normal_load": 1e9, "error": "lost contact", "wall_time_s": 0.5},
+            ("c2", 1): {"wheel[1].normal_load": 40e3, "error": None, "wall_time_s": 1.0},
+            ("c3", 1): {"error": "diverged", "wall_time_s": 1.0}}
+    mean, spread = paper_study.over_seeds(rows)
+    assert mean["c1"]["wheel[1].normal_load"] == 52e3 and mean["c1"]["seeds"] == 2
+    assert spread["c1"]["wheel[1].normal_load"] == pytest.approx(math.sqrt(8e6), rel=1e-12)
+    assert mean["c1"]["error"] is None and mean["c1"]["wall_time_s"] == 3.5
+    assert math.isnan(spread["c2"]["wheel[1].normal_load"]), "one seed: no spread"
+    assert mean["c3"]["seeds"] == 0 and "seed 1: diverged" in mean["c3"]["error"]
+
+
+def test_paper_study_irregularity_runs_one_seed_per_job(fmu, tmp_path, monkeypatch):
+    """The jobs of --irregularity: every case once per seed with the spectrum and the seed set,
+    the fields of seed 1 only; one tiny case really run through the FMU (a 1 s stop on the quick
+    route) differs from the ideal track's. (german_low: with fra4 at full scale, down to 1 m
+    wavelengths, the quick case's rigid track lets wheelset 1 lose contact within the second.)"""
+    variables, _md = sweep.read_variables(fmu)
+    jobs = []
+    monkeypatch.setattr(sweep, "run_case", lambda *job: jobs.append(job) or {"error": "", "wall_time_s": 0.0})
+    rows = paper_study.run_all(pathlib.Path(fmu), variables, tmp_path, True, 1, ("en",), ("german_low", 2))
+    cases = {cid for _l, cid, _s in sum(paper_study.studies("en").values(), [])}
+    assert set(rows) == {(c, k) for c in cases for k in (1, 2)}
+    assert len(jobs) == 2 * len(cases)
+    for job in jobs:
+        sv = job[1]
+        assert sv["track.irregularity_spectrum"] == "german_low" and sv["track.irregularity_seed"] in (1, 2)
+        assert "fields_file" not in sv or sv["track.irregularity_seed"] == 1
+    monkeypatch.undo()
+    sv = dict(jobs[0][1], **{"fields_file": ""})
+    names = ["wheel[1].normal_load"]
+    rough = sweep.run_case(fmu, sv, names, 1.0, False, None, None)
+    ideal = sweep.run_case(fmu, dict(sv, **{"track.irregularity_spectrum": "none"}), names, 1.0, False,
+                           None, None)
+    assert not rough["error"] and not ideal["error"], (rough["error"], ideal["error"])
+    assert rough["wheel[1].normal_load"] != ideal["wheel[1].normal_load"]

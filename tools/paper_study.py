@@ -2,6 +2,7 @@
 
 Usage:  python tools/paper_study.py [--out DIR] [--quick] [--fmu PATH] [--workers N]
                                    [--profiles both|paper|en]
+                                   [--irregularity SPECTRUM [--seeds N]]
 
 Studies (Jin X., Xiao X., Wen Z., Guo J., Zhu M., Tribology International 42 (2009) 475-490):
   speed           v = 80, 100, 120 km/h at h_t = 100 mm, rail cant 1:40 (its Table 1, Figs. 16-18)
@@ -16,6 +17,11 @@ Every case is one FMU instance (fmpy) in a process pool. Values are taken at the
 section, the middle of the circle (the paper's Fig. 15): the FMU's held `wheel[k].analysis.*`
 outputs where it has them, the others interpolated where `position` passes the section.
 Outputs the FMU does not declare are reported as missing, never invented.
+--irregularity SPECTRUM repeats every case on a track with an irregularity of that spectrum
+(the FMU's track.irregularity_spectrum: fra1 .. fra6, german_low, german_high), once per seed
+1 .. N (--seeds, default 5; track.irregularity_seed); the tables then hold the mean over the
+seeds that ran, and the *_spread tables the sample standard deviation (with the seeds counted).
+Without it (the default) the track is the paper's ideal one and nothing changes.
 
 Writes to DIR (default paper_study/): table1_speed.{md,csv}, table2_cant.{md,csv},
 table_superelevation.{md,csv}, cases.csv (every value of every case), fig16-18 (fields of
@@ -25,6 +31,7 @@ against super-elevation and cant), fig22 (wear across the rail tops), and summar
 import argparse
 import concurrent.futures
 import csv
+import itertools
 import json
 import math
 import os
@@ -90,6 +97,8 @@ PAPER_TABLE2 = {
 }
 
 ROUTE_MARGIN = 1.0  # m run past the end of the route (see run_all)
+# --irregularity: the FMU's spectrum names (track.irregularity_spectrum; "none" is the default).
+SPECTRA = ["fra1", "fra2", "fra3", "fra4", "fra5", "fra6", "german_low", "german_high"]
 # --profiles: (label, wheel_profile, rail_profile); the FMU places each pair as its practice says.
 PAIRS = {"paper": ("LM/CHN60", "LM", "CHN60"), "en": ("S1002/60E1", "S1002", "60E1")}
 PROFILE_CHOICES = {"paper": ["paper"], "en": ["en"], "both": ["paper", "en"]}
@@ -151,20 +160,27 @@ def wanted_outputs(variables):
     return [n for n in names if n in variables or sweep.analysis_name(n) in variables] + rails
 
 
-def run_all(fmu, variables, out, quick, workers, pairs=("paper",)):
+def run_all(fmu, variables, out, quick, workers, pairs=("paper",), irregularity=None):
     """{case id: row} of every distinct case of the studies for each profile pair, run in a
-    pool of `workers`. The contact fields (Figs. 16-18) are written for the first pair."""
+    pool of `workers`. The contact fields (Figs. 16-18) are written for the first pair.
+    With `irregularity` = (spectrum, seeds): {(case id, seed): row} for seeds 1 .. seeds (the
+    fields of seed 1 only)."""
     specs = {}
     for pair in pairs:
         for cols in studies(pair).values():
             for _label, cid, spec in cols:
                 specs[cid] = (spec, pair)
     outputs = wanted_outputs(variables)
+    seeds = [None] if irregularity is None else list(range(1, irregularity[1] + 1))
     jobs = {}
-    for cid, (spec, pair) in specs.items():
-        first = pair == pairs[0]
+    for (cid, (spec, pair)), seed in itertools.product(specs.items(), seeds):
+        first = pair == pairs[0] and seed in (None, 1)
         ff = fields_path(out, cid) if first and spec[1] == 0.1 and spec[2] == "1/40" else None
         sv = case_start_values(variables, spec, quick, ff, pair)
+        if seed is not None:
+            sv["track.irregularity_spectrum"] = irregularity[0]
+            sv["track.irregularity_seed"] = seed
+            cid = (cid, seed)
         mid = sweep.route_distance(sv, variables, "mid")
         # 1 m past the end of the route: the FMU commits a pass's rail wear once the vehicle
         # has left the route (at exactly route / speed, wear.pass_count is still 0).
@@ -186,8 +202,35 @@ def run_all(fmu, variables, out, quick, workers, pairs=("paper",)):
                                      wall_time_s=math.nan)
     for cid, r in rows.items():
         status = f"failed: {r['error']}" if r["error"] else "done"
-        print(f"paper_study: case {cid} {status}", file=sys.stderr)
+        label = cid if isinstance(cid, str) else f"{cid[0]} seed {cid[1]}"
+        print(f"paper_study: case {label} {status}", file=sys.stderr)
     return rows
+
+
+def over_seeds(rows):
+    """{(case id, seed): row} -> ({case id: mean row}, {case id: spread row}): per numeric value,
+    the mean over the seeds whose run succeeded and the sample standard deviation (NaN for one
+    seed); `seeds` counts them, `error` is set when none ran."""
+    by_case = {}
+    for (cid, _seed), r in rows.items():
+        by_case.setdefault(cid, []).append(r)
+    mean, spread = {}, {}
+    for cid, rs in by_case.items():
+        ok = [r for r in rs if not r.get("error")]
+        names = sorted({n for r in ok for n, x in r.items()
+                        if isinstance(x, (int, float)) and not isinstance(x, bool)})
+        m, d = {}, {}
+        for n in names:
+            xs = [float(r[n]) for r in ok if isinstance(r.get(n), (int, float))]
+            mu = sum(xs) / len(xs)
+            m[n] = mu
+            d[n] = math.sqrt(sum((x - mu) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else math.nan
+        errors = [f"seed {seed}: {r['error']}" for (c, seed), r in rows.items() if c == cid and r.get("error")]
+        err = None if ok else "; ".join(errors)
+        for row in (m, d):
+            row.update(seeds=len(ok), error=err, wall_time_s=sum(r.get("wall_time_s", 0.0) for r in rs))
+        mean[cid], spread[cid] = m, d
+    return mean, spread
 
 
 # ---------------------------------------------------------------- tables
@@ -256,33 +299,36 @@ def write_table(path_stem, title, source, columns, lines, pairs=("paper",)):
     pathlib.Path(f"{path_stem}.md").write_text("\n".join(md) + "\n")
 
 
-def write_tables(variables, rows, out, quick, pairs=("paper",)):
+def write_tables(variables, rows, out, quick, pairs=("paper",), irregular=None, suffix=""):
+    """The three tables; with `irregular` (a sentence saying the spectrum, the seeds and whether
+    these are means or spreads) after the note, and `suffix` on the file names."""
     st = [studies(p) for p in pairs]
     note = ("Ours: RailWear FMU" + (" with --quick (SHORT ROUTE, light track: not the paper's case)"
                                     if quick else "") + ", at the middle of the circle, on "
             + " and on ".join(PAIRS[p][0] for p in pairs)
-            + " (LM/CHN60: the paper's pair, LM built from approximate public figures). ")
+            + " (LM/CHN60: the paper's pair, LM built from approximate public figures). "
+            + (f"{irregular} " if irregular else ""))
     cite = ("Paper: Jin, Xiao, Wen, Guo, Zhu, Tribology International 42 (2009) 475-490, ")
 
     def cols(*names):
         return [sum((s[n] for n in names), []) for s in st]
     c = cols("speed")
-    write_table(out / "table1_speed", "Effect of curving speed (alpha_t = 1/40, h_t = 100 mm)",
+    write_table(out / f"table1_speed{suffix}", "Effect of curving speed (alpha_t = 1/40, h_t = 100 mm)",
                 note + cite + "Table 1 (areas of wheel 1 from its text on Fig. 18).",
                 c[0], table(variables, rows, c, PAPER_TABLE1, PAPER_TABLE1_WHEEL1_AREAS), pairs)
     c = cols("cant")
-    write_table(out / "table2_cant", "Effect of rail cant (h_t = 120 mm, v = 120 km/h)",
+    write_table(out / f"table2_cant{suffix}", "Effect of rail cant (h_t = 120 mm, v = 120 km/h)",
                 note + cite + "Table 2.", c[0], table(variables, rows, c, PAPER_TABLE2), pairs)
     c = cols("superelevation_v100", "superelevation_v120")
-    write_table(out / "table_superelevation", "Effect of super-elevation (alpha_t = 1/40)",
+    write_table(out / f"table_superelevation{suffix}", "Effect of super-elevation (alpha_t = 1/40)",
                 note + "The paper tabulates no values for this study (its Figs. 19a-21a are plots).",
                 c[0], table(variables, rows, c, {}), pairs)
 
 
-def write_cases(rows, out, variables=None):
+def write_cases(rows, out, variables=None, name="cases.csv"):
     """cases.csv: every value of every case in SI, the header naming each unit (`speed [m/s]`)."""
     names = sorted({n for r in rows.values() for n in r})
-    with open(out / "cases.csv", "w", newline="") as f:
+    with open(out / name, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["case"] + [sweep.column_header(n, variables) for n in names])
         for cid, r in rows.items():
@@ -535,9 +581,23 @@ def arguments(argv):
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="FMU runs in parallel (default: the number of cores)")
     ap.add_argument("--profiles", choices=sorted(PROFILE_CHOICES), default="both",
                     help="paper: LM on CHN60 (the paper's pair); en: S1002 on 60E1; both (default)")
+    ap.add_argument("--irregularity", metavar="SPECTRUM",
+                    help="repeat every case on an irregular track of this spectrum ("
+                         + ", ".join(SPECTRA) + "), once per seed: tables of mean and spread")
+    ap.add_argument("--seeds", type=int, help="with --irregularity: seeds 1 .. N (default 5)")
     a = ap.parse_args(argv)
     if a.workers < 1:
         raise sweep.UsageError(f"--workers {a.workers}: must be 1 or more")
+    if a.irregularity is None:
+        if a.seeds is not None:
+            raise sweep.UsageError("--seeds: only with --irregularity SPECTRUM")
+    else:
+        if a.irregularity not in SPECTRA:
+            raise sweep.UsageError(f"--irregularity {a.irregularity}: not a spectrum of the FMU "
+                                   f"(one of {', '.join(SPECTRA)})")
+        a.seeds = 5 if a.seeds is None else a.seeds
+        if a.seeds < 1:
+            raise sweep.UsageError(f"--seeds {a.seeds}: must be 1 or more")
     return a
 
 
@@ -545,6 +605,9 @@ def main(argv=None):
     try:
         a = arguments(argv)
         variables, _md = sweep.read_variables(a.fmu)
+        if a.irregularity and not {"track.irregularity_spectrum", "track.irregularity_seed"} <= set(variables):
+            raise sweep.UsageError(f"--irregularity: the FMU {a.fmu} has no track.irregularity_spectrum "
+                                   "and track.irregularity_seed parameters")
         out = pathlib.Path(a.out)
         try:
             out.mkdir(parents=True, exist_ok=True)
@@ -555,10 +618,23 @@ def main(argv=None):
         return 2
     started = time.perf_counter()
     pairs = PROFILE_CHOICES[a.profiles]
-    rows = run_all(pathlib.Path(a.fmu).resolve(), variables, out, a.quick, a.workers, pairs)
+    irregularity = (a.irregularity, a.seeds) if a.irregularity else None
+    rows = run_all(pathlib.Path(a.fmu).resolve(), variables, out, a.quick, a.workers, pairs, irregularity)
     wall = time.perf_counter() - started
+    seed_failures = []
+    if irregularity:
+        seed_failures = [f"- case {c} seed {k} failed: {r['error']}" for (c, k), r in rows.items() if r["error"]]
+        write_cases({f"{c}_seed{k}": r for (c, k), r in rows.items()}, out, variables, "cases_seeds.csv")
+        rows, spread = over_seeds(rows)
+        what = f"Irregular track: spectrum {a.irregularity}, seeds 1-{a.seeds};"
+        write_tables(variables, spread, out, a.quick, pairs,
+                     f"{what} SPREAD: the sample standard deviation over the seeds that ran (the paper's "
+                     "columns are its ideal track's values, for scale).", "_spread")
+        write_tables(variables, rows, out, a.quick, pairs,
+                     f"{what} the MEAN over the seeds that ran (*_spread: their standard deviation).")
+    else:
+        write_tables(variables, rows, out, a.quick, pairs)
     write_cases(rows, out, variables)
-    write_tables(variables, rows, out, a.quick, pairs)
     figs, notes = [], []
     for made, missing in (plot_fields(variables, out, pairs[0], a.quick),
                           plot_trends(variables, rows, out, pairs[0], a.quick),
@@ -567,11 +643,13 @@ def main(argv=None):
         notes += missing
     failed = {cid: r["error"] for cid, r in rows.items() if r["error"]}
     read = wanted_outputs(variables)
-    summary = ["# Paper study", "", f"FMU: {a.fmu}" + (" (--quick)" if a.quick else ""), "",
+    irr = f"; irregular track {a.irregularity}, seeds 1-{a.seeds} (tables: means; *_spread: standard deviations)" \
+        if a.irregularity else ""
+    summary = ["# Paper study", "", f"FMU: {a.fmu}" + (" (--quick)" if a.quick else "") + irr, "",
                f"{len(rows)} cases, {len(failed)} failed.",
                f"Wall time {wall:.1f} s with {a.workers} workers; per case (s): "
                + ", ".join(f"{cid} {r['wall_time_s']:.1f}" for cid, r in rows.items()), ""]
-    summary += [f"- case {cid} failed: {e}" for cid, e in failed.items()]
+    summary += [f"- case {cid} failed: {e}" for cid, e in failed.items()] + seed_failures
     summary += ["", "Tables: table1_speed, table2_cant, table_superelevation (.md, .csv); cases.csv.",
                 "Figures: " + (", ".join(figs) if figs else "none"), ""]
     summary += [f"- not drawn: {n}" for n in notes]
