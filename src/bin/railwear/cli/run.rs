@@ -719,7 +719,7 @@ mod tests {
             }
         }
         let o = parse(&args("--irregularity-wavelength-min 50 --irregularity-wavelength-max 20"));
-        let e = params_of(&o.unwrap().unwrap()).err().expect("refused");
+        let e = params_of(&o.unwrap().unwrap()).expect_err("refused");
         assert!(e.contains("--irregularity-wavelength-min 50 m must be below --irregularity-wavelength-max 20 m"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
