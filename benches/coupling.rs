@@ -7,6 +7,11 @@
 //! Run: `cargo bench --bench coupling`. `RAILWEAR_BENCH_SHORT=1` runs the reduced case instead;
 //! `RAILWEAR_BENCH_MODES=N` changes the mode count; `RAILWEAR_BENCH_THREAD=0` (or 1) runs only
 //! the inline (or only the worker-thread) pass, both by default.
+//! `RAILWEAR_BENCH_IRREGULARITY=SPECTRUM` (e.g. `fra4`; with `RAILWEAR_BENCH_SEED=N`, default 1)
+//! runs each pass twice, interleaved: on the ideal track and on the same case with the
+//! generated irregularity of that spectrum (default band and scale), and prints the cost of the
+//! irregularity as the ratio of the wall times, with the load average (`/proc/loadavg`) before
+//! and after each pass.
 
 use railwear::coupling::{CurvingParams, CurvingRun};
 use std::time::Instant;
@@ -28,14 +33,45 @@ fn main() {
         Ok("1") => vec![true],
         _ => vec![false, true],
     };
+    let spectrum = std::env::var("RAILWEAR_BENCH_IRREGULARITY").ok();
     for thread in modes {
         p.sampling.contact_thread = thread;
-        pass(&p, short);
+        let Some(spectrum) = &spectrum else {
+            pass(&p, short);
+            continue;
+        };
+        let mut rough = p.clone();
+        rough.irregularity.spectrum = spectrum.clone();
+        if let Some(seed) = std::env::var("RAILWEAR_BENCH_SEED").ok().and_then(|v| v.parse().ok()) {
+            rough.irregularity.seed = seed;
+        }
+        let ideal_wall = pass(&p, short);
+        println!(
+            "irregularity: {spectrum}, seed {}, wavelengths {} to {} m, scale {}",
+            rough.irregularity.seed,
+            rough.irregularity.wavelength_min,
+            rough.irregularity.wavelength_max,
+            rough.irregularity.scale
+        );
+        let rough_wall = pass(&rough, short);
+        println!(
+            "cost of the irregularity ({}): {rough_wall:.2} s against {ideal_wall:.2} s wall, ratio {:.3}",
+            if thread { "worker threads" } else { "inline" },
+            rough_wall / ideal_wall
+        );
     }
 }
 
-/// One pass of `p`, its figures printed.
-fn pass(p: &CurvingParams, short: bool) {
+/// The load average over 1, 5 and 15 minutes, as `/proc/loadavg` gives it ("?" elsewhere).
+fn load_average() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|t| t.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "?".into())
+}
+
+/// One pass of `p`, its figures printed; returns the pass's wall time (s, without the build).
+fn pass(p: &CurvingParams, short: bool) -> f64 {
+    println!("load average before: {}", load_average());
     let t = Instant::now();
     let mut run = CurvingRun::new(p.clone(), None).expect("run");
     let build = t.elapsed().as_secs_f64();
@@ -96,4 +132,6 @@ fn pass(p: &CurvingParams, short: bool) {
         "wear volume at the analysis section (mm3/mm), wheels 1-4: {:?}",
         o.wear_volume_at_analysis.map(|v| (v * 1e6 * 1e5).round() / 1e5)
     );
+    println!("load average after: {}", load_average());
+    wall
 }
