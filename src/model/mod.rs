@@ -619,6 +619,27 @@ pub(crate) fn reduced_params(kmh: f64) -> Params {
 mod tests {
     use super::*;
 
+    /// A track irregularity that stops the quick case's start (a 1 mm lateral ramp of the left
+    /// rail over the first 10 m) is faded in, and initialization says so with a warning naming
+    /// where the fade starts and its length; the design track raises none.
+    #[test]
+    fn a_faded_irregularity_is_a_warning_of_initialization() {
+        let dir = std::env::temp_dir().join(format!("rw-model-fade-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("ramp.csv"), "s,ll,lv,rl,rv\n0,0,0,0,0\n10,0.001,0,0,0\n").unwrap();
+        let mut p = Params::default();
+        p.contact.table_points = 61;
+        p.track.flexible = false;
+        p.track.irregularity.file = dir.join("ramp.csv").display().to_string();
+        let mut m = Model::new(p);
+        m.initialize().unwrap();
+        std::fs::remove_dir_all(&dir).ok();
+        let notes = m.initialization_notes();
+        let fade: Vec<_> = notes.iter().filter(|(w, t)| *w && t.contains("faded in")).collect();
+        assert_eq!(fade.len(), 1, "{notes:?}");
+        assert!(fade[0].1.contains("from s = 1.25 m over 20 m"), "{}", fade[0].1);
+    }
+
     /// The profile pair brings its placement where none is set (LM on CHN60: gauge point 16 mm
     /// below the top, back-to-back 1353 mm, so the tread datums are 1493 mm apart; S1002 on
     /// 60E1: 14 mm, 1360 mm, 1500 mm), values set by the user win, and LM is flagged
