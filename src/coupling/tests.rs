@@ -813,3 +813,34 @@ fn an_irregularity_at_the_start_is_started_on_or_faded_in() {
         assert_eq!((o.lateral, o.vertical), ([0.001, 0.0], [0.0; 2]), "wheelset {i}");
     }
 }
+
+/// The direct search at a pose that failed (a contact sample of the default pass on the
+/// `fra4` irregularity at s = 12.45 m: the right wheel at its gauge corner, the rails offset by
+/// the irregularity and rolled by the flexible track). The tracked candidates of one side were
+/// lost during the roll bracketing and their placeholder distance sent the bracket to -0.1 rad,
+/// where the verification scan found the left wheel off its rail. Now the full scans take over:
+/// the search balances both wheels (each wheel's primary contact at zero separation, 1e-9 m),
+/// at a roll within 1e-3 rad of the pose 0.25 mm beside it, which never needed the fallback.
+#[test]
+fn a_lost_tracked_candidate_falls_back_to_the_full_scans() {
+    use crate::geometry::{RailOffset, WheelsetPose};
+    let run = CurvingRun::new(CurvingParams::reduced(120.0, 0.1, 40.0).unwrap(), None).unwrap();
+    let g = &run.shared_geometry().geometry;
+    let rail = |lateral, vertical, roll| RailOffset { lateral, vertical, roll };
+    let pose = WheelsetPose {
+        lateral: 0.011249238192330278,
+        yaw: 4.336422241660611e-5,
+        rails: [
+            rail(0.0009373189813855036, 0.0034489401029218236, -0.0018140016299160583),
+            rail(0.003802615708774628, 0.007734704695665048, 0.008324333126641777),
+        ],
+    };
+    let sol = g.solve_pose(&pose).unwrap();
+    for side in 0..2 {
+        let p = sol.geometry.wheels[side].valid()[0];
+        assert!(p.separation.abs() < 1e-9, "side {side}: separation {}", p.separation);
+    }
+    let beside = g.solve_pose(&WheelsetPose { lateral: pose.lateral - 2.5e-4, ..pose }).unwrap();
+    let (r, rb) = (sol.geometry.roll, beside.geometry.roll);
+    assert!((r - rb).abs() < 1e-3, "roll {r} vs {rb} beside");
+}

@@ -70,10 +70,22 @@ impl WheelsetGeometryModel {
                 }
                 d
             };
-            phi = self.balance(pose, phi0, |phi| {
+            // A roll at which a side's tracked candidates all fail to refine has no tracked
+            // distance on that side (f64::MAX): its difference is no sign to bracket with (it
+            // sent the bracket to -0.1 rad with a gauge corner contact on irregular rails, and
+            // the verification scan there found the wheel off its rail). Then the full scans
+            // below take over.
+            let tracked = self.balance(pose, phi0, |phi| {
                 let d = tracked_min(phi);
+                if d[LEFT] == f64::MAX || d[RIGHT] == f64::MAX {
+                    return Err("contact search: a tracked candidate was lost".to_string());
+                }
                 Ok(d[LEFT] - d[RIGHT])
-            })?;
+            });
+            phi = match tracked {
+                Ok(phi) => phi,
+                Err(_) => break,
+            };
             let d_track = tracked_min(phi);
             let dphi = (phi - phi0).abs();
             let mut skip: [Vec<bool>; 2] = [vec![], vec![]];
