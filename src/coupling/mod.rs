@@ -63,6 +63,8 @@ mod pipeline;
 pub mod sample;
 
 #[cfg(test)]
+mod friction_tests;
+#[cfg(test)]
 mod tests;
 
 pub use params::{ContactLoopParams, CurvingParams, SamplingParams, TableParams, WearLoopParams};

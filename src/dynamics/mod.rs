@@ -59,7 +59,7 @@ pub use inputs::{CarbodyLoads, ExternalInputs};
 pub use outputs::{Outputs, WheelOutput, WheelsetOutput};
 pub use params::Params;
 pub use step_limit::StepLimitParts;
-pub use system::{zhai_step_limit, Model};
+pub use system::{zhai_step_limit, Model, IRREGULARITY_FADE};
 
 use crate::geometry::ContactGeometry;
 use crate::track::TrackModel;
@@ -95,6 +95,10 @@ pub struct SimState {
     /// offsets), held over each step; the default for states written before inputs existed.
     #[serde(default)]
     pub inputs: ExternalInputs,
+    /// Where the generated or measured irregularity is faded in (start, length; m), when the
+    /// start equilibrium could not be found on the irregular track (`Model::irregularity_fade`).
+    #[serde(default)]
+    pub irregularity_fade: Option<(f64, f64)>,
 }
 
 /// Zhai's explicit update of the displacements and velocities over one step h (see
@@ -193,12 +197,13 @@ impl Simulation {
             internal_step: 0.0,
             step_speed: f64::NAN,
             inputs: inputs.clone(),
+            irregularity_fade: None,
         };
         let wear = [[0.0; 2]; 2];
         let mut track_q = vec![0.0; model.track.dof()];
         let mut converged = false;
         for _ in 0..20 {
-            let eq = quasi_static::solve_on_track(&model, state.s, state.speed, &wear, &track_q)?;
+            let eq = quasi_static::solve_start(&mut model, state.s, state.speed, &wear, &track_q)?;
             state.q[..NDOF].copy_from_slice(&eq.q);
             state.v[..NDOF].copy_from_slice(&eq.v);
             state.q[NDOF..].copy_from_slice(&track_q);
@@ -220,6 +225,7 @@ impl Simulation {
             track_q = next;
             converged = change < 1e-9;
         }
+        state.irregularity_fade = model.irregularity_fade;
         if model.track.dof() > 0 && !converged {
             return Err(
                 "start-up: vehicle and track static equilibria did not converge in 20 rounds"
@@ -290,6 +296,7 @@ impl Simulation {
         }
         state.inputs.validate(self.model.params.contact.friction)?;
         self.model.inputs = state.inputs.clone();
+        self.model.irregularity_fade = state.irregularity_fade;
         self.state = state;
         self.refresh()
     }

@@ -3,7 +3,7 @@
 //! Illinois regula falsi on the candidates the scans found, verified by a scan at the balanced
 //! roll.
 
-use super::{GeometryError, Probe, Solution, WheelsetGeometryModel, SIDE_NAMES};
+use super::{GeometryError, Probe, RailFrame, Solution, WheelsetGeometryModel, SIDE_NAMES};
 use crate::geometry::{WheelContacts, WheelsetGeometry, WheelsetPose, LEFT, MAX_CONTACTS, RIGHT};
 use crate::numeric::Illinois;
 
@@ -70,10 +70,22 @@ impl WheelsetGeometryModel {
                 }
                 d
             };
-            phi = self.balance(pose, phi0, |phi| {
+            // A roll at which a side's tracked candidates all fail to refine has no tracked
+            // distance on that side (f64::MAX): its difference is no sign to bracket with (it
+            // sent the bracket to -0.1 rad with a gauge corner contact on irregular rails, and
+            // the verification scan there found the wheel off its rail). Then the full scans
+            // below take over.
+            let tracked = self.balance(pose, phi0, |phi| {
                 let d = tracked_min(phi);
+                if d[LEFT] == f64::MAX || d[RIGHT] == f64::MAX {
+                    return Err("contact search: a tracked candidate was lost".to_string());
+                }
                 Ok(d[LEFT] - d[RIGHT])
-            })?;
+            });
+            phi = match tracked {
+                Ok(phi) => phi,
+                Err(_) => break,
+            };
             let d_track = tracked_min(phi);
             let dphi = (phi - phi0).abs();
             let mut skip: [Vec<bool>; 2] = [vec![], vec![]];
@@ -110,6 +122,18 @@ impl WheelsetGeometryModel {
                 self.balance(pose, phi0, |phi| full(phi).map(|m| m[LEFT][0].d - m[RIGHT][0].d))?;
             minima = full(phi)?;
         }
+        self.solution_at(pose, &frames, phi, &minima)
+    }
+
+    /// The solution at the balanced roll `phi` from each side's local minima (nearest first):
+    /// the contact points, their probes and their locations in the track frame.
+    fn solution_at(
+        &self,
+        pose: &WheelsetPose,
+        frames: &[RailFrame; 2],
+        phi: f64,
+        minima: &[Vec<Probe>; 2],
+    ) -> Result<Solution, GeometryError> {
         let height = 0.5 * (minima[LEFT][0].d + minima[RIGHT][0].d);
         let mut geometry = WheelsetGeometry { roll: phi, height, ..Default::default() };
         let mut probes: [Vec<Probe>; 2] = [vec![], vec![]];
