@@ -115,7 +115,8 @@ fn main() {
             Simulation::new(small, Box::new(new_track()), base.geometry.clone()).expect("sim");
         explicit_run(&mut s, &st)
     };
-    let (dq, df, f_max) = largest_force_differences(&reference_small, &reference);
+    let (dq, df, f_max) =
+        railwear::dynamics::largest_force_differences(&reference_small, &reference);
     println!(
         "   explicit, default step {h_explicit:.3e} s against safety 0.2: loads {:.4} %, creep forces {:.4} % (of {f_max:.0} N)",
         100.0 * dq / q0,
@@ -138,7 +139,8 @@ fn main() {
         match partitioned_run(model, &track, &fast, &st, h, steps_per_ms) {
             Ok(out) => {
                 let wall = t.elapsed().as_secs_f64();
-                let (dq, df, _) = largest_force_differences(&reference_small, &out);
+                let (dq, df, _) =
+                    railwear::dynamics::largest_force_differences(&reference_small, &out);
                 println!(
                     "   h {h:.3e} s: loads {:.4} %, creep forces {:.4} % of the explicit small-step run; {:.1} us per step wall (block solve: coupling outside the blocks {leak:.1e}, against the dense solve {err:.1e})",
                     100.0 * dq / q0,
@@ -375,29 +377,6 @@ fn partitioned_run(
         }
     }
     Ok(samples)
-}
-
-/// The largest differences between two runs' samples: (wheel load, longitudinal or lateral
-/// creep force) in N, and the reference's largest creep force (N), as the dynamics' tests.
-fn largest_force_differences(
-    reference: &[[railwear::dynamics::WheelOutput; 4]],
-    other: &[[railwear::dynamics::WheelOutput; 4]],
-) -> (f64, f64, f64) {
-    let f_max = reference
-        .iter()
-        .flatten()
-        .map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs()))
-        .fold(0.0, f64::max);
-    let (mut dq, mut df) = (0.0f64, 0.0f64);
-    for (a, b) in reference.iter().zip(other) {
-        for (x, y) in a.iter().zip(b) {
-            dq = dq.max((x.vertical_load - y.vertical_load).abs());
-            df = df
-                .max((x.lat_creep_force - y.lat_creep_force).abs())
-                .max((x.long_creep_force - y.long_creep_force).abs());
-        }
-    }
-    (dq, df, f_max)
 }
 
 /// The solve with A = M + h/2 C + h^2/4 K on the uniform sleeper grid, block by block: the

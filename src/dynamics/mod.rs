@@ -56,7 +56,7 @@ mod real_tests;
 mod tests;
 
 pub use inputs::{CarbodyLoads, ExternalInputs};
-pub use outputs::{Outputs, WheelOutput, WheelsetOutput};
+pub use outputs::{largest_force_differences, Outputs, WheelOutput, WheelsetOutput};
 pub use params::Params;
 pub use step_limit::StepLimitParts;
 pub use system::{zhai_step_limit, Model, IRREGULARITY_FADE};

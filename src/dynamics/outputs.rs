@@ -158,3 +158,27 @@ impl Outputs {
         }
     }
 }
+
+/// The largest differences between two runs' samples of the four wheels, for comparing
+/// integration schemes and steps: (wheel load, longitudinal or lateral creep force) in N, and
+/// the reference's largest creep force (N), the scale the dynamics' tests measure them against.
+pub fn largest_force_differences(
+    reference: &[[WheelOutput; 4]],
+    other: &[[WheelOutput; 4]],
+) -> (f64, f64, f64) {
+    let f_max = reference
+        .iter()
+        .flatten()
+        .map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs()))
+        .fold(0.0, f64::max);
+    let (mut dq, mut df) = (0.0f64, 0.0f64);
+    for (a, b) in reference.iter().zip(other) {
+        for (x, y) in a.iter().zip(b) {
+            dq = dq.max((x.vertical_load - y.vertical_load).abs());
+            df = df
+                .max((x.lat_creep_force - y.lat_creep_force).abs())
+                .max((x.long_creep_force - y.long_creep_force).abs());
+        }
+    }
+    (dq, df, f_max)
+}

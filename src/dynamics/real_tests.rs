@@ -404,29 +404,6 @@ fn disturbed_run_with_modes(
     (h, out)
 }
 
-/// The largest differences between two runs' samples: (wheel load, longitudinal or lateral
-/// creep force) in N, and the reference's largest creep force (N).
-fn largest_force_differences(
-    reference: &[[WheelOutput; 4]],
-    other: &[[WheelOutput; 4]],
-) -> (f64, f64, f64) {
-    let f_max = reference
-        .iter()
-        .flatten()
-        .map(|w| w.lat_creep_force.abs().max(w.long_creep_force.abs()))
-        .fold(0.0, f64::max);
-    let (mut dq, mut df) = (0.0f64, 0.0f64);
-    for (a, b) in reference.iter().zip(other) {
-        for (x, y) in a.iter().zip(b) {
-            dq = dq.max((x.vertical_load - y.vertical_load).abs());
-            df = df
-                .max((x.lat_creep_force - y.lat_creep_force).abs())
-                .max((x.long_creep_force - y.long_creep_force).abs());
-        }
-    }
-    (dq, df, f_max)
-}
-
 /// The implicit creep update against the explicit small-step solution, on the flexible track
 /// (120 modes) with the real geometry (cant 1:40) at 120 km/h, starting in the circle in the
 /// joint equilibrium and disturbed (`disturbed_flexible_run`): over 0.15 s, sampled every
