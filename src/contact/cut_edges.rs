@@ -224,8 +224,8 @@ fn residual(
 
 /// Semismooth Newton with backtracking on |R| from `p`; stops when the largest traction change
 /// of a step is below `tol` times the largest |p| with the stick set unchanged. Returns the
-/// Newton iterations.
-fn newton(
+/// Newton iterations (also the dense solver of `cut_edges_study`).
+pub(super) fn newton(
     mm: &[f64],
     w: &[f64],
     bound: &[f64],

@@ -8,6 +8,9 @@ use super::*;
 
 const STEEL: Material = Material { shear_modulus: 8.0769e10, poisson: 0.3 };
 const EXTENT: f64 = 21.0 * 0.8e-3;
+/// Traction change at which the module's Newton stops (relative to the largest |p|), far
+/// below the digits the studies print.
+const NEWTON_TOL: f64 = 1e-12;
 
 fn normal_on(a1: f64, b1: f64, load: f64, n: usize) -> (ContactSolver, NormalSolution) {
     let d = EXTENT / n as f64;
@@ -308,9 +311,9 @@ fn dense_solve(
             mm[(2 * a + 1) * 2 * n + 2 * b + 1] = m22;
         }
     }
-    let w: Vec<[f64; 2]> = cells
+    let w: Vec<f64> = cells
         .iter()
-        .map(|ci| {
+        .flat_map(|ci| {
             let sc = dx / ci.wlen; // scale slip to per-dx (direction only matters)
             [
                 sc * ci.wlen * (c.longitudinal - c.spin * ci.y),
@@ -330,7 +333,8 @@ fn dense_solve(
         }
     }
     let bounds: Vec<f64> = cells.iter().map(|c| c.bound).collect();
-    let (p, sweeps) = ssn(&mm, &w, &bounds, n);
+    let mut p = vec![0.0; 2 * n];
+    let sweeps = super::cut_edges::newton(&mm, &w, &bounds, &mut p, NEWTON_TOL).unwrap();
     let (mut fx, mut fy, mut mz) = (0.0, 0.0, 0.0);
     for (a, ci) in cells.iter().enumerate() {
         fx += p[2 * a] * ci.area;
@@ -428,86 +432,6 @@ fn leading_edge_variants() {
             (sq / 16.0).sqrt()
         );
     }
-}
-
-/// Residual R = p - P_disc(p - r S), S = w + M p, and its Jacobian (semismooth Newton).
-fn residual(
-    mm: &[f64],
-    w: &[[f64; 2]],
-    g: &[f64],
-    n: usize,
-    p: &[f64],
-    jac: bool,
-) -> (Vec<f64>, Option<nalgebra::DMatrix<f64>>) {
-    let m2 = 2 * n;
-    let mut s = vec![0.0; m2];
-    for r in 0..m2 {
-        let row = &mm[r * m2..(r + 1) * m2];
-        s[r] = w[r / 2][r % 2] + row.iter().zip(p).map(|(a, b)| a * b).sum::<f64>();
-    }
-    let mut res = vec![0.0; m2];
-    let mut jm = if jac { Some(nalgebra::DMatrix::<f64>::zeros(m2, m2)) } else { None };
-    for a in 0..n {
-        let d = 0.5 * (mm[(2 * a) * m2 + 2 * a] + mm[(2 * a + 1) * m2 + 2 * a + 1]);
-        let r = 1.0 / d;
-        let z = [p[2 * a] - r * s[2 * a], p[2 * a + 1] - r * s[2 * a + 1]];
-        let nz = z[0].hypot(z[1]);
-        let (proj, dp) = if nz <= g[a] {
-            (z, [[1.0, 0.0], [0.0, 1.0]])
-        } else {
-            let k = g[a] / nz;
-            let (u0, u1) = (z[0] / nz, z[1] / nz);
-            (
-                [k * z[0], k * z[1]],
-                [[k * (1.0 - u0 * u0), -k * u0 * u1], [-k * u0 * u1, k * (1.0 - u1 * u1)]],
-            )
-        };
-        res[2 * a] = p[2 * a] - proj[0];
-        res[2 * a + 1] = p[2 * a + 1] - proj[1];
-        if let Some(jm) = jm.as_mut() {
-            // dR = dp - D (dp - r M dp)
-            for c in 0..2 {
-                for col in 0..m2 {
-                    let mut v = if col == 2 * a + c { 1.0 } else { 0.0 };
-                    for k in 0..2 {
-                        let dz = (if col == 2 * a + k { 1.0 } else { 0.0 })
-                            - r * mm[(2 * a + k) * m2 + col];
-                        v -= dp[c][k] * dz;
-                    }
-                    jm[(2 * a + c, col)] = v;
-                }
-            }
-        }
-    }
-    (res, jm)
-}
-
-fn ssn(mm: &[f64], w: &[[f64; 2]], g: &[f64], n: usize) -> (Vec<f64>, usize) {
-    let m2 = 2 * n;
-    let mut p = vec![0.0; m2];
-    let gmax = g.iter().cloned().fold(0.0, f64::max);
-    let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    for it in 1..200 {
-        let (res, jm) = residual(mm, w, g, n, &p, true);
-        let r0 = norm(&res);
-        if r0 <= 1e-12 * gmax * (m2 as f64).sqrt() {
-            return (p, it);
-        }
-        let lu = jm.unwrap().lu();
-        let rhs = nalgebra::DVector::from_vec(res.iter().map(|x| -x).collect());
-        let dp = lu.solve(&rhs).expect("singular Newton matrix");
-        let mut t = 1.0;
-        loop {
-            let q: Vec<f64> = p.iter().zip(dp.iter()).map(|(a, b)| a + t * b).collect();
-            let (r1, _) = residual(mm, w, g, n, &q, false);
-            if norm(&r1) < (1.0 - 1e-4 * t) * r0 || t < 1e-6 {
-                p = q;
-                break;
-            }
-            t *= 0.5;
-        }
-    }
-    (p, 200)
 }
 
 const BEST: Variant = Variant {
