@@ -57,22 +57,28 @@ struct Cell {
 /// The zero of p^2 beyond centre `edge` of row `j`, from the quadratic through the centres
 /// `inner2`, `inner1`, `edge` (None: fewer points given, or no root on the outer side).
 fn quadratic_edge(g: &Grid, p: &[f64], j: usize, pts: &[usize]) -> Option<f64> {
-    let q = |i: usize| p[j * g.nx + i].powi(2);
+    let q: Vec<(f64, f64)> = pts.iter().map(|&i| (g.x(i), p[j * g.nx + i].powi(2))).collect();
+    zero_beyond(&q)
+}
+
+/// The zero beyond the last point of the quadratic (three points) or line (two) through
+/// (x, q) points ordered from inside to the edge, q = p^2; None when there is none on the
+/// outer side (a quadratic without one falls back to the line through its last two points).
+pub(super) fn zero_beyond(pts: &[(f64, f64)]) -> Option<f64> {
     match *pts {
-        [i0, i1, i2] => {
-            let (x0, x1, x2) = (g.x(i0), g.x(i1), g.x(i2));
+        [(x0, q0), (x1, q1), (x2, q2)] => {
             // Newton's divided differences: q(x) = q2 + t (d12 + c2 (t + x2 - x1)), t = x - x2.
-            let d01 = (q(i1) - q(i0)) / (x1 - x0);
-            let d12 = (q(i2) - q(i1)) / (x2 - x1);
+            let d01 = (q1 - q0) / (x1 - x0);
+            let d12 = (q2 - q1) / (x2 - x1);
             let c2 = (d12 - d01) / (x2 - x0);
-            let (a, b, c) = (c2, d12 + c2 * (x2 - x1), q(i2));
+            let (a, b, c) = (c2, d12 + c2 * (x2 - x1), q2);
             let side = (x2 - x1).signum();
             let roots = if a.abs() <= 1e-30 * b.abs() {
                 vec![-c / b]
             } else {
                 let disc = b * b - 4.0 * a * c;
                 if disc < 0.0 {
-                    return quadratic_edge(g, p, j, &pts[1..]);
+                    return zero_beyond(&pts[1..]);
                 }
                 vec![(-b + disc.sqrt()) / (2.0 * a), (-b - disc.sqrt()) / (2.0 * a)]
             };
@@ -80,12 +86,9 @@ fn quadratic_edge(g: &Grid, p: &[f64], j: usize, pts: &[usize]) -> Option<f64> {
                 .into_iter()
                 .filter(|t| t.is_finite() && t * side >= 0.0)
                 .min_by(|s, t| s.abs().total_cmp(&t.abs()));
-            t.map(|t| x2 + t).or_else(|| quadratic_edge(g, p, j, &pts[1..]))
+            t.map(|t| x2 + t).or_else(|| zero_beyond(&pts[1..]))
         }
-        [i1, i2] => {
-            let (q1, q2) = (q(i1), q(i2));
-            (q1 > q2).then(|| g.x(i2) + (g.x(i2) - g.x(i1)) * q2 / (q1 - q2))
-        }
+        [(x1, q1), (x2, q2)] => (q1 > q2).then(|| x2 + (x2 - x1) * q2 / (q1 - q2)),
         _ => None,
     }
 }
@@ -99,14 +102,27 @@ pub(super) fn run_edges(g: &Grid, p: &[f64], j: usize, lo: usize, hi: usize) -> 
     let trail: Vec<usize> = (lo..lo + n).rev().collect();
     let le = quadratic_edge(g, p, j, &lead).unwrap_or(g.x(hi) + dx / 2.0);
     let te = quadratic_edge(g, p, j, &trail).unwrap_or(g.x(lo) - dx / 2.0);
-    let tiny = 1e-3 * dx;
+    clamp_edges(g, lo, hi, te, le)
+}
+
+/// The edges kept between the run's end centres and the next centres outside.
+pub(super) fn clamp_edges(g: &Grid, lo: usize, hi: usize, te: f64, le: f64) -> (f64, f64) {
+    let (dx, tiny) = (g.dx, 1e-3 * g.dx);
     (te.clamp(g.x(lo) - dx, g.x(lo) - tiny), le.clamp(g.x(hi) + tiny, g.x(hi) + dx))
 }
 
-/// The cells of the contact, row by row, each run of contact elements with its cut ends.
-fn cells(g: &Grid, p3: &[f64], f: f64) -> Vec<Cell> {
-    let (dx, a0) = (g.dx, g.element_area());
-    let three = vec![(0.0, 1.5), (dx, -2.0), (2.0 * dx, 0.5)];
+/// A run lo..=hi of contact elements in row j with its trailing and leading edges.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Run {
+    pub j: usize,
+    pub lo: usize,
+    pub hi: usize,
+    pub te: f64,
+    pub le: f64,
+}
+
+/// The runs of the contact `p3 > 0`, row by row, with the edges of [`run_edges`].
+pub(super) fn runs(g: &Grid, p3: &[f64]) -> Vec<Run> {
     let mut out = Vec::new();
     for j in 0..g.ny {
         let mut i = 0;
@@ -121,22 +137,42 @@ fn cells(g: &Grid, p3: &[f64], f: f64) -> Vec<Cell> {
             }
             let hi = i;
             let (te, le) = run_edges(g, p3, j, lo, hi);
-            for k in (lo..=hi).rev() {
-                let e = j * g.nx + k;
-                let l = if k == lo { te } else { g.x(k) - dx / 2.0 };
-                let r = if k == hi { le } else { g.x(k) + dx / 2.0 };
-                let x = if k == lo || k == hi { 0.5 * (l + r) } else { g.x(k) };
-                let area = (r - l) * g.dy;
-                let (stencil, w_len) = if k == hi {
-                    (vec![(0.0, 1.0), (le - x, -1.0)], le - x)
-                } else {
-                    (three.clone(), dx)
-                };
-                let bound = f * p3[e] * a0 / area;
-                let (src_c, src_h) = (0.5 * (l + r), 0.5 * (r - l));
-                out.push(Cell { e, x, y: g.y(j), src_c, src_h, area, bound, stencil, w_len });
-            }
+            out.push(Run { j, lo, hi, te, le });
             i += 1;
+        }
+    }
+    out
+}
+
+/// Element k of run r: the interval [l, r] its traction covers and its collocation point
+/// (the interval's centre at the cut ends, the element centre elsewhere).
+pub(super) fn extent(g: &Grid, run: &Run, k: usize) -> (f64, f64, f64) {
+    let dx = g.dx;
+    let l = if k == run.lo { run.te } else { g.x(k) - dx / 2.0 };
+    let r = if k == run.hi { run.le } else { g.x(k) + dx / 2.0 };
+    let x = if k == run.lo || k == run.hi { 0.5 * (l + r) } else { g.x(k) };
+    (l, r, x)
+}
+
+/// The cells of the runs, leading elements first in each run; `load[e]` the normal force of
+/// element e over A0 (the cell's traction bound is f load A0 / A).
+fn cells(g: &Grid, runs: &[Run], load: &[f64], f: f64) -> Vec<Cell> {
+    let (dx, a0) = (g.dx, g.element_area());
+    let three = vec![(0.0, 1.5), (dx, -2.0), (2.0 * dx, 0.5)];
+    let mut out = Vec::new();
+    for run in runs {
+        for k in (run.lo..=run.hi).rev() {
+            let e = run.j * g.nx + k;
+            let (l, r, x) = extent(g, run, k);
+            let area = (r - l) * g.dy;
+            let (stencil, w_len) = if k == run.hi {
+                (vec![(0.0, 1.0), (run.le - x, -1.0)], run.le - x)
+            } else {
+                (three.clone(), dx)
+            };
+            let bound = f * load[e] * a0 / area;
+            let (src_c, src_h) = (0.5 * (l + r), 0.5 * (r - l));
+            out.push(Cell { e, x, y: g.y(run.j), src_c, src_h, area, bound, stencil, w_len });
         }
     }
     out
@@ -278,6 +314,23 @@ pub(super) fn solve(
     warm: Option<&TangentialSolution>,
     opts: &TangentialOptions,
 ) -> Result<TangentialSolution, ContactError> {
+    solve_with(solver, normal, creepage, friction, rolling, warm, opts, false)
+}
+
+/// [`solve`], with `cut_normal` the normal problem solved again on the cut cells
+/// (`cut_edges_normal.rs`): the cells' edges and traction bounds are then that solution's, and
+/// the pressure returned is its element force over A0.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn solve_with(
+    solver: &super::ContactSolver,
+    normal: &NormalSolution,
+    creepage: &Creepage,
+    friction: &Friction,
+    rolling: &Rolling,
+    warm: Option<&TangentialSolution>,
+    opts: &TangentialOptions,
+    cut_normal: bool,
+) -> Result<TangentialSolution, ContactError> {
     let (g, material) = (solver.grid(), solver.material());
     if friction.static_coefficient != friction.kinetic {
         return Err(ContactError::BadInput(
@@ -287,7 +340,13 @@ pub(super) fn solve(
         ));
     }
     let a0 = g.element_area();
-    let cells = cells(g, &normal.pressure, friction.kinetic);
+    let (rs, load) = if cut_normal {
+        let cn = super::cut_edges_normal::solve(g, material, normal)?;
+        (cn.runs, cn.load)
+    } else {
+        (runs(g, &normal.pressure), normal.pressure.clone())
+    };
+    let cells = cells(g, &rs, &load, friction.kinetic);
     let (mm, w) = operator(g, material, &cells, creepage);
     let bound: Vec<f64> = cells.iter().map(|c| c.bound).collect();
     let mut p = vec![0.0; 2 * cells.len()];
@@ -316,7 +375,7 @@ pub(super) fn solve(
         grid: *g,
         px,
         py,
-        pressure: normal.pressure.clone(),
+        pressure: load,
         sx,
         sy,
         stick,
@@ -339,7 +398,7 @@ pub(super) fn interior_check(
     p3: &[f64],
     k: &super::influence::Kernels,
 ) -> (f64, usize) {
-    let cells = cells(g, p3, 0.3);
+    let cells = cells(g, &runs(g, p3), p3, 0.3);
     let (mm, _) = operator(g, m, &cells, &Creepage { longitudinal: 0.0, lateral: 0.0, spin: 0.0 });
     let m2 = 2 * cells.len();
     let uncut = |c: &Cell| (c.src_h - 0.5 * g.dx).abs() <= 1e-15 && c.stencil.len() == 3;

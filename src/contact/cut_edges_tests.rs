@@ -130,3 +130,50 @@ fn cut_edges_are_refused_in_transient_rolling_and_with_two_coefficients() {
     let r = s.solve_tangential(&normal, &c, &two, &steady(), None, &opts);
     assert!(matches!(r, Err(ContactError::BadInput(_))), "{r:?}");
 }
+
+#[test]
+fn the_cut_normal_problem_keeps_the_load_and_recovers_the_gap() {
+    // References: the load P (the cut cells' forces must sum to it, round-off), the gap
+    // a1 x^2 + b1 y^2 the normal problem was solved with (the gap recovered from the discrete
+    // solution must equal it up to a constant, at the contact centres and, interpolated, at
+    // the cut cells' collocation points: exact for a quadratic gap, to the normal solution's
+    // tolerance), and the Hertz half lengths a (1 - y^2 / b^2)^(1/2) of the rows (no grid).
+    let (s, normal) = normal_on(ELLIPSE, PAPER_N, STEEL);
+    let g = *s.grid();
+    let cn = cut_edges_normal::solve(&g, &STEEL, &normal).unwrap();
+    let total: f64 = cn.load.iter().sum::<f64>() * g.element_area();
+    assert!((total / ELLIPSE.load - 1.0).abs() <= 1e-9, "{total}");
+    assert!(cn.pressure.iter().all(|p| *p >= 0.0), "a cut cell in tension");
+    let h = cut_edges_normal::recovered_gap(&g, &STEEL, &normal.pressure);
+    let quad = |x: f64, y: f64| ELLIPSE.a1 * x * x + ELLIPSE.b1 * y * y;
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for run in &cn.runs {
+        for k in run.lo..=run.hi {
+            let x = cut_edges::extent(&g, run, k).2;
+            let d = quad(x, g.y(run.j)) - cut_edges_normal::gap_at(&g, &h, run, x);
+            (lo, hi) = (lo.min(d), hi.max(d));
+        }
+    }
+    let range = quad(6.4e-3, 0.0);
+    println!("recovered gap: offset spread {:.3e} of the gap range", (hi - lo) / range);
+    assert!(hi - lo <= 1e-6 * range, "{lo} {hi}");
+    let hz = Hertz::solve(ELLIPSE.a1, ELLIPSE.b1, ELLIPSE.load, STEEL.combined_modulus()).unwrap();
+    let (mut worst_whole, mut worst_cut) = (0.0f64, 0.0f64);
+    for run in &cn.runs {
+        let y = g.y(run.j);
+        if y.abs() >= 0.9 * hz.b {
+            continue;
+        }
+        let half = hz.a * (1.0 - (y / hz.b).powi(2)).sqrt();
+        let (te, le) = cut_edges::run_edges(&g, &normal.pressure, run.j, run.lo, run.hi);
+        worst_whole = worst_whole.max((le - half).abs()).max((te + half).abs());
+        worst_cut = worst_cut.max((run.le - half).abs()).max((run.te + half).abs());
+    }
+    println!(
+        "row edges against Hertz (|y| < 0.9 b), in elements: whole-element {:.3}, cut {:.3}",
+        worst_whole / g.dx,
+        worst_cut / g.dx
+    );
+    // Tolerance 0.2 of an element (measured 0.126; the whole-element edges 0.125).
+    assert!(worst_cut <= 0.2 * g.dx, "{worst_cut}");
+}

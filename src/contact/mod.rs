@@ -45,6 +45,7 @@
 //! docs/performance.md, section Rolling contact.
 
 mod cut_edges;
+mod cut_edges_normal;
 pub mod fft;
 pub mod hertz;
 pub mod influence;
@@ -258,6 +259,8 @@ impl ContactSolver {
     }
 }
 
+#[cfg(test)]
+mod cut_edges_normal_study;
 #[cfg(test)]
 mod cut_edges_study;
 #[cfg(test)]
