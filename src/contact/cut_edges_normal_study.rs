@@ -114,6 +114,28 @@ fn direction_averaged_fy(
     fy
 }
 
+/// The coarse grid of the lattice check: the paper's 21 x 21, or nx x ny over the same square
+/// from `LATTICE_GRID=nx,ny` (which direction's element size carries the scatter).
+fn coarse_grid() -> (usize, usize) {
+    match std::env::var("LATTICE_GRID") {
+        Ok(v) => {
+            let n: Vec<usize> = v.split(',').map(|t| t.trim().parse().unwrap()).collect();
+            (n[0], n[1])
+        }
+        Err(_) => (PAPER_N, PAPER_N),
+    }
+}
+
+/// The normal solution of `patch` on nx x ny elements over the paper's 16.8 mm square.
+fn normal_on_grid(patch: Patch, (nx, ny): (usize, usize)) -> (ContactSolver, NormalSolution) {
+    let extent = 21.0 * 0.8e-3;
+    let grid = Grid { nx, ny, dx: extent / nx as f64, dy: extent / ny as f64 };
+    let mut s = ContactSolver::new(grid, STEEL).unwrap();
+    let h = grid.quadratic_gap(patch.a1, patch.b1);
+    let sol = s.solve_normal(&h, None, patch.load, None, &NormalOptions::default()).unwrap();
+    (s, sol)
+}
+
 /// RMS, largest and count within 0.5 % of a list of errors in % of f N.
 fn summary(e: &[f64]) -> String {
     let rms = (e.iter().map(|v| v * v).sum::<f64>() / e.len() as f64).sqrt();
@@ -126,6 +148,8 @@ fn summary(e: &[f64]) -> String {
 #[ignore = "the lattice, 60-80 kN, cut edges on the whole-element and the cut normal solution"]
 fn cut_normal_lattice_check() {
     // Reference per load: three-point 2 F(168) - F(84), as `cut_edges_lattice_check`.
+    let coarse = coarse_grid();
+    println!("lattice on {} x {}", coarse.0, coarse.1);
     println!("lattice,patch,load,eta,phi,cut21,cutnormal21,cut21_avg_rigid,cut21_avg_discrete,ref,end_load_whole,end_load_cut");
     let (mut e_cut, mut e_new, mut e_avg, mut e_avg2) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
@@ -133,7 +157,7 @@ fn cut_normal_lattice_check() {
         for k in 0..9 {
             let load = 60e3 + 2.5e3 * k as f64;
             let patch = Patch { name, a1, b1, load };
-            let (s21, n21) = normal_on(patch, PAPER_N, STEEL);
+            let (s21, n21) = normal_on_grid(patch, coarse);
             let (mut s84, n84) = normal_on(patch, 84, STEEL);
             let (mut s168, n168) = normal_on(patch, 168, STEEL);
             let cn = cut_edges_normal::solve(s21.grid(), &STEEL, &n21).unwrap();
@@ -151,9 +175,9 @@ fn cut_normal_lattice_check() {
                 let fnrm = F * load;
                 let r = 2.0 * fy(&mut s168, &n168, c, SpinSlipPoint::ThreePoint) / fnrm
                     - fy(&mut s84, &n84, c, SpinSlipPoint::ThreePoint) / fnrm;
-                let a = 100.0 * (cut(&s21, &n21, c, false).1 / fnrm - r);
-                let b = 100.0 * (cut(&s21, &n21, c, true).1 / fnrm - r);
                 let t = cut_solution(&s21, &n21, c, false);
+                let a = 100.0 * (t.fy() / fnrm - r);
+                let b = 100.0 * (cut(&s21, &n21, c, true).1 / fnrm - r);
                 let rs = cut_edges::runs(&g, &n21.pressure);
                 let d = 100.0 * (direction_averaged_fy(&g, &rs, &t, phi, true) / fnrm - r);
                 let d2 = 100.0 * (direction_averaged_fy(&g, &rs, &t, phi, false) / fnrm - r);
