@@ -13,7 +13,8 @@
 //! - [`normal`]: the normal problem (eqs. 4-6 with eq. 5's wear term), Polonsky-Keer CG.
 //! - [`steady_slip`]: the rigid slip of a rolling step, its spin term at x + dq/6 (CONTACT's).
 //! - `cut_edges`: a study option of steady rolling, each row's end elements cut at the
-//!   pressure's edge (`SpinSlipPoint::ThreePointCutEdges`; dense, for the paper's grid).
+//!   pressure's edge (`SpinSlipPoint::ThreePointCutEdges`; dense, for the paper's grid);
+//!   `cut_edges_normal`: the normal problem on the same cut cells (a study path of it).
 //! - [`tangential`]: steady and transient rolling (eqs. 6-8): by default the active-set Newton
 //!   method of `newton.rs` (GMRES with FFT products in `newton/gmres.rs`, line-Jacobi
 //!   preconditioner in `newton/line_blocks.rs`); the line Gauss-Seidel with the friction disc
