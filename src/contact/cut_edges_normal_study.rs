@@ -2,7 +2,8 @@
 //! `docs/physics/spin-discretisation.md`, section "Cut cells in the normal problem"): the
 //! lattice of patch sizes as acceptance test and the 16 cases, for the cut edges with the
 //! whole-element and with the cut normal solution. Run with `cargo test --release --lib
-//! cut_normal_ -- --ignored --nocapture` (about a minute).
+//! cut_normal_ -- --ignored --nocapture` (about a minute); `LATTICE_GRID=nx,ny` sets the
+//! coarse grid of the lattice and of the full-slip quadrature (default the paper's 21 x 21).
 use super::spin_tests::{normal_on, Patch, CIRCLE, CONVERGED, ELLIPSE, PAPER_N, STEEL};
 use super::*;
 
@@ -248,7 +249,7 @@ fn cut_normal_full_slip_quadrature() {
         for k in [0, 3, 4, 6, 8] {
             let load = 60e3 + 2.5e3 * k as f64;
             let patch = Patch { name, a1, b1, load };
-            let (s21, n21) = normal_on(patch, PAPER_N, STEEL);
+            let (s21, n21) = normal_on_grid(patch, coarse_grid());
             let g = *s21.grid();
             let whole = forces(&g, &n21.pressure);
             let cn = cut_edges_normal::solve(&g, &STEEL, &n21).unwrap();
