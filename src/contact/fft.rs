@@ -102,35 +102,42 @@ impl Convolver {
         Spectrum(self.tbuf.iter().map(|c| c * scale).collect())
     }
 
-    /// Load a field (`value(i, j)`, i < nx, j < ny) zero-padded and transform it: the result is
-    /// in `tbuf` in the transposed layout. Rows j >= ny are zero, so only ny rows are
-    /// transformed in x.
-    fn forward(&mut self, value: impl Fn(usize, usize) -> Complex<f64>) {
+    /// Load the window at `at` of in1 + i in2 zero-padded and transform it: the result is in
+    /// `tbuf` in the transposed layout. Rows j >= ny are zero, so only ny rows are transformed
+    /// in x. (Slices rather than a per-element closure: the loops are plain copies.)
+    fn forward2(&mut self, in1: &[f64], in2: &[f64], at: Placement) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
-        self.buf[..ny * px].iter_mut().for_each(|c| *c = Complex::new(0.0, 0.0));
-        for j in 0..ny {
-            for i in 0..nx {
-                self.buf[j * px + i] = value(i, j);
+        let zero = Complex::new(0.0, 0.0);
+        let base = at.j0 * at.stride + at.i0;
+        for (j, b) in self.buf[..ny * px].chunks_exact_mut(px).enumerate() {
+            let o = base + j * at.stride;
+            let (head, pad) = b.split_at_mut(nx);
+            for ((v, a), c) in head.iter_mut().zip(&in1[o..o + nx]).zip(&in2[o..o + nx]) {
+                *v = Complex::new(*a, *c);
             }
+            pad.fill(zero);
         }
         self.fx.process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
         // Transposed: column c of the x-spectrum becomes row c (length py); zero-padded in y.
-        for c in 0..px {
-            let row = &mut self.tbuf[c * py..(c + 1) * py];
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = if j < ny { self.buf[j * px + c] } else { Complex::new(0.0, 0.0) };
+        let buf = &self.buf;
+        for (c, row) in self.tbuf.chunks_exact_mut(py).enumerate() {
+            let (head, pad) = row.split_at_mut(ny);
+            for (v, b) in head.iter_mut().zip(buf[c..].iter().step_by(px)) {
+                *v = *b;
             }
+            pad.fill(zero);
         }
         self.fy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
     }
 
-    /// Inverse of `forward` for the spectrum in `tbuf`: the ny wanted rows end in `buf`.
+    /// Inverse of `forward2` for the spectrum in `tbuf`: the ny wanted rows end in `buf`.
     fn inverse(&mut self) {
         let (ny, px, py) = (self.ny, self.px, self.py);
         self.iy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
-        for j in 0..ny {
-            for c in 0..px {
-                self.buf[j * px + c] = self.tbuf[c * py + j];
+        let buf = &mut self.buf[..ny * px];
+        for (c, t) in self.tbuf.chunks_exact(py).enumerate() {
+            for (v, b) in buf[c..].iter_mut().step_by(px).zip(&t[..ny]) {
+                *v = *b;
             }
         }
         self.ix.process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
@@ -164,31 +171,36 @@ impl Convolver {
         let pairs = ny.div_ceil(2);
         let cols = px / 2 + 1;
         let zero = Complex::new(0.0, 0.0);
-        let row = |j: usize, i: usize| {
-            if j < ny {
-                input[base + j * at.stride + i]
+        // Row pairs (2m, 2m + 1) as one complex row; a missing last odd row is zero.
+        for (m, b) in self.buf[..pairs * px].chunks_exact_mut(px).enumerate() {
+            let o = base + 2 * m * at.stride;
+            let (head, pad) = b.split_at_mut(nx);
+            let r0 = &input[o..o + nx];
+            if 2 * m + 1 < ny {
+                let r1 = &input[o + at.stride..o + at.stride + nx];
+                for ((v, a), c) in head.iter_mut().zip(r0).zip(r1) {
+                    *v = Complex::new(*a, *c);
+                }
             } else {
-                0.0
+                for (v, a) in head.iter_mut().zip(r0) {
+                    *v = Complex::new(*a, 0.0);
+                }
             }
-        };
-        for m in 0..pairs {
-            let b = &mut self.buf[m * px..(m + 1) * px];
-            for (i, v) in b.iter_mut().enumerate() {
-                *v = if i < nx { Complex::new(row(2 * m, i), row(2 * m + 1, i)) } else { zero };
-            }
+            pad.fill(zero);
         }
         self.fx.process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
-        for c in 0..cols {
+        let buf = &self.buf;
+        for (c, t) in self.tbuf[..cols * py].chunks_exact_mut(py).enumerate() {
             let cm = (px - c) % px;
-            let t = &mut self.tbuf[c * py..(c + 1) * py];
-            t[ny..].iter_mut().for_each(|v| *v = zero);
-            for m in 0..pairs {
-                let z = self.buf[m * px + c];
-                let zm = self.buf[m * px + cm].conj();
-                t[2 * m] = (z + zm) * 0.5;
-                if 2 * m + 1 < ny {
+            let (head, pad) = t.split_at_mut(ny);
+            pad.fill(zero);
+            for (m, pair) in head.chunks_mut(2).enumerate() {
+                let z = buf[m * px + c];
+                let zm = buf[m * px + cm].conj();
+                pair[0] = (z + zm) * 0.5;
+                if let Some(v) = pair.get_mut(1) {
                     let d = z - zm;
-                    t[2 * m + 1] = Complex::new(0.5 * d.im, -0.5 * d.re);
+                    *v = Complex::new(0.5 * d.im, -0.5 * d.re);
                 }
             }
         }
@@ -198,20 +210,21 @@ impl Convolver {
             *t *= s;
         }
         self.iy.process_with_scratch(half, &mut self.scratch);
-        for m in 0..pairs {
-            let b = &mut self.buf[m * px..(m + 1) * px];
-            for (c, v) in b.iter_mut().enumerate() {
-                let (col, conj) = if c < cols { (c, false) } else { (px - c, true) };
-                let t = &self.tbuf[col * py..(col + 1) * py];
-                let g0 = if conj { t[2 * m].conj() } else { t[2 * m] };
-                let g1 = if 2 * m + 1 >= ny {
-                    zero
-                } else if conj {
-                    t[2 * m + 1].conj()
-                } else {
-                    t[2 * m + 1]
-                };
+        let tbuf = &self.tbuf;
+        for (m, b) in self.buf[..pairs * px].chunks_exact_mut(px).enumerate() {
+            let (j0, j1) = (2 * m, 2 * m + 1);
+            let (lo, hi) = b.split_at_mut(cols);
+            // Columns c < cols from the transformed half; c >= cols from G(-c) = conj G(c).
+            for (v, t) in lo.iter_mut().zip(tbuf.chunks_exact(py)) {
+                let g0 = t[j0];
+                let g1 = if j1 < ny { t[j1] } else { zero };
                 // g0 + i g1
+                *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
+            }
+            for (k, v) in hi.iter_mut().enumerate() {
+                let t = &tbuf[(px - cols - k) * py..];
+                let g0 = t[j0].conj();
+                let g1 = if j1 < ny { t[j1].conj() } else { zero };
                 *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
             }
         }
@@ -269,10 +282,11 @@ fn combine(z: &[Complex<f64>], spec: &Spectrum2, out: &mut [Complex<f64>], px: u
             )
         };
         o[0] = mul(al[0], be[0], zr[0], zm[0]);
-        for (r, ((ov, (a, b)), x)) in
-            o[1..].iter_mut().zip(al[1..].iter().zip(&be[1..])).zip(&zr[1..]).enumerate()
+        // Entry r pairs with py - r: zm[1..] read backwards.
+        for ((((ov, a), b), x), y) in
+            o[1..].iter_mut().zip(&al[1..]).zip(&be[1..]).zip(&zr[1..]).zip(zm[1..].iter().rev())
         {
-            *ov = mul(*a, *b, *x, zm[py - 1 - r]);
+            *ov = mul(*a, *b, *x, *y);
         }
     }
 }
@@ -311,10 +325,7 @@ impl Convolver {
         let [out1, out2] = output;
         let (px, py) = (self.px, self.py);
         let base = at.j0 * at.stride + at.i0;
-        self.forward(|i, j| {
-            let k = base + j * at.stride + i;
-            Complex::new(in1[k], in2[k])
-        });
+        self.forward2(in1, in2, at);
         combine(&self.tbuf, spec, &mut self.buf, px, py);
         std::mem::swap(&mut self.buf, &mut self.tbuf);
         self.inverse();
