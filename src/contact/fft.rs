@@ -7,12 +7,26 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 use std::sync::Arc;
 
-/// Smallest n >= m whose only prime factors are 2, 3 and 5 (fast FFT sizes).
-fn smooth_size(m: usize) -> usize {
-    let mut n = m.max(1);
+/// Transform lengths up to 144 that no longer length up to twice them beats in time, from
+/// a measurement of rustfft 6.4's forward transforms (f64, AVX2 planner, 24 transforms a call,
+/// 18 Dec 2026): lengths with hand-written butterflies (radix 2, 3 and their products up to
+/// 36, 48, 64, 128) take 0.4-1.2 ns a point, those with a factor 5 other than 40, 80 and 90
+/// mostly 1.5-3 ns (30: 43 ns a transform against 23 ns for 32; 45: 70 ns against 59 ns for
+/// 48), and 27 and 32 tie (27 kept: fewer points for the other direction). Only the speed
+/// depends on this choice; any length >= 2 n - 1 gives the same linear convolution.
+const FAST_LENGTHS: [usize; 24] =
+    [1, 2, 3, 4, 5, 6, 8, 9, 12, 16, 18, 24, 27, 32, 36, 40, 48, 64, 72, 80, 81, 90, 128, 144];
+
+/// The padded transform length for m >= 1 points: the first of `FAST_LENGTHS` >= m, past
+/// them the smallest n >= m with prime factors 2 and 3 only (rustfft's fast radices).
+fn fast_size(m: usize) -> usize {
+    if let Some(&n) = FAST_LENGTHS.iter().find(|&&n| n >= m) {
+        return n;
+    }
+    let mut n = m;
     loop {
         let mut k = n;
-        for p in [2, 3, 5] {
+        for p in [2, 3] {
             while k.is_multiple_of(p) {
                 k /= p;
             }
@@ -51,8 +65,8 @@ pub struct Spectrum(Vec<Complex<f64>>);
 
 impl Convolver {
     pub fn new(nx: usize, ny: usize) -> Self {
-        let px = smooth_size(2 * nx - 1);
-        let py = smooth_size(2 * ny - 1);
+        let px = fast_size(2 * nx - 1);
+        let py = fast_size(2 * ny - 1);
         let mut planner = FftPlanner::new();
         let fx = planner.plan_fft_forward(px);
         let fy = planner.plan_fft_forward(py);
@@ -371,9 +385,33 @@ mod tests {
     #[test]
     fn fft_convolution_equals_direct_sum() {
         // Odd and even row counts (the real product pairs rows).
-        for (nx, ny) in [(7usize, 5usize), (6, 4), (5, 8)] {
+        // And the padded lengths of the 21 x 21 solves' windows (15 x 11: 32 x 24; 19 x 17:
+        // 40 x 36; 21 x 21: 48 x 48).
+        for (nx, ny) in [(7usize, 5usize), (6, 4), (5, 8), (15, 11), (19, 17), (21, 21)] {
             check_against_direct_sum(nx, ny);
         }
+    }
+
+    #[test]
+    fn padded_lengths_are_fast_and_long_enough() {
+        for m in 1..400 {
+            let n = fast_size(m);
+            assert!(n >= m, "{m} -> {n}");
+            // Past the table: 2^a 3^b, the smallest such.
+            if m > 144 {
+                let smooth = |mut k: usize| {
+                    for p in [2, 3] {
+                        while k % p == 0 {
+                            k /= p;
+                        }
+                    }
+                    k == 1
+                };
+                assert!(smooth(n) && !(m..n).any(smooth), "{m} -> {n}");
+            }
+        }
+        assert_eq!((fast_size(29), fast_size(37), fast_size(41)), (32, 40, 48));
+        assert_eq!((fast_size(121), fast_size(145)), (128, 162));
     }
 
     fn check_against_direct_sum(nx: usize, ny: usize) {
@@ -404,7 +442,6 @@ mod tests {
                 );
             }
         }
-        assert_eq!(smooth_size(41), 45);
         // A dirty output buffer must be overwritten everywhere.
         let mut dirty = vec![f64::NAN; nx * ny];
         conv.convolve(&spec, &input, &mut dirty);
