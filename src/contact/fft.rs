@@ -401,7 +401,7 @@ mod tests {
             if m > 144 {
                 let smooth = |mut k: usize| {
                     for p in [2, 3] {
-                        while k % p == 0 {
+                        while k.is_multiple_of(p) {
                             k /= p;
                         }
                     }
