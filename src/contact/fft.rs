@@ -7,9 +7,9 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 use std::sync::Arc;
 
-/// Transform lengths up to 144 that no longer length up to twice them beats in time, from
-/// a measurement of rustfft 6.4's forward transforms (f64, AVX2 planner, 24 transforms a call,
-/// 18 Dec 2026): lengths with hand-written butterflies (radix 2, 3 and their products up to
+/// Transform lengths up to 144 that no longer length (up to twice as long) transforms faster,
+/// from a measurement of rustfft 6.4's forward transforms (f64, AVX2 planner, 24 transforms a
+/// call, 18 Dec 2026): lengths with hand-written butterflies (radix 2, 3 and their products up to
 /// 36, 48, 64, 128) take 0.4-1.2 ns a point, those with a factor 5 other than 40, 80 and 90
 /// mostly 1.5-3 ns (30: 43 ns a transform against 23 ns for 32; 45: 70 ns against 59 ns for
 /// 48), and 27 and 32 tie (27 kept: fewer points for the other direction). Only the speed
