@@ -7,12 +7,26 @@ use rustfft::num_complex::Complex;
 use rustfft::{Fft, FftPlanner};
 use std::sync::Arc;
 
-/// Smallest n >= m whose only prime factors are 2, 3 and 5 (fast FFT sizes).
-fn smooth_size(m: usize) -> usize {
-    let mut n = m.max(1);
+/// Transform lengths up to 144 that no longer length (up to twice as long) transforms faster,
+/// from a measurement of rustfft 6.4's forward transforms (f64, AVX2 planner, 24 transforms a
+/// call, 18 Dec 2026): lengths with hand-written butterflies (radix 2, 3 and their products up to
+/// 36, 48, 64, 128) take 0.4-1.2 ns a point, those with a factor 5 other than 40, 80 and 90
+/// mostly 1.5-3 ns (30: 43 ns a transform against 23 ns for 32; 45: 70 ns against 59 ns for
+/// 48), and 27 and 32 tie (27 kept: fewer points for the other direction). Only the speed
+/// depends on this choice; any length >= 2 n - 1 gives the same linear convolution.
+const FAST_LENGTHS: [usize; 24] =
+    [1, 2, 3, 4, 5, 6, 8, 9, 12, 16, 18, 24, 27, 32, 36, 40, 48, 64, 72, 80, 81, 90, 128, 144];
+
+/// The padded transform length for m >= 1 points: the first of `FAST_LENGTHS` >= m, past
+/// them the smallest n >= m with prime factors 2 and 3 only (rustfft's fast radices).
+fn fast_size(m: usize) -> usize {
+    if let Some(&n) = FAST_LENGTHS.iter().find(|&&n| n >= m) {
+        return n;
+    }
+    let mut n = m;
     loop {
         let mut k = n;
-        for p in [2, 3, 5] {
+        for p in [2, 3] {
             while k.is_multiple_of(p) {
                 k /= p;
             }
@@ -51,8 +65,8 @@ pub struct Spectrum(Vec<Complex<f64>>);
 
 impl Convolver {
     pub fn new(nx: usize, ny: usize) -> Self {
-        let px = smooth_size(2 * nx - 1);
-        let py = smooth_size(2 * ny - 1);
+        let px = fast_size(2 * nx - 1);
+        let py = fast_size(2 * ny - 1);
         let mut planner = FftPlanner::new();
         let fx = planner.plan_fft_forward(px);
         let fy = planner.plan_fft_forward(py);
@@ -102,35 +116,42 @@ impl Convolver {
         Spectrum(self.tbuf.iter().map(|c| c * scale).collect())
     }
 
-    /// Load a field (`value(i, j)`, i < nx, j < ny) zero-padded and transform it: the result is
-    /// in `tbuf` in the transposed layout. Rows j >= ny are zero, so only ny rows are
-    /// transformed in x.
-    fn forward(&mut self, value: impl Fn(usize, usize) -> Complex<f64>) {
+    /// Load the window at `at` of in1 + i in2 zero-padded and transform it: the result is in
+    /// `tbuf` in the transposed layout. Rows j >= ny are zero, so only ny rows are transformed
+    /// in x. (Slices rather than a per-element closure: the loops are plain copies.)
+    fn forward2(&mut self, in1: &[f64], in2: &[f64], at: Placement) {
         let (nx, ny, px, py) = (self.nx, self.ny, self.px, self.py);
-        self.buf[..ny * px].iter_mut().for_each(|c| *c = Complex::new(0.0, 0.0));
-        for j in 0..ny {
-            for i in 0..nx {
-                self.buf[j * px + i] = value(i, j);
+        let zero = Complex::new(0.0, 0.0);
+        let base = at.j0 * at.stride + at.i0;
+        for (j, b) in self.buf[..ny * px].chunks_exact_mut(px).enumerate() {
+            let o = base + j * at.stride;
+            let (head, pad) = b.split_at_mut(nx);
+            for ((v, a), c) in head.iter_mut().zip(&in1[o..o + nx]).zip(&in2[o..o + nx]) {
+                *v = Complex::new(*a, *c);
             }
+            pad.fill(zero);
         }
         self.fx.process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
         // Transposed: column c of the x-spectrum becomes row c (length py); zero-padded in y.
-        for c in 0..px {
-            let row = &mut self.tbuf[c * py..(c + 1) * py];
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = if j < ny { self.buf[j * px + c] } else { Complex::new(0.0, 0.0) };
+        let buf = &self.buf;
+        for (c, row) in self.tbuf.chunks_exact_mut(py).enumerate() {
+            let (head, pad) = row.split_at_mut(ny);
+            for (v, b) in head.iter_mut().zip(buf[c..].iter().step_by(px)) {
+                *v = *b;
             }
+            pad.fill(zero);
         }
         self.fy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
     }
 
-    /// Inverse of `forward` for the spectrum in `tbuf`: the ny wanted rows end in `buf`.
+    /// Inverse of `forward2` for the spectrum in `tbuf`: the ny wanted rows end in `buf`.
     fn inverse(&mut self) {
         let (ny, px, py) = (self.ny, self.px, self.py);
         self.iy.process_with_scratch(&mut self.tbuf, &mut self.scratch);
-        for j in 0..ny {
-            for c in 0..px {
-                self.buf[j * px + c] = self.tbuf[c * py + j];
+        let buf = &mut self.buf[..ny * px];
+        for (c, t) in self.tbuf.chunks_exact(py).enumerate() {
+            for (v, b) in buf[c..].iter_mut().step_by(px).zip(&t[..ny]) {
+                *v = *b;
             }
         }
         self.ix.process_with_scratch(&mut self.buf[..ny * px], &mut self.scratch);
@@ -164,31 +185,36 @@ impl Convolver {
         let pairs = ny.div_ceil(2);
         let cols = px / 2 + 1;
         let zero = Complex::new(0.0, 0.0);
-        let row = |j: usize, i: usize| {
-            if j < ny {
-                input[base + j * at.stride + i]
+        // Row pairs (2m, 2m + 1) as one complex row; a missing last odd row is zero.
+        for (m, b) in self.buf[..pairs * px].chunks_exact_mut(px).enumerate() {
+            let o = base + 2 * m * at.stride;
+            let (head, pad) = b.split_at_mut(nx);
+            let r0 = &input[o..o + nx];
+            if 2 * m + 1 < ny {
+                let r1 = &input[o + at.stride..o + at.stride + nx];
+                for ((v, a), c) in head.iter_mut().zip(r0).zip(r1) {
+                    *v = Complex::new(*a, *c);
+                }
             } else {
-                0.0
+                for (v, a) in head.iter_mut().zip(r0) {
+                    *v = Complex::new(*a, 0.0);
+                }
             }
-        };
-        for m in 0..pairs {
-            let b = &mut self.buf[m * px..(m + 1) * px];
-            for (i, v) in b.iter_mut().enumerate() {
-                *v = if i < nx { Complex::new(row(2 * m, i), row(2 * m + 1, i)) } else { zero };
-            }
+            pad.fill(zero);
         }
         self.fx.process_with_scratch(&mut self.buf[..pairs * px], &mut self.scratch);
-        for c in 0..cols {
+        let buf = &self.buf;
+        for (c, t) in self.tbuf[..cols * py].chunks_exact_mut(py).enumerate() {
             let cm = (px - c) % px;
-            let t = &mut self.tbuf[c * py..(c + 1) * py];
-            t[ny..].iter_mut().for_each(|v| *v = zero);
-            for m in 0..pairs {
-                let z = self.buf[m * px + c];
-                let zm = self.buf[m * px + cm].conj();
-                t[2 * m] = (z + zm) * 0.5;
-                if 2 * m + 1 < ny {
+            let (head, pad) = t.split_at_mut(ny);
+            pad.fill(zero);
+            for (m, pair) in head.chunks_mut(2).enumerate() {
+                let z = buf[m * px + c];
+                let zm = buf[m * px + cm].conj();
+                pair[0] = (z + zm) * 0.5;
+                if let Some(v) = pair.get_mut(1) {
                     let d = z - zm;
-                    t[2 * m + 1] = Complex::new(0.5 * d.im, -0.5 * d.re);
+                    *v = Complex::new(0.5 * d.im, -0.5 * d.re);
                 }
             }
         }
@@ -198,20 +224,21 @@ impl Convolver {
             *t *= s;
         }
         self.iy.process_with_scratch(half, &mut self.scratch);
-        for m in 0..pairs {
-            let b = &mut self.buf[m * px..(m + 1) * px];
-            for (c, v) in b.iter_mut().enumerate() {
-                let (col, conj) = if c < cols { (c, false) } else { (px - c, true) };
-                let t = &self.tbuf[col * py..(col + 1) * py];
-                let g0 = if conj { t[2 * m].conj() } else { t[2 * m] };
-                let g1 = if 2 * m + 1 >= ny {
-                    zero
-                } else if conj {
-                    t[2 * m + 1].conj()
-                } else {
-                    t[2 * m + 1]
-                };
+        let tbuf = &self.tbuf;
+        for (m, b) in self.buf[..pairs * px].chunks_exact_mut(px).enumerate() {
+            let (j0, j1) = (2 * m, 2 * m + 1);
+            let (lo, hi) = b.split_at_mut(cols);
+            // Columns c < cols from the transformed half; c >= cols from G(-c) = conj G(c).
+            for (v, t) in lo.iter_mut().zip(tbuf.chunks_exact(py)) {
+                let g0 = t[j0];
+                let g1 = if j1 < ny { t[j1] } else { zero };
                 // g0 + i g1
+                *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
+            }
+            for (k, v) in hi.iter_mut().enumerate() {
+                let t = &tbuf[(px - cols - k) * py..];
+                let g0 = t[j0].conj();
+                let g1 = if j1 < ny { t[j1].conj() } else { zero };
                 *v = Complex::new(g0.re - g1.im, g0.im + g1.re);
             }
         }
@@ -269,10 +296,11 @@ fn combine(z: &[Complex<f64>], spec: &Spectrum2, out: &mut [Complex<f64>], px: u
             )
         };
         o[0] = mul(al[0], be[0], zr[0], zm[0]);
-        for (r, ((ov, (a, b)), x)) in
-            o[1..].iter_mut().zip(al[1..].iter().zip(&be[1..])).zip(&zr[1..]).enumerate()
+        // Entry r pairs with py - r: zm[1..] read backwards.
+        for ((((ov, a), b), x), y) in
+            o[1..].iter_mut().zip(&al[1..]).zip(&be[1..]).zip(&zr[1..]).zip(zm[1..].iter().rev())
         {
-            *ov = mul(*a, *b, *x, zm[py - 1 - r]);
+            *ov = mul(*a, *b, *x, *y);
         }
     }
 }
@@ -311,10 +339,7 @@ impl Convolver {
         let [out1, out2] = output;
         let (px, py) = (self.px, self.py);
         let base = at.j0 * at.stride + at.i0;
-        self.forward(|i, j| {
-            let k = base + j * at.stride + i;
-            Complex::new(in1[k], in2[k])
-        });
+        self.forward2(in1, in2, at);
         combine(&self.tbuf, spec, &mut self.buf, px, py);
         std::mem::swap(&mut self.buf, &mut self.tbuf);
         self.inverse();
@@ -360,9 +385,33 @@ mod tests {
     #[test]
     fn fft_convolution_equals_direct_sum() {
         // Odd and even row counts (the real product pairs rows).
-        for (nx, ny) in [(7usize, 5usize), (6, 4), (5, 8)] {
+        // And the padded lengths of the 21 x 21 solves' windows (15 x 11: 32 x 24; 19 x 17:
+        // 40 x 36; 21 x 21: 48 x 48).
+        for (nx, ny) in [(7usize, 5usize), (6, 4), (5, 8), (15, 11), (19, 17), (21, 21)] {
             check_against_direct_sum(nx, ny);
         }
+    }
+
+    #[test]
+    fn padded_lengths_are_fast_and_long_enough() {
+        for m in 1..400 {
+            let n = fast_size(m);
+            assert!(n >= m, "{m} -> {n}");
+            // Past the table: 2^a 3^b, the smallest such.
+            if m > 144 {
+                let smooth = |mut k: usize| {
+                    for p in [2, 3] {
+                        while k.is_multiple_of(p) {
+                            k /= p;
+                        }
+                    }
+                    k == 1
+                };
+                assert!(smooth(n) && !(m..n).any(smooth), "{m} -> {n}");
+            }
+        }
+        assert_eq!((fast_size(29), fast_size(37), fast_size(41)), (32, 40, 48));
+        assert_eq!((fast_size(121), fast_size(145)), (128, 162));
     }
 
     fn check_against_direct_sum(nx: usize, ny: usize) {
@@ -393,7 +442,6 @@ mod tests {
                 );
             }
         }
-        assert_eq!(smooth_size(41), 45);
         // A dirty output buffer must be overwritten everywhere.
         let mut dirty = vec![f64::NAN; nx * ny];
         conv.convolve(&spec, &input, &mut dirty);
