@@ -38,6 +38,7 @@
 //!   such a jump can chatter until it loses contact (the default route's exit transition).
 
 pub mod inputs;
+mod newmark;
 mod outputs;
 pub mod params;
 pub mod quasi_static;
@@ -51,7 +52,9 @@ mod inputs_tests;
 #[cfg(test)]
 mod irregularity_tests;
 #[cfg(test)]
-mod real_tests;
+mod newmark_tests;
+#[cfg(test)]
+pub(crate) mod real_tests;
 #[cfg(test)]
 mod tests;
 
@@ -79,7 +82,9 @@ pub struct SimState {
     pub speed: f64,
     /// Displacements, velocities, accelerations and the previous step's accelerations of all
     /// DOFs (vehicle then track). With `solver.implicit_creep` the accelerations are those less
-    /// the linearised lateral creep damping's share (the part Zhai's formulas advance).
+    /// the linearised lateral creep damping's share (the part Zhai's formulas advance). With
+    /// `solver.track_integrator` 1 the track's entries of `a` are Newmark's accelerations
+    /// (those of `a_prev` are not used).
     pub q: Vec<f64>,
     pub v: Vec<f64>,
     pub a: Vec<f64>,
@@ -141,6 +146,8 @@ pub struct Simulation {
     links: Vec<system::CreepLink>,
     /// Work space of the implicit update (the velocity impulse), reused between sub-steps.
     impulse: Vec<f64>,
+    /// The Newmark track integrator (`solver.track_integrator` 1 on a track with DOFs).
+    newmark: Option<newmark::NewmarkTrack>,
 }
 
 impl Simulation {
@@ -232,12 +239,18 @@ impl Simulation {
                     .into(),
             );
         }
+        let newmark = if model.params.solver.track_integrator > 0.5 && model.track.dof() > 0 {
+            Some(newmark::NewmarkTrack::new(model.track.as_ref())?)
+        } else {
+            None
+        };
         let mut sim = Simulation {
             model,
             state,
             outputs: Outputs::default(),
             links: Vec::new(),
             impulse: Vec::new(),
+            newmark,
         };
         sim.refresh()?;
         Ok(sim)
@@ -249,7 +262,12 @@ impl Simulation {
 
     /// Evaluate accelerations and outputs at the current state; with the implicit creep
     /// update `state.a` holds the accelerations less the linearised creep damping's share.
+    /// With the Newmark track after the first step the track's accelerations are the state's
+    /// own (Newmark's), and only the vehicle's are evaluated.
     fn refresh(&mut self) -> Result<(), String> {
+        if self.newmark.is_some() && self.state.started {
+            return self.refresh_newmark();
+        }
         let st = &mut self.state;
         let mut a = vec![0.0; st.q.len()];
         let implicit = self.model.params.solver.implicit_creep > 0.5;
@@ -268,6 +286,33 @@ impl Simulation {
             self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut a);
         }
         st.a = a;
+        if let Some(nm) = self.newmark.as_mut() {
+            nm.forces = self.outputs.rail_forces;
+        }
+        Ok(())
+    }
+
+    /// `refresh` with the Newmark track after the first step (see there).
+    fn refresh_newmark(&mut self) -> Result<(), String> {
+        let st = &mut self.state;
+        let implicit = self.model.params.solver.implicit_creep > 0.5;
+        let links = if implicit { Some(&mut self.links) } else { None };
+        self.outputs = self.model.evaluate_vehicle_links(
+            st.time,
+            st.s,
+            st.speed,
+            &st.q,
+            &st.v,
+            &st.wear_depth,
+            &mut st.a,
+            links,
+        )?;
+        if implicit {
+            newmark::add_links_vehicle_response(&self.model, &self.links, &mut st.a);
+        }
+        if let Some(nm) = self.newmark.as_mut() {
+            nm.forces = self.outputs.rail_forces;
+        }
         Ok(())
     }
 
@@ -349,7 +394,11 @@ impl Simulation {
             || st.internal_step <= 0.0
             || (st.speed - st.step_speed).abs() > 0.02 * st.step_speed.max(1.0);
         if stale {
-            let h = self.model.stable_step(st.s, st.speed, &st.q, &st.v, &st.wear_depth)?;
+            let h = if self.newmark_on() {
+                self.newmark_step()?
+            } else {
+                self.model.stable_step(st.s, st.speed, &st.q, &st.v, &st.wear_depth)?
+            };
             self.state.internal_step = h;
             self.state.step_speed = self.state.speed;
         }
@@ -370,7 +419,8 @@ impl Simulation {
         let h = dt / n as f64;
         let mut outputs = None;
         for _ in 0..n {
-            outputs = Some(self.substep(h)?);
+            outputs =
+                Some(if self.newmark_on() { self.substep_newmark(h)? } else { self.substep(h)? });
         }
         // The last sub-step evaluated the accelerations (and the creep links) at the new state;
         // its outputs are those of that state (evaluating again would give the same bits).

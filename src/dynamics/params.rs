@@ -59,6 +59,13 @@ pub struct SolverParams {
     /// not limit the step; 0: fully explicit (the reference). Absent in a file: 1.
     #[serde(default = "one")]
     pub implicit_creep: f64,
+    /// 0: the track by Zhai's explicit method with the vehicle (the internal step then follows
+    /// the track's top rail mode); 1: the track by Newmark's average acceleration (implicit,
+    /// unconditionally stable for the linear track; the vehicle by Zhai as before, the wheel
+    /// forces of each step's start applied over the step; `Simulation::substep_newmark`).
+    /// Absent in a file: 0.
+    #[serde(default)]
+    pub track_integrator: f64,
 }
 
 fn one() -> f64 {
@@ -132,6 +139,7 @@ pub const RANGES: &[(&str, f64, f64)] = &[
     ("solver.zhai_phi", 0.0, 0.5),
     ("solver.step_safety", 0.01, 0.9),
     ("solver.implicit_creep", 0.0, 1.0),
+    ("solver.track_integrator", 0.0, 1.0),
 ];
 
 /// The default parameter file, embedded so the FMU needs no file system access.

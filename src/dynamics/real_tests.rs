@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 /// The coupling's default table over y (+-12 mm, 0.1 mm step) with yaw -8 to 8 mrad (the
 /// default reaches 12 mrad, for sharper curves than these tests run).
-fn table(cant_ratio: f64) -> Arc<ContactTable> {
+pub(super) fn table(cant_ratio: f64) -> Arc<ContactTable> {
     let m = WheelsetGeometryModel::new(
         s1002(),
         rail_60e1(),
@@ -24,7 +24,7 @@ fn table(cant_ratio: f64) -> Arc<ContactTable> {
     )
 }
 
-fn params(speed_kmh: f64) -> Params {
+pub(super) fn params(speed_kmh: f64) -> Params {
     let mut p = Params::paper_default().unwrap();
     p.route = Route::short(800.0, 0.100);
     p.solver.speed = speed_kmh / 3.6;

@@ -381,7 +381,40 @@ impl Model {
         v: &[f64],
         wear: &[[f64; 2]; 2],
         acc: &mut [f64],
+        links: Option<&mut Vec<CreepLink>>,
+    ) -> Result<Outputs, String> {
+        self.evaluate_parts(time, s, speed, q, v, wear, acc, links, true)
+    }
+
+    /// `evaluate_links` without the track's accelerations (`acc`'s track entries are left as
+    /// they are): for the Newmark track integrator, which solves for them itself.
+    #[allow(clippy::too_many_arguments)]
+    pub fn evaluate_vehicle_links(
+        &self,
+        time: f64,
+        s: f64,
+        speed: f64,
+        q: &[f64],
+        v: &[f64],
+        wear: &[[f64; 2]; 2],
+        acc: &mut [f64],
+        links: Option<&mut Vec<CreepLink>>,
+    ) -> Result<Outputs, String> {
+        self.evaluate_parts(time, s, speed, q, v, wear, acc, links, false)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate_parts(
+        &self,
+        time: f64,
+        s: f64,
+        speed: f64,
+        q: &[f64],
+        v: &[f64],
+        wear: &[[f64; 2]; 2],
+        acc: &mut [f64],
         mut links: Option<&mut Vec<CreepLink>>,
+        track_acc: bool,
     ) -> Result<Outputs, String> {
         if let Some(l) = links.as_deref_mut() {
             l.clear();
@@ -439,7 +472,9 @@ impl Model {
         for d in 0..NDOF {
             acc[d] = f[d] / self.mass[d];
         }
-        self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
+        if track_acc {
+            self.track.accelerations(qt, vt, &forces, &mut acc[NDOF..]);
+        }
         out.rail_forces = forces;
         if let Some(d) = first_non_finite(acc) {
             return Err(format!(
@@ -535,6 +570,18 @@ impl Model {
 
     /// b_a^T M^-1 g_b: the slip velocity of link a per unit impulse of link b's force.
     pub fn link_coupling(&self, a: &CreepLink, b: &CreepLink) -> f64 {
+        let cross = if self.rail_response.is_empty() { None } else { Some(&self.rail_cross) };
+        self.link_coupling_with(a, b, cross)
+    }
+
+    /// `link_coupling` with the rail heads' inertances `cross` (rows and columns as
+    /// `rail_cross`; None: a track without DOFs), e.g. the Newmark track's effective ones.
+    pub fn link_coupling_with(
+        &self,
+        a: &CreepLink,
+        b: &CreepLink,
+        cross: Option<&[[f64; 8]; 8]>,
+    ) -> f64 {
         let mut x = 0.0;
         for &(da, ca) in &a.veh {
             for &(db, cb) in &b.veh {
@@ -543,10 +590,10 @@ impl Model {
                 }
             }
         }
-        if !self.rail_response.is_empty() {
+        if let Some(cross) = cross {
             for (ia, ta) in a.tau.iter().enumerate() {
                 for (ib, tb) in b.tau.iter().enumerate() {
-                    x += ta * tb * self.rail_cross[2 * a.wheel + ia][2 * b.wheel + ib];
+                    x += ta * tb * cross[2 * a.wheel + ia][2 * b.wheel + ib];
                 }
             }
         }

@@ -664,4 +664,18 @@ impl TrackModel for FlexibleTrack {
         let (kinetic, strain) = self.energy_parts(q, v);
         kinetic + strain
     }
+
+    fn generalized_forces(
+        &self,
+        q: &[f64],
+        v: &[f64],
+        forces: Option<&WheelForces>,
+        out: &mut [f64],
+    ) {
+        FlexibleTrack::generalized_forces(self, q, v, forces, out);
+    }
+
+    fn newmark_blocks(&self) -> Result<super::newmark::TrackBlocks, String> {
+        super::newmark::TrackBlocks::new(self).map_err(|e| e.to_string())
+    }
 }

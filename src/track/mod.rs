@@ -11,6 +11,8 @@
 //! - [`solve`]: the static deflection (conjugate gradients) and the vertical receptance
 //!   (complex LU on the symmetric vertical subsystem); the Lanczos estimate of the fastest
 //!   damping rate for the dynamics' step.
+//! - [`newmark`]: the block solve of Newmark's average acceleration on the uniform sleeper
+//!   grid (`solver.track_integrator` 1).
 //! - `kernels` (private): the hot loops, the mode shapes at the sleepers folded where they
 //!   alias on the uniform sleeper grid (DST-I) and the products as contiguous AVX kernels,
 //!   bit-identical to their portable versions.
@@ -29,6 +31,7 @@ pub mod irregularity;
 // AVX intrinsics behind a runtime CPU check (`is_x86_feature_detected!`).
 #[allow(unsafe_code)]
 mod kernels;
+pub mod newmark;
 pub mod params;
 pub mod rigid;
 pub mod route;
@@ -97,6 +100,22 @@ pub trait TrackModel: Send + Sync {
     /// undeflected. The default (a track without degrees of freedom) returns zeros.
     fn static_displacements(&self, _forces: &WheelForces) -> Result<Vec<f64>, String> {
         Ok(vec![0.0; self.dof()])
+    }
+    /// The generalized forces F_wheels - K q - C v (before the division by the mass) into
+    /// `out` (`forces` None: no wheel loads): the right-hand side of the Newmark integrator.
+    /// The default (a track without degrees of freedom) writes nothing.
+    fn generalized_forces(
+        &self,
+        _q: &[f64],
+        _v: &[f64],
+        _forces: Option<&WheelForces>,
+        _out: &mut [f64],
+    ) {
+    }
+    /// The blocks of M, C and K for the Newmark integrator's block solve
+    /// (`solver.track_integrator` 1). The default: not supported.
+    fn newmark_blocks(&self) -> Result<newmark::TrackBlocks, String> {
+        Err("this track model has no Newmark integrator (solver.track_integrator 1)".into())
     }
 }
 

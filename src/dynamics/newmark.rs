@@ -1,0 +1,305 @@
+//! The Newmark track integrator (`solver.track_integrator` 1): the flexible track by Newmark's
+//! average acceleration (Newmark 1959, the trapezoidal rule; unconditionally stable for the
+//! linear track), the vehicle by Zhai's explicit method as with the explicit integrator, the
+//! wheel-rail forces of a step's start applied to the track over the step (a partitioned
+//! scheme). The lateral creep forces' damping is split off and taken implicitly as in
+//! `Simulation::substep`, its rail side through Newmark's response: an impulse of generalized
+//! force g F over the step changes the track's acceleration by A^-1 g F (A = M + h/2 C +
+//! h^2/4 K) and its velocity by h/2 of that, so the slips' mutual inertance has the rail part
+//! B^T A^-1 B / 2 in place of B^T M^-1 B.
+//!
+//! The internal step: the vehicle's and the contacts' bounds without the track's own
+//! (`StepLimitParts::bounds` with `with_track` false), the rail side with the rail heads'
+//! effective point inertance under Newmark's scheme, g^T A^-1 g (the high modes stiffened by
+//! h^2/4 K), which depends on h: the step is the fixed point h = safety x Zhai's limit(h).
+
+use super::outputs::Outputs;
+use super::system::{zhai_step_limit, CreepLink, Model};
+use super::{zhai_update, Simulation};
+use crate::track::newmark::{NewmarkSolver, TrackBlocks};
+use crate::track::{TrackModel, WheelForces, WheelRailForce};
+use crate::vehicle::NDOF;
+
+/// The Newmark track's kernel and work space, held by the simulation.
+pub(super) struct NewmarkTrack {
+    blocks: TrackBlocks,
+    /// The factors for the step in use (rebuilt when the step changes beyond round-off).
+    solver: Option<NewmarkSolver>,
+    /// The generalized forces of unit wheel forces (column 2 w + d: wheel w, d 0 lateral,
+    /// 1 vertical) and their nonzero runs.
+    g_unit: Vec<Vec<f64>>,
+    g_runs: Vec<Vec<std::ops::Range<usize>>>,
+    /// A^-1 g_unit for the current step, the heads' velocities under half of those (rows as
+    /// `Model::rail_cross`) and the heads' effective point inertances per wheel (lateral,
+    /// vertical; 1/kg).
+    response: Vec<Vec<f64>>,
+    cross: [[f64; 8]; 8],
+    inertance: [[f64; 2]; 4],
+    /// The wheel forces of the last evaluation (the next step's start).
+    pub(super) forces: WheelForces,
+    qs: Vec<f64>,
+    vs: Vec<f64>,
+    g: Vec<f64>,
+    da: Vec<f64>,
+}
+
+/// Index ranges of the nonzero entries of `x`.
+fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
+    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
+    for (i, v) in x.iter().enumerate() {
+        if *v != 0.0 {
+            match runs.last_mut() {
+                Some(r) if r.end == i => r.end = i + 1,
+                _ => runs.push(i..i + 1),
+            }
+        }
+    }
+    runs
+}
+
+impl NewmarkTrack {
+    /// The kernel of `track` (its blocks of M, C and K, probed once).
+    pub(super) fn new(track: &dyn TrackModel) -> Result<NewmarkTrack, String> {
+        let blocks = track.newmark_blocks()?;
+        let nt = track.dof();
+        let zero = vec![0.0; nt];
+        let mut g_unit = Vec::with_capacity(8);
+        for col in 0..8 {
+            let (w, d) = (col / 2, col % 2);
+            let mut f: WheelForces = [[WheelRailForce::default(); 2]; 2];
+            if d == 0 {
+                f[w / 2][w % 2].lateral = 1.0;
+            } else {
+                f[w / 2][w % 2].vertical = 1.0;
+            }
+            let mut g = vec![0.0; nt];
+            track.generalized_forces(&zero, &zero, Some(&f), &mut g);
+            g_unit.push(g);
+        }
+        let g_runs = g_unit.iter().map(|g| nonzero_runs(g)).collect();
+        Ok(NewmarkTrack {
+            blocks,
+            solver: None,
+            g_unit,
+            g_runs,
+            response: vec![vec![0.0; nt]; 8],
+            cross: [[0.0; 8]; 8],
+            inertance: [[0.0; 2]; 4],
+            forces: [[WheelRailForce::default(); 2]; 2],
+            qs: vec![0.0; nt],
+            vs: vec![0.0; nt],
+            g: vec![0.0; nt],
+            da: vec![0.0; nt],
+        })
+    }
+
+    /// Factorise for step `h` unless the factors in use are for it (to 1e-12 relative: the
+    /// pipeline's sub-steps k h / k differ from h by round-off), with the unit responses,
+    /// the heads' inertances under them and the effective point inertances.
+    fn prepare(&mut self, track: &dyn TrackModel, h: f64) -> Result<(), String> {
+        if let Some(s) = &self.solver {
+            if (s.h - h).abs() <= 1e-12 * h {
+                return Ok(());
+            }
+        }
+        let mut solver = self.blocks.factor(h).map_err(|e| e.to_string())?;
+        let zero = vec![0.0; self.g.len()];
+        for col in 0..8 {
+            solver.solve(&self.g_unit[col], &mut self.response[col]);
+            let heads = track.rail_under_wheels(&zero, &self.response[col]);
+            for w in 0..4 {
+                let hv = heads[w / 2][w % 2].velocity;
+                self.cross[2 * w][col] = 0.5 * hv.lateral;
+                self.cross[2 * w + 1][col] = 0.5 * hv.vertical;
+            }
+            let (w, d) = (col / 2, col % 2);
+            let own = heads[w / 2][w % 2].velocity;
+            self.inertance[w][d] = if d == 0 { own.lateral.abs() } else { own.vertical.abs() };
+        }
+        self.solver = Some(solver);
+        Ok(())
+    }
+
+    /// One Newmark step of the track (q, v, a: its entries of the state) under the wheel
+    /// forces of the step's start less the creep links' damping share c s (the part the
+    /// implicit update takes): predictors q* = q + h v + h^2/4 a, v* = v + h/2 a, then
+    /// A a+ = F - K q* - C v*, q+ = q* + h^2/4 a+, v+ = v* + h/2 a+.
+    fn track_step(
+        &mut self,
+        track: &dyn TrackModel,
+        links: &[CreepLink],
+        h: f64,
+        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        let (ch, kh) = (0.5 * h, 0.25 * h * h);
+        for (((qs, vs), (&q, &v)), &a) in
+            self.qs.iter_mut().zip(self.vs.iter_mut()).zip(q.iter().zip(v.iter())).zip(a.iter())
+        {
+            *qs = q + h * v + kh * a;
+            *vs = v + ch * a;
+        }
+        track.generalized_forces(&self.qs, &self.vs, Some(&self.forces), &mut self.g);
+        let mut column = [0.0; 8];
+        for l in links {
+            let cs = l.c * l.slip;
+            column[2 * l.wheel] -= cs * l.tau[0];
+            column[2 * l.wheel + 1] -= cs * l.tau[1];
+        }
+        for ((g, runs), &t) in self.g_unit.iter().zip(&self.g_runs).zip(&column) {
+            if t != 0.0 {
+                for r in runs {
+                    for (o, x) in self.g[r.clone()].iter_mut().zip(&g[r.clone()]) {
+                        *o += t * x;
+                    }
+                }
+            }
+        }
+        let solver = self.solver.as_mut().expect("prepared");
+        solver.solve(&self.g, a);
+        for (((q, v), (&qs, &vs)), &a) in
+            q.iter_mut().zip(v.iter_mut()).zip(self.qs.iter().zip(&self.vs)).zip(a.iter())
+        {
+            *q = qs + kh * a;
+            *v = vs + ch * a;
+        }
+    }
+}
+
+impl Simulation {
+    /// Whether the track is integrated by Newmark's scheme (`solver.track_integrator` 1 on a
+    /// track with degrees of freedom).
+    pub(super) fn newmark_on(&self) -> bool {
+        self.newmark.is_some()
+    }
+
+    /// The internal step with the Newmark track: the fixed point h = safety x Zhai's limit for
+    /// the vehicle's and the contacts' bounds, the rail side with the heads' effective point
+    /// inertances at h (from today's explicit step upwards: the inertances fall with h).
+    pub(super) fn newmark_step(&mut self) -> Result<f64, String> {
+        let st = &self.state;
+        let m = &self.model;
+        let parts = m.step_limit_parts(st.s, st.speed, &st.q, &st.v, &st.wear_depth)?;
+        let [[a, b], [c, d]] = m.rail_inertance;
+        let (w2, cr) = parts.bounds(&[a, b, c, d], true);
+        let mut h = parts.safety * zhai_step_limit(w2, cr);
+        let nm = self.newmark.as_mut().expect("newmark_on");
+        for _ in 0..50 {
+            if !h.is_finite() || h <= 0.0 {
+                break;
+            }
+            nm.prepare(m.track.as_ref(), h)?;
+            let (w2, cr) = parts.bounds(&nm.inertance, false);
+            let next = parts.safety * zhai_step_limit(w2, cr);
+            let done = (next - h).abs() < 1e-3 * h;
+            h = next;
+            if done {
+                break;
+            }
+        }
+        if !h.is_finite() || h <= 0.0 {
+            return Err(format!("no stable step with the Newmark track: {h} s"));
+        }
+        Ok(h)
+    }
+
+    /// One step with the Newmark track (module doc): Zhai's update of the vehicle, Newmark's of
+    /// the track, then the implicit creep update with the rail side through Newmark's response,
+    /// (I + h A~ C) s+ = B^T v~+ with A~ = B^T M_v^-1 B + B^T A^-1 B / 2 on the rail side;
+    /// the vehicle takes v += h M^-1 b F, q += h/2 of that, the track a += A^-1 g F,
+    /// v += h/2 of that, q += h^2/4 of that. Returns the outputs at the new state.
+    pub(super) fn substep_newmark(&mut self, h: f64) -> Result<Outputs, String> {
+        let (psi, phi) = if self.state.started {
+            (self.model.params.solver.zhai_psi, self.model.params.solver.zhai_phi)
+        } else {
+            (0.0, 0.0)
+        };
+        let implicit_on = self.implicit();
+        let implicit = implicit_on && !self.links.is_empty();
+        let m = &self.model;
+        let nm = self.newmark.as_mut().expect("newmark_on");
+        nm.prepare(m.track.as_ref(), h)?;
+        let st = &mut self.state;
+        {
+            let (qv, _) = st.q.split_at_mut(NDOF);
+            let (vv, _) = st.v.split_at_mut(NDOF);
+            zhai_update(qv, vv, &st.a[..NDOF], &st.a_prev[..NDOF], h, psi, phi);
+        }
+        st.a_prev.copy_from_slice(&st.a);
+        let links: &[CreepLink] = if implicit { &self.links } else { &[] };
+        nm.track_step(
+            m.track.as_ref(),
+            links,
+            h,
+            (&mut st.q[NDOF..], &mut st.v[NDOF..], &mut st.a[NDOF..]),
+        );
+        if implicit {
+            let n = self.links.len();
+            let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
+            let mut rhs = nalgebra::DVector::<f64>::zeros(n);
+            let rails = m.rails_under_wheels(st.s, st.speed, &st.q[NDOF..], &st.v[NDOF..]);
+            for (r, la) in self.links.iter().enumerate() {
+                rhs[r] = m.link_slip(la, &st.v, &rails);
+                for (c, lb) in self.links.iter().enumerate() {
+                    sys[(r, c)] += h * m.link_coupling_with(la, lb, Some(&nm.cross)) * lb.c;
+                }
+            }
+            let slip = sys.lu().solve(&rhs).ok_or("implicit creep update: singular slip system")?;
+            let mut column = [0.0; 8];
+            for (l, s_new) in self.links.iter().zip(slip.iter()) {
+                let f = -l.c * s_new;
+                for &(d, b) in &l.veh {
+                    let dv = h * f * b / m.mass[d];
+                    st.v[d] += dv;
+                    st.q[d] += 0.5 * h * dv;
+                }
+                column[2 * l.wheel] -= f * l.tau[0];
+                column[2 * l.wheel + 1] -= f * l.tau[1];
+            }
+            nm.da.fill(0.0);
+            for (r, &t) in nm.response.iter().zip(&column) {
+                if t != 0.0 {
+                    for (o, x) in nm.da.iter_mut().zip(r) {
+                        *o += t * x;
+                    }
+                }
+            }
+            let (ch, kh) = (0.5 * h, 0.25 * h * h);
+            let track = st.q[NDOF..].iter_mut().zip(st.v[NDOF..].iter_mut());
+            for (((q, v), a), &da) in track.zip(st.a[NDOF..].iter_mut()).zip(&nm.da) {
+                *a += da;
+                *v += ch * da;
+                *q += kh * da;
+            }
+        }
+        st.s += st.speed * h;
+        st.time += h;
+        st.started = true;
+        let links = if implicit_on { Some(&mut self.links) } else { None };
+        let outputs = m.evaluate_vehicle_links(
+            st.time,
+            st.s,
+            st.speed,
+            &st.q,
+            &st.v,
+            &st.wear_depth,
+            &mut st.a,
+            links,
+        )?;
+        if implicit_on {
+            add_links_vehicle_response(m, &self.links, &mut st.a);
+        }
+        nm.forces = outputs.rail_forces;
+        Ok(outputs)
+    }
+}
+
+/// a += M^-1 b c s on the vehicle's entries for each link (the share of the linearised creep
+/// damping that the implicit update takes, as `Model::add_links_response` on the vehicle).
+pub(super) fn add_links_vehicle_response(m: &Model, links: &[CreepLink], a: &mut [f64]) {
+    for l in links {
+        let sc = l.c * l.slip;
+        for &(d, b) in &l.veh {
+            a[d] += sc * b / m.mass[d];
+        }
+    }
+}
