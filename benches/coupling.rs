@@ -6,7 +6,8 @@
 //! tangential) and the wear map, and the real-time factor (simulated s per wall s, one core).
 //! Run: `cargo bench --bench coupling`. `RAILWEAR_BENCH_SHORT=1` runs the reduced case instead;
 //! `RAILWEAR_BENCH_MODES=N` changes the mode count; `RAILWEAR_BENCH_THREAD=0` (or 1) runs only
-//! the inline (or only the worker-thread) pass, both by default.
+//! the inline (or only the worker-thread) pass, both by default; `RAILWEAR_BENCH_TRACK_INTEGRATOR=1`
+//! integrates the track by Newmark's scheme (`solver.track_integrator`).
 //! `RAILWEAR_BENCH_IRREGULARITY=SPECTRUM` (e.g. `fra4`; with `RAILWEAR_BENCH_SEED=N`, default 1)
 //! runs each pass twice, interleaved: on the ideal track and on the same case with the
 //! generated irregularity of that spectrum (default band and scale), and prints the cost of the
@@ -25,6 +26,12 @@ fn main() {
     };
     if let Some(m) = std::env::var("RAILWEAR_BENCH_MODES").ok().and_then(|v| v.parse().ok()) {
         p.track.mode_count = m;
+    }
+    // RAILWEAR_BENCH_TRACK_INTEGRATOR=1: the track by Newmark's scheme (solver.track_integrator).
+    if let Some(x) =
+        std::env::var("RAILWEAR_BENCH_TRACK_INTEGRATOR").ok().and_then(|v| v.parse().ok())
+    {
+        p.dynamics.solver.track_integrator = x;
     }
     // Inline (one core) first, then with the contact samples on the worker threads (the
     // results are bit-identical: `coupling::tests::contact_worker_thread_gives_the_inline_results`).

@@ -6,7 +6,8 @@
 //! (default 2 s: through the entry transition into the circle). Prints the internal step, the
 //! samples and each part's time, and a digest of the final state and outputs (FNV-1a of their
 //! bits: equal digests before and after a change mean bit-identical results).
-//! Run: `cargo run --release --example profile_pass`.
+//! Run: `cargo run --release --example profile_pass`; `RAILWEAR_BENCH_TRACK_INTEGRATOR=1` integrates
+//! the track by Newmark's scheme (`solver.track_integrator`).
 
 use railwear::coupling::CurvingParams;
 use railwear::coupling::CurvingRun;
@@ -26,6 +27,12 @@ fn main() {
     p.wear.map.s_begin = a - 2.0;
     p.wear.map.s_end = a + 2.0;
     p.sampling.contact_thread = false;
+    // RAILWEAR_BENCH_TRACK_INTEGRATOR=1: the track by Newmark's scheme (solver.track_integrator).
+    if let Some(x) =
+        std::env::var("RAILWEAR_BENCH_TRACK_INTEGRATOR").ok().and_then(|v| v.parse().ok())
+    {
+        p.dynamics.solver.track_integrator = x;
+    }
     p.validate().expect("valid reduced case");
     let t0 = Instant::now();
     let mut run = CurvingRun::new(p.clone(), None).expect("run");

@@ -783,6 +783,11 @@ impl CurvingRun {
         Ok(())
     }
 
+    /// Whether all passes are done.
+    pub fn finished(&self) -> bool {
+        self.state.finished
+    }
+
     /// Run until all passes are done (or `max_time` s of simulated time), in communication
     /// steps of `dt`.
     pub fn run_to_end(&mut self, dt: f64, max_time: f64) -> Result<(), String> {

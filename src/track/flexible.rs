@@ -109,6 +109,8 @@ pub struct FlexibleTrack {
     /// Height of the head top above the torsion centre (m): the lever arm of the lateral
     /// wheel force's torsion moment.
     head_lever: f64,
+    /// The fastening's constants, shared by the folding and the support forces.
+    fastening: Fastening,
     omega_max: OnceLock<f64>,
     damping_max: OnceLock<f64>,
     /// Work space of `generalized_forces` (the combined modal force fields), reused so that
@@ -142,9 +144,37 @@ impl Clone for FlexibleTrack {
             mass: self.mass.clone(),
             inv_mass: self.inv_mass.clone(),
             head_lever: self.head_lever,
+            fastening: self.fastening,
             omega_max: self.omega_max.clone(),
             damping_max: self.damping_max.clone(),
             scratch: Mutex::new(Workspace::for_basis(&self.basis)),
+        }
+    }
+}
+
+/// The fastening's constants per rail seat as `generalized_forces` uses them: each of the two
+/// vertical pad springs' stiffness and damping (half the seat's, N/m and N s/m), the lateral
+/// spring's, the pad springs' offset a from the rail's centre line and the lateral spring's
+/// depth d below the torsion centre (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Fastening {
+    kpv: f64,
+    cpv: f64,
+    kph: f64,
+    cph: f64,
+    a: f64,
+    d: f64,
+}
+
+impl Fastening {
+    fn of(p: &TrackParams) -> Fastening {
+        Fastening {
+            kpv: 0.5 * p.fastening_vertical_stiffness,
+            cpv: 0.5 * p.fastening_vertical_damping,
+            kph: p.fastening_lateral_stiffness,
+            cph: p.fastening_lateral_damping,
+            a: p.pad_spring_offset,
+            d: p.shear_centre_height,
         }
     }
 }
@@ -240,7 +270,9 @@ impl FlexibleTrack {
         }
         let inv_mass = mass.iter().map(|m| 1.0 / m).collect();
         let head_lever = params.rail_height - params.shear_centre_height;
+        let fastening = Fastening::of(&params);
         Ok(Self {
+            fastening,
             params,
             layout,
             sleeper_x,
@@ -341,14 +373,8 @@ impl FlexibleTrack {
     /// (`kernels::SupportBasis`): each column's sum is gathered over its modes in increasing
     /// order, into `ws.fields` (padded layout; the padding stays zero).
     fn fold_fastening_fields(&self, qr: &[f64], vr: &[f64], ws: &mut Workspace) {
-        let p = &self.params;
         let n = self.layout.modes;
-        let kpv = 0.5 * p.fastening_vertical_stiffness;
-        let cpv = 0.5 * p.fastening_vertical_damping;
-        let kph = p.fastening_lateral_stiffness;
-        let cph = p.fastening_lateral_damping;
-        let a = p.pad_spring_offset;
-        let d = p.shear_centre_height;
+        let Fastening { kpv, cpv, kph, cph, a, d } = self.fastening;
         let basis = &self.basis;
         for side in 0..2 {
             let blk = |m: usize| (3 * side + m) * n;
@@ -385,12 +411,7 @@ impl FlexibleTrack {
     fn support_forces(&self, q: &[f64], v: &[f64], ws: &mut Workspace, out: &mut [f64]) {
         let p = &self.params;
         let lay = self.layout;
-        let kpv = 0.5 * p.fastening_vertical_stiffness;
-        let cpv = 0.5 * p.fastening_vertical_damping;
-        let kph = p.fastening_lateral_stiffness;
-        let cph = p.fastening_lateral_damping;
-        let a = p.pad_spring_offset;
-        let d = p.shear_centre_height;
+        let Fastening { kpv, cpv, kph, cph, a, d } = self.fastening;
         let seat_y = [-p.rail_half_spacing, p.rail_half_spacing];
         let ns = lay.sleepers;
         for i in 0..ns {

@@ -11,10 +11,12 @@
 //! column's 5 support fields: 17) plus the modes that vanish at every sleeper (1 x 1).
 //!
 //! [`TrackBlocks`] holds the blocks of M, C and K (probed once per track through
-//! `generalized_forces`); [`NewmarkSolver`] their Cholesky factors for one step h (cheap: 59
-//! factorisations of 17 x 17 for the defaults).
+//! `generalized_forces`); [`NewmarkSolver`] the blocks' inverses for one step h, from their
+//! Cholesky factors (nalgebra; cheap: 59 blocks of 17 x 17 for the defaults). The inverse is
+//! applied as a sum of its columns (contiguous multiply-adds), which for blocks of 17 costs a
+//! fraction of the two triangular solves through nalgebra's general code.
 
-use nalgebra::{DMatrix, DVectorViewMut};
+use nalgebra::DMatrix;
 
 use super::flexible::FlexibleTrack;
 use super::kernels::{dots6, padded_len, slot, FIELDS};
@@ -154,31 +156,34 @@ impl TrackBlocks {
         Ok(TrackBlocks { rails, blocks, lone, support, s_hat, scale, dof: nt })
     }
 
-    /// The Cholesky factors of A = M + h/2 C + h^2/4 K for the step `h` (s), block by block
-    /// (each symmetrised: the probed blocks are symmetric to round-off).
+    /// The inverses of the blocks of A = M + h/2 C + h^2/4 K for the step `h` (s), from their
+    /// Cholesky factors (each block symmetrised first: the probed blocks are symmetric to
+    /// round-off), column-major.
     pub fn factor(&self, h: f64) -> Result<NewmarkSolver, TrackError> {
         let (ch, kh) = (0.5 * h, 0.25 * h * h);
-        let mut chol = Vec::with_capacity(self.blocks.len());
+        let mut inverse = Vec::with_capacity(self.blocks.len());
         for [m, c, k] in &self.blocks {
             let a = m + c * ch + k * kh;
             let a = (&a + a.transpose()) * 0.5;
-            chol.push(a.cholesky().ok_or_else(|| {
+            let chol = a.cholesky().ok_or_else(|| {
                 TrackError::new(format!(
                     "Newmark track: M + h/2 C + h^2/4 K not positive definite at h = {h} s"
                 ))
-            })?);
+            })?;
+            inverse.push(chol.inverse().as_slice().to_vec());
         }
         let lone =
             self.lone.iter().map(|&(d, [m, c, k])| (d, 1.0 / (m + ch * c + kh * k))).collect();
         let len = self.rails.iter().map(|r| r.len()).max().unwrap_or(0) + SUPPORT;
         Ok(NewmarkSolver {
             h,
-            chol,
+            inverse,
             lone,
             work: Work {
                 fields: vec![0.0; padded_len(self.support.len())],
                 hat: vec![[0.0; FIELDS]; self.support.len()],
                 rhs: vec![0.0; len],
+                sol: vec![0.0; len],
             },
             blocks: self.clone_layout(),
         })
@@ -212,8 +217,17 @@ struct Work {
     fields: Vec<f64>,
     /// The transformed fields per column.
     hat: Vec<[f64; FIELDS]>,
-    /// One block's right-hand side.
+    /// One block's right-hand side and solution.
     rhs: Vec<f64>,
+    sol: Vec<f64>,
+}
+
+/// `y += a x`. Compiled also for AVX2 (no FMA: bit-identical on every CPU).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += a * x;
+    }
 }
 
 /// The factorised A = M + h/2 C + h^2/4 K of one step h: x = A^-1 b by blocks.
@@ -221,7 +235,8 @@ struct Work {
 pub struct NewmarkSolver {
     /// The step (s) the factors are for.
     pub h: f64,
-    chol: Vec<nalgebra::Cholesky<f64, nalgebra::Dyn>>,
+    /// Per column the inverse of its block, column-major.
+    inverse: Vec<Vec<f64>>,
     lone: Vec<(usize, f64)>,
     blocks: Layout,
     work: Work,
@@ -246,7 +261,7 @@ impl NewmarkSolver {
         for c in 0..ns {
             w.hat[c] = dots6(&lay.s_hat[c * pad..(c + 1) * pad], &w.fields);
         }
-        for (c, chol) in self.chol.iter().enumerate() {
+        for (c, inv) in self.inverse.iter().enumerate() {
             let r = &lay.rails[c];
             let m = r.len() + SUPPORT;
             for (j, &d) in r.iter().enumerate() {
@@ -255,13 +270,16 @@ impl NewmarkSolver {
             for f in 0..SUPPORT {
                 w.rhs[r.len() + f] = lay.scale * w.hat[c][f];
             }
-            let mut y = DVectorViewMut::from_slice(&mut w.rhs[..m], m);
-            chol.solve_mut(&mut y);
+            let sol = &mut w.sol[..m];
+            sol.fill(0.0);
+            for (j, col) in inv.chunks_exact(m).enumerate() {
+                axpy(w.rhs[j], col, sol);
+            }
             for (j, &d) in r.iter().enumerate() {
-                x[d] = w.rhs[j];
+                x[d] = sol[j];
             }
             for f in 0..SUPPORT {
-                w.fields[slot(c, f)] = w.rhs[r.len() + f];
+                w.fields[slot(c, f)] = sol[r.len() + f];
             }
         }
         for &(d, inv) in &self.lone {
