@@ -287,9 +287,6 @@ impl Simulation {
             self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut a);
         }
         st.a = a;
-        if let Some(nm) = self.newmark.as_mut() {
-            nm.forces = self.outputs.rail_forces;
-        }
         Ok(())
     }
 
@@ -310,9 +307,6 @@ impl Simulation {
         )?;
         if implicit {
             newmark::add_links_vehicle_response(&self.model, &self.links, &mut st.a);
-        }
-        if let Some(nm) = self.newmark.as_mut() {
-            nm.forces = self.outputs.rail_forces;
         }
         Ok(())
     }

@@ -1,8 +1,12 @@
 //! The Newmark track integrator (`solver.track_integrator` 1): the flexible track by Newmark's
 //! average acceleration (Newmark 1959, the trapezoidal rule; unconditionally stable for the
-//! linear track), the vehicle by Zhai's explicit method as with the explicit integrator, the
-//! wheel-rail forces of a step's start applied to the track over the step (a partitioned
-//! scheme). The lateral creep forces' damping is split off and taken implicitly as in
+//! linear track), the vehicle by Zhai's explicit method as with the explicit integrator: a
+//! partitioned scheme. The wheel-rail forces applied to the track over a step are evaluated
+//! at the step's end with the vehicle's new state (Zhai's update needs no forces of the new
+//! step) and the track's Newmark predictors q* = q + h v + h^2/4 a (one more evaluation per
+//! step): with the forces of the step's start (the prototype's scheme) the one-step lag acts
+//! as a negative damping of the Hertz springs, and on the coupled pass an oscillation grew
+//! tenfold per 0.25 s in the circle. The lateral creep forces' damping is split off and taken implicitly as in
 //! `Simulation::substep`, its rail side through Newmark's response: an impulse of generalized
 //! force g F over the step changes the track's acceleration by A^-1 g F (A = M + h/2 C +
 //! h^2/4 K) and its velocity by h/2 of that, so the slips' mutual inertance has the rail part
@@ -35,10 +39,14 @@ pub(super) struct NewmarkTrack {
     response: Vec<Vec<f64>>,
     cross: [[f64; 8]; 8],
     inertance: [[f64; 2]; 4],
-    /// The wheel forces of the last evaluation (the next step's start).
-    pub(super) forces: WheelForces,
     qs: Vec<f64>,
     vs: Vec<f64>,
+    /// The state at the step's end with the track's predictors, its accelerations (unused)
+    /// and creep links: where the wheel-rail forces applied over the step are evaluated.
+    q_mid: Vec<f64>,
+    v_mid: Vec<f64>,
+    acc_mid: Vec<f64>,
+    links_mid: Vec<CreepLink>,
     g: Vec<f64>,
     da: Vec<f64>,
 }
@@ -85,9 +93,12 @@ impl NewmarkTrack {
             response: vec![vec![0.0; nt]; 8],
             cross: [[0.0; 8]; 8],
             inertance: [[0.0; 2]; 4],
-            forces: [[WheelRailForce::default(); 2]; 2],
             qs: vec![0.0; nt],
             vs: vec![0.0; nt],
+            q_mid: vec![0.0; NDOF + nt],
+            v_mid: vec![0.0; NDOF + nt],
+            acc_mid: vec![0.0; NDOF + nt],
+            links_mid: Vec::new(),
             g: vec![0.0; nt],
             da: vec![0.0; nt],
         })
@@ -120,17 +131,9 @@ impl NewmarkTrack {
         Ok(())
     }
 
-    /// One Newmark step of the track (q, v, a: its entries of the state) under the wheel
-    /// forces of the step's start less the creep links' damping share c s (the part the
-    /// implicit update takes): predictors q* = q + h v + h^2/4 a, v* = v + h/2 a, then
-    /// A a+ = F - K q* - C v*, q+ = q* + h^2/4 a+, v+ = v* + h/2 a+.
-    fn track_step(
-        &mut self,
-        track: &dyn TrackModel,
-        links: &[CreepLink],
-        h: f64,
-        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
-    ) {
+    /// Newmark's predictors q* = q + h v + h^2/4 a, v* = v + h/2 a of the track (its entries
+    /// of the state).
+    fn predict(&mut self, h: f64, q: &[f64], v: &[f64], a: &[f64]) {
         let (ch, kh) = (0.5 * h, 0.25 * h * h);
         for (((qs, vs), (&q, &v)), &a) in
             self.qs.iter_mut().zip(self.vs.iter_mut()).zip(q.iter().zip(v.iter())).zip(a.iter())
@@ -138,7 +141,20 @@ impl NewmarkTrack {
             *qs = q + h * v + kh * a;
             *vs = v + ch * a;
         }
-        track.generalized_forces(&self.qs, &self.vs, Some(&self.forces), &mut self.g);
+    }
+
+    /// One Newmark step of the track from its predictors (`predict`) under the wheel forces
+    /// `forces` less the creep links' damping share c s (the part the implicit update takes):
+    /// A a+ = F - K q* - C v*, q+ = q* + h^2/4 a+, v+ = v* + h/2 a+.
+    fn track_step(
+        &mut self,
+        track: &dyn TrackModel,
+        (forces, links): (&WheelForces, &[CreepLink]),
+        h: f64,
+        (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+    ) {
+        let (ch, kh) = (0.5 * h, 0.25 * h * h);
+        track.generalized_forces(&self.qs, &self.vs, Some(forces), &mut self.g);
         let mut column = [0.0; 8];
         for l in links {
             let cs = l.c * l.slip;
@@ -225,13 +241,33 @@ impl Simulation {
             zhai_update(qv, vv, &st.a[..NDOF], &st.a_prev[..NDOF], h, psi, phi);
         }
         st.a_prev.copy_from_slice(&st.a);
-        let links: &[CreepLink] = if implicit { &self.links } else { &[] };
+        nm.predict(h, &st.q[NDOF..], &st.v[NDOF..], &st.a[NDOF..]);
+        // The wheel-rail forces over the step: at the step's end with the vehicle's new state
+        // and the track's predictors (with the step start's forces the one-step lag acts as
+        // a negative damping of the Hertz springs: an oscillation grew in the circle).
+        nm.q_mid[..NDOF].copy_from_slice(&st.q[..NDOF]);
+        nm.q_mid[NDOF..].copy_from_slice(&nm.qs);
+        nm.v_mid[..NDOF].copy_from_slice(&st.v[..NDOF]);
+        nm.v_mid[NDOF..].copy_from_slice(&nm.vs);
+        let mut mid_links = std::mem::take(&mut nm.links_mid);
+        let mid = m.evaluate_vehicle_links(
+            st.time + h,
+            st.s + st.speed * h,
+            st.speed,
+            &nm.q_mid,
+            &nm.v_mid,
+            &st.wear_depth,
+            &mut nm.acc_mid,
+            if implicit { Some(&mut mid_links) } else { None },
+        )?;
+        let removal: &[CreepLink] = if implicit { &mid_links } else { &[] };
         nm.track_step(
             m.track.as_ref(),
-            links,
+            (&mid.rail_forces, removal),
             h,
             (&mut st.q[NDOF..], &mut st.v[NDOF..], &mut st.a[NDOF..]),
         );
+        nm.links_mid = mid_links;
         if implicit {
             let n = self.links.len();
             let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
@@ -288,7 +324,6 @@ impl Simulation {
         if implicit_on {
             add_links_vehicle_response(m, &self.links, &mut st.a);
         }
-        nm.forces = outputs.rail_forces;
         Ok(outputs)
     }
 }
