@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailWear" guid="{9d399194-69d2-5636-6fc8-41d23812333b}" description="Coupled vehicle-track-contact-wear model of a half passenger car curving (Jin et al. 2009)" author="RailWear project" version="0.1.0" license="MIT" generationTool="railwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailWear" guid="{794b94b3-e473-19be-a85c-1f74f7677981}" description="Coupled vehicle-track-contact-wear model of a half passenger car curving (Jin et al. 2009)" author="RailWear project" version="0.1.0" license="MIT" generationTool="railwear 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -3462,6 +3462,10 @@
     <!-- index 850 -->
     <ScalarVariable name="track.irregularity_scale" valueReference="42" description="Factor on the generated irregularity&apos;s amplitudes (default 1: the spectrum as published)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="100" start="1"/>
+    </ScalarVariable>
+    <!-- index 851 -->
+    <ScalarVariable name="track.newmark" valueReference="5" description="true: the flexible track integrated by Newmark&apos;s average acceleration (implicit; the vehicle by Zhai&apos;s explicit method, the wheel-rail forces at each step&apos;s end with the track&apos;s predictors), so that its top rail mode no longer sets the internal step; false (default): the track by Zhai&apos;s explicit method with the vehicle" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

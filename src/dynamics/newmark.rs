@@ -218,8 +218,9 @@ impl Simulation {
         Ok(h)
     }
 
-    /// One step with the Newmark track (module doc): Zhai's update of the vehicle, Newmark's of
-    /// the track, then the implicit creep update with the rail side through Newmark's response,
+    /// One step with the Newmark track (module doc): Zhai's update of the vehicle, the
+    /// wheel-rail forces at the step's end (the vehicle's new state, the track's predictors),
+    /// Newmark's update of the track under them, then the implicit creep update with the rail side through Newmark's response,
     /// (I + h A~ C) s+ = B^T v~+ with A~ = B^T M_v^-1 B + B^T A^-1 B / 2 on the rail side;
     /// the vehicle takes v += h M^-1 b F, q += h/2 of that, the track a += A^-1 g F,
     /// v += h/2 of that, q += h^2/4 of that. Returns the outputs at the new state.

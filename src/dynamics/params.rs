@@ -62,7 +62,7 @@ pub struct SolverParams {
     /// 0: the track by Zhai's explicit method with the vehicle (the internal step then follows
     /// the track's top rail mode); 1: the track by Newmark's average acceleration (implicit,
     /// unconditionally stable for the linear track; the vehicle by Zhai as before, the wheel
-    /// forces of each step's start applied over the step; `Simulation::substep_newmark`).
+    /// forces evaluated at each step's end with the track's predictors; `dynamics::newmark`).
     /// Absent in a file: 0.
     #[serde(default)]
     pub track_integrator: f64,

@@ -88,6 +88,11 @@ pub struct TrackSettings {
     pub modes: i32,
     /// true: the flexible track of the paper's section 2.2.2; false: a rigid track.
     pub flexible: bool,
+    /// true: the flexible track integrated by Newmark's average acceleration
+    /// (`solver.track_integrator` 1 of the dynamics' parameter set); false (default): by Zhai's
+    /// explicit method with the vehicle.
+    #[serde(default)]
+    pub newmark: bool,
     /// Track irregularities (not in the paper; default none): a standard spectrum, a file.
     #[serde(default)]
     pub irregularity: crate::track::irregularity::source::IrregularitySettings,
@@ -186,7 +191,12 @@ impl Default for Params {
             wheel_profile: "S1002".to_string(),
             rail_profile: "60E1".to_string(),
             wear: WearSettings { passes: 1, scale: 1.0, window: 0.0 },
-            track: TrackSettings { modes: 120, flexible: true, irregularity: Default::default() },
+            track: TrackSettings {
+                modes: 120,
+                flexible: true,
+                newmark: false,
+                irregularity: Default::default(),
+            },
             placement: PlacementSettings::default(),
             contact: ContactSettings {
                 nx: 21,
@@ -310,6 +320,9 @@ impl Params {
         c.wear.map.s_end = s1;
         c.track.mode_count = count("track.modes", self.track.modes)?;
         c.flexible_track = self.track.flexible;
+        if self.track.newmark {
+            c.dynamics.solver.track_integrator = 1.0;
+        }
         c.contact.nx = count("contact.nx", self.contact.nx)?;
         c.contact.ny = count("contact.ny", self.contact.ny)?;
         c.contact.dx = self.contact.element_size;
@@ -608,7 +621,12 @@ pub(crate) fn reduced_params(kmh: f64) -> Params {
     p.curve.tangent_length = 5.0;
     p.curve.transition_length = 30.0;
     p.curve.circle_length = 40.0;
-    p.track = TrackSettings { modes: 20, flexible: false, irregularity: Default::default() };
+    p.track = TrackSettings {
+        modes: 20,
+        flexible: false,
+        newmark: false,
+        irregularity: Default::default(),
+    };
     p.contact.sample_spacing = 0.5;
     p.contact.analysis_sample_spacing = 0.1;
     p.wear.window = 4.0;

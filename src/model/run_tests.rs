@@ -33,7 +33,12 @@ fn every_parameter_reaches_the_coupled_run() {
             tangent_length: 20.0,
         },
         wear: WearSettings { passes: 3, scale: 50.0, window: 10.0 },
-        track: TrackSettings { modes: 60, flexible: false, irregularity: Default::default() },
+        track: TrackSettings {
+            modes: 60,
+            flexible: false,
+            newmark: true,
+            irregularity: Default::default(),
+        },
         contact: ContactSettings {
             nx: 31,
             ny: 25,
@@ -67,6 +72,7 @@ fn every_parameter_reaches_the_coupled_run() {
         (20.0 + 80.0 + 50.0 - 5.0, 20.0 + 80.0 + 50.0 + 5.0)
     );
     assert_eq!((c.track.mode_count, c.flexible_track), (60, false));
+    assert_eq!(c.dynamics.solver.track_integrator, 1.0);
     assert_eq!((c.contact.nx, c.contact.ny, c.contact.dx, c.contact.dy), (31, 25, 0.6e-3, 0.6e-3));
     assert_eq!((c.sampling.spacing, c.sampling.analysis_spacing), (0.2, 0.05));
     assert!(c.sampling.transient_at_analysis);

@@ -607,6 +607,10 @@ pub fn table() -> Vec<Variable> {
     t.extend(super::inputs::rows());
     t.extend(super::outputs::rows());
     t.extend(irregularity_rows());
+    // Rows added later keep the earlier rows' XML indices.
+    t.push(typed_param("track.newmark", 5, VarType::Boolean, None,
+        "true: the flexible track integrated by Newmark's average acceleration (implicit; the vehicle by Zhai's explicit method, the wheel-rail forces at each step's end with the track's predictors), so that its top rail mode no longer sets the internal step; false (default): the track by Zhai's explicit method with the vehicle",
+        field!(params.track.newmark)));
     t.shrink_to_fit();
     t
 }
