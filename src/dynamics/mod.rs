@@ -96,6 +96,11 @@ pub struct SimState {
     /// Internal step (s) and the speed it was derived for.
     pub internal_step: f64,
     pub step_speed: f64,
+    /// With the Newmark track: the time (s) the internal step was derived at (its bound is
+    /// the contacts', which change along the route: derived again every
+    /// `NEWMARK_STEP_INTERVAL`); unused otherwise.
+    #[serde(default)]
+    pub step_time: f64,
 
     /// The inputs in force (friction factors, brake torques, carbody loads, irregularity
     /// offsets), held over each step; the default for states written before inputs existed.
@@ -137,6 +142,11 @@ fn apply_impulse(q: &mut [f64], v: &mut [f64], dv: &mut [f64], h: f64) {
         *d = 0.0;
     }
 }
+
+/// Simulated time (s) after which the Newmark track's internal step is derived again: its
+/// bound is the contacts' (loads, contact angles, flange contact), which change along the
+/// route, where the explicit scheme's is the track's own top mode.
+pub const NEWMARK_STEP_INTERVAL: f64 = 0.05;
 
 /// A simulation of the half vehicle through the route.
 pub struct Simulation {
@@ -204,6 +214,7 @@ impl Simulation {
             wear_depth: [[0.0; 2]; 2],
             internal_step: 0.0,
             step_speed: f64::NAN,
+            step_time: 0.0,
             inputs: inputs.clone(),
             irregularity_fade: None,
         };
@@ -387,7 +398,8 @@ impl Simulation {
         let st = &self.state;
         let stale = st.internal_step.is_nan()
             || st.internal_step <= 0.0
-            || (st.speed - st.step_speed).abs() > 0.02 * st.step_speed.max(1.0);
+            || (st.speed - st.step_speed).abs() > 0.02 * st.step_speed.max(1.0)
+            || (self.newmark_on() && st.time - st.step_time >= NEWMARK_STEP_INTERVAL);
         if stale {
             let h = if self.newmark_on() {
                 self.newmark_step()?
@@ -396,6 +408,9 @@ impl Simulation {
             };
             self.state.internal_step = h;
             self.state.step_speed = self.state.speed;
+            if self.newmark_on() {
+                self.state.step_time = self.state.time;
+            }
         }
         Ok(self.state.internal_step)
     }

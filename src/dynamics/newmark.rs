@@ -190,14 +190,22 @@ impl Simulation {
 
     /// The internal step with the Newmark track: the fixed point h = safety x Zhai's limit for
     /// the vehicle's and the contacts' bounds, the rail side with the heads' effective point
-    /// inertances at h (from today's explicit step upwards: the inertances fall with h).
+    /// inertances at h, iterated from the step in use (or at the start from the explicit
+    /// step), to 1e-3 relative. Derived at the start, when the speed changes by 2 % and every
+    /// `NEWMARK_STEP_INTERVAL` of simulated time (the contacts' bounds change along the route).
     pub(super) fn newmark_step(&mut self) -> Result<f64, String> {
         let st = &self.state;
         let m = &self.model;
         let parts = m.step_limit_parts(st.s, st.speed, &st.q, &st.v, &st.wear_depth)?;
-        let [[a, b], [c, d]] = m.rail_inertance;
-        let (w2, cr) = parts.bounds(&[a, b, c, d], true);
-        let mut h = parts.safety * zhai_step_limit(w2, cr);
+        // From the step in use (a warm start: the fixed point moves little between two
+        // derivations), else from today's explicit step.
+        let mut h = if st.internal_step > 0.0 {
+            st.internal_step
+        } else {
+            let [[a, b], [c, d]] = m.rail_inertance;
+            let (w2, cr) = parts.bounds(&[a, b, c, d], true);
+            parts.safety * zhai_step_limit(w2, cr)
+        };
         let nm = self.newmark.as_mut().expect("newmark_on");
         for _ in 0..50 {
             if !h.is_finite() || h <= 0.0 {
