@@ -6,11 +6,11 @@
 //! step) and the track's Newmark predictors q* = q + h v + h^2/4 a (one more evaluation per
 //! step): with the forces of the step's start (the prototype's scheme) the one-step lag acts
 //! as a negative damping of the Hertz springs, and on the coupled pass an oscillation grew
-//! tenfold per 0.25 s in the circle. The lateral creep forces' damping is split off and taken implicitly as in
-//! `Simulation::substep`, its rail side through Newmark's response: an impulse of generalized
-//! force g F over the step changes the track's acceleration by A^-1 g F (A = M + h/2 C +
-//! h^2/4 K) and its velocity by h/2 of that, so the slips' mutual inertance has the rail part
-//! B^T A^-1 B / 2 in place of B^T M^-1 B.
+//! tenfold per 0.25 s in the circle. The lateral creep forces' damping is split off and taken
+//! implicitly as in `Simulation::substep`, its rail side through Newmark's response: an
+//! impulse of generalized force g F over the step changes the track's acceleration by
+//! A^-1 g F (A = M + h/2 C + h^2/4 K) and its velocity by h/2 of that, so the slips' mutual
+//! inertance has the rail part B^T A^-1 B / 2 in place of B^T M^-1 B.
 //!
 //! The internal step: the vehicle's and the contacts' bounds without the track's own
 //! (`StepLimitParts::bounds` with `with_track` false), the rail side with the rail heads'
@@ -18,7 +18,7 @@
 //! h^2/4 K), which depends on h: the step is the fixed point h = safety x Zhai's limit(h).
 
 use super::outputs::Outputs;
-use super::system::{zhai_step_limit, CreepLink, Model};
+use super::system::{nonzero_runs, zhai_step_limit, CreepLink, Model};
 use super::{zhai_update, Simulation};
 use crate::track::newmark::{NewmarkSolver, TrackBlocks};
 use crate::track::{TrackModel, WheelForces, WheelRailForce};
@@ -49,20 +49,6 @@ pub(super) struct NewmarkTrack {
     links_mid: Vec<CreepLink>,
     g: Vec<f64>,
     da: Vec<f64>,
-}
-
-/// Index ranges of the nonzero entries of `x`.
-fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
-    let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
-    for (i, v) in x.iter().enumerate() {
-        if *v != 0.0 {
-            match runs.last_mut() {
-                Some(r) if r.end == i => r.end = i + 1,
-                _ => runs.push(i..i + 1),
-            }
-        }
-    }
-    runs
 }
 
 impl NewmarkTrack {
@@ -228,10 +214,11 @@ impl Simulation {
 
     /// One step with the Newmark track (module doc): Zhai's update of the vehicle, the
     /// wheel-rail forces at the step's end (the vehicle's new state, the track's predictors),
-    /// Newmark's update of the track under them, then the implicit creep update with the rail side through Newmark's response,
-    /// (I + h A~ C) s+ = B^T v~+ with A~ = B^T M_v^-1 B + B^T A^-1 B / 2 on the rail side;
-    /// the vehicle takes v += h M^-1 b F, q += h/2 of that, the track a += A^-1 g F,
-    /// v += h/2 of that, q += h^2/4 of that. Returns the outputs at the new state.
+    /// Newmark's update of the track under them, then the implicit creep update with the rail
+    /// side through Newmark's response, (I + h A~ C) s+ = B^T v~+ with
+    /// A~ = B^T M_v^-1 B + B^T A^-1 B / 2 on the rail side; the vehicle takes v += h M^-1 b F,
+    /// q += h/2 of that, the track a += A^-1 g F, v += h/2 of that, q += h^2/4 of that.
+    /// Returns the outputs at the new state.
     pub(super) fn substep_newmark(&mut self, h: f64) -> Result<Outputs, String> {
         let (psi, phi) = if self.state.started {
             (self.model.params.solver.zhai_psi, self.model.params.solver.zhai_phi)

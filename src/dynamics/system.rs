@@ -137,7 +137,7 @@ fn add_scaled(t: f64, r: &[f64], out: &mut [f64]) {
 }
 
 /// The index ranges of the nonzero entries of `x`.
-fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
+pub(super) fn nonzero_runs(x: &[f64]) -> Vec<std::ops::Range<usize>> {
     let mut runs: Vec<std::ops::Range<usize>> = Vec::new();
     for (i, v) in x.iter().enumerate() {
         if *v == 0.0 {

@@ -60,7 +60,8 @@ impl TrackBlocks {
             .all(|(i, &x)| (x - (i + 1) as f64 * pitch).abs() <= 1e-9 * length);
         if !on_grid {
             return Err(TrackError::new(
-                "the Newmark track integrator needs the sleepers on the uniform grid L / (sleepers + 1)"
+                "the Newmark track integrator needs the sleepers on the uniform grid \
+                 L / (sleepers + 1)"
                     .to_string(),
             ));
         }
