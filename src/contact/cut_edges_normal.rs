@@ -7,7 +7,9 @@
 //! (cut or extended as in `cut_edges::extent`), the traction uniform over the cell and the
 //! gap condition at the cell's collocation point:
 //!
-//!     sum_b A33(x_a - c_b, y_a - y_b; h_b) p_b + h(x_a, y_a) = q,   sum_b A_b p_b = P,
+//! ```text
+//! sum_b A33(x_a - c_b, y_a - y_b; h_b) p_b + h(x_a, y_a) = q,   sum_b A_b p_b = P,
+//! ```
 //!
 //! A33 the closed form of `influence::coefficients` for cell b's rectangle (centre c_b, half
 //! length h_b), q the approach, P the load. The edges come from the cells' own pressures (the
