@@ -48,7 +48,6 @@ pub(super) struct NewmarkTrack {
     acc_mid: Vec<f64>,
     links_mid: Vec<CreepLink>,
     g: Vec<f64>,
-    da: Vec<f64>,
 }
 
 impl NewmarkTrack {
@@ -86,7 +85,6 @@ impl NewmarkTrack {
             acc_mid: vec![0.0; NDOF + nt],
             links_mid: Vec::new(),
             g: vec![0.0; nt],
-            da: vec![0.0; nt],
         })
     }
 
@@ -287,21 +285,12 @@ impl Simulation {
                 column[2 * l.wheel] -= f * l.tau[0];
                 column[2 * l.wheel + 1] -= f * l.tau[1];
             }
-            nm.da.fill(0.0);
-            for (r, &t) in nm.response.iter().zip(&column) {
-                if t != 0.0 {
-                    for (o, x) in nm.da.iter_mut().zip(r) {
-                        *o += t * x;
-                    }
-                }
-            }
-            let (ch, kh) = (0.5 * h, 0.25 * h * h);
-            let track = st.q[NDOF..].iter_mut().zip(st.v[NDOF..].iter_mut());
-            for (((q, v), a), &da) in track.zip(st.a[NDOF..].iter_mut()).zip(&nm.da) {
-                *a += da;
-                *v += ch * da;
-                *q += kh * da;
-            }
+            add_creep_response(
+                &column,
+                &nm.response,
+                h,
+                (&mut st.q[NDOF..], &mut st.v[NDOF..], &mut st.a[NDOF..]),
+            );
         }
         st.s += st.speed * h;
         st.time += h;
@@ -332,5 +321,32 @@ pub(super) fn add_links_vehicle_response(m: &Model, links: &[CreepLink], a: &mut
         for &(d, b) in &l.veh {
             a[d] += sc * b / m.mass[d];
         }
+    }
+}
+
+/// The track's share of the implicit creep update: da = A^-1 g F = sum of the unit responses
+/// times the wheels' force changes `column`, then a += da, v += h/2 da, q += h^2/4 da, in one
+/// pass over the track's DOFs. Each da is a plain running sum from zero over the eight
+/// columns in order (a zero force adds an exact zero). Compiled also for AVX2 (no FMA:
+/// bit-identical on every CPU).
+#[multiversion::multiversion(targets("x86_64+avx2"))]
+fn add_creep_response(
+    column: &[f64; 8],
+    response: &[Vec<f64>],
+    h: f64,
+    (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
+) {
+    let (ch, kh) = (0.5 * h, 0.25 * h * h);
+    let n = a.len();
+    let r: [&[f64]; 8] = std::array::from_fn(|c| &response[c][..n]);
+    let (q, v) = (&mut q[..n], &mut v[..n]);
+    for j in 0..n {
+        let mut da = 0.0;
+        for c in 0..8 {
+            da += column[c] * r[c][j];
+        }
+        a[j] += da;
+        v[j] += ch * da;
+        q[j] += kh * da;
     }
 }

@@ -12,9 +12,10 @@
 //!
 //! [`TrackBlocks`] holds the blocks of M, C and K (probed once per track through
 //! `generalized_forces`); [`NewmarkSolver`] the blocks' inverses for one step h, from their
-//! Cholesky factors (nalgebra; cheap: 59 blocks of 17 x 17 for the defaults). The inverse is
-//! applied as a sum of its columns (contiguous multiply-adds), which for blocks of 17 costs a
-//! fraction of the two triangular solves through nalgebra's general code.
+//! Cholesky factors (nalgebra; cheap: 59 blocks of 17 x 17 for the defaults). The inverses are
+//! applied as dense matrix-vector products, four columns' blocks interleaved on contiguous
+//! storage (`BlockSlots`), which for blocks of 17 costs a fraction of the two triangular
+//! solves through nalgebra's general code.
 
 use nalgebra::DMatrix;
 
@@ -159,40 +160,61 @@ impl TrackBlocks {
 
     /// The inverses of the blocks of A = M + h/2 C + h^2/4 K for the step `h` (s), from their
     /// Cholesky factors (each block symmetrised first: the probed blocks are symmetric to
-    /// round-off), column-major.
+    /// round-off), stored interleaved across the columns (`BlockSlots`).
     pub fn factor(&self, h: f64) -> Result<NewmarkSolver, TrackError> {
         let (ch, kh) = (0.5 * h, 0.25 * h * h);
-        let mut inverse = Vec::with_capacity(self.blocks.len());
-        for [m, c, k] in &self.blocks {
-            let a = m + c * ch + k * kh;
+        let slots = BlockSlots::new(&self.rails);
+        let mut inverse = vec![0.0; slots.len() * slots.size];
+        for (c, [m, cm, k]) in self.blocks.iter().enumerate() {
+            let a = m + cm * ch + k * kh;
             let a = (&a + a.transpose()) * 0.5;
             let chol = a.cholesky().ok_or_else(|| {
                 TrackError::new(format!(
                     "Newmark track: M + h/2 C + h^2/4 K not positive definite at h = {h} s"
                 ))
             })?;
-            inverse.push(chol.inverse().as_slice().to_vec());
+            let inv = chol.inverse();
+            let rails = self.rails[c].len();
+            for i in 0..inv.nrows() {
+                for j in 0..inv.ncols() {
+                    let (pi, pj) = (slots.padded(rails, i), slots.padded(rails, j));
+                    inverse[slots.inverse_slot(c, pi, pj)] = inv[(i, j)];
+                }
+            }
         }
         let lone =
             self.lone.iter().map(|&(d, [m, c, k])| (d, 1.0 / (m + ch * c + kh * k))).collect();
-        let len = self.rails.iter().map(|r| r.len()).max().unwrap_or(0) + SUPPORT;
+        let rail_slots = self
+            .rails
+            .iter()
+            .enumerate()
+            .flat_map(|(c, r)| r.iter().enumerate().map(move |(j, &d)| (d, (c, j))))
+            .map(|(d, (c, j))| (d, slots.slot(c, j)))
+            .collect();
+        let support_slots = self
+            .support
+            .iter()
+            .enumerate()
+            .flat_map(|(i, sup)| sup.iter().enumerate().map(move |(f, &d)| (d, slot(i, f))))
+            .collect();
         Ok(NewmarkSolver {
             h,
             inverse,
             lone,
             work: Work {
                 fields: vec![0.0; padded_len(self.support.len())],
-                hat: vec![[0.0; FIELDS]; self.support.len()],
-                rhs: vec![0.0; len],
-                sol: vec![0.0; len],
+                rhs: vec![0.0; slots.len()],
+                sol: vec![0.0; slots.len()],
             },
+            rail_slots,
+            support_slots,
+            slots,
             blocks: self.clone_layout(),
         })
     }
 
     fn clone_layout(&self) -> Layout {
         Layout {
-            rails: self.rails.clone(),
             support: self.support.clone(),
             s_hat: self.s_hat.clone(),
             scale: self.scale,
@@ -204,7 +226,6 @@ impl TrackBlocks {
 /// The transform's layout, shared by the blocks and their factors.
 #[derive(Clone, Debug)]
 struct Layout {
-    rails: Vec<Vec<usize>>,
     support: Vec<[usize; SUPPORT]>,
     s_hat: Vec<f64>,
     scale: f64,
@@ -216,18 +237,77 @@ struct Layout {
 struct Work {
     /// The support fields in the padded layout of `kernels` (field 5 stays zero).
     fields: Vec<f64>,
-    /// The transformed fields per column.
-    hat: Vec<[f64; FIELDS]>,
-    /// One block's right-hand side and solution.
+    /// The blocks' right-hand sides and solutions (`BlockSlots`).
     rhs: Vec<f64>,
     sol: Vec<f64>,
 }
 
-/// `y += a x`. Compiled also for AVX2 (no FMA: bit-identical on every CPU).
+/// Lanes of the interleaved block storage: four columns' blocks side by side.
+const BLOCK_LANES: usize = 4;
+
+/// The interleaved storage of the blocks: every block padded to the largest (its rail DOFs
+/// first, zeros up to the largest rail count, then the 5 support fields), four columns'
+/// blocks side by side in lanes, so that one pass of 4-wide multiply-adds applies four
+/// blocks' inverses at once (on contiguous storage, without a call per block column).
+#[derive(Clone, Debug)]
+struct BlockSlots {
+    /// The largest rail count and block size.
+    rails: usize,
+    size: usize,
+    /// Groups of `BLOCK_LANES` columns.
+    groups: usize,
+}
+
+impl BlockSlots {
+    fn new(rails: &[Vec<usize>]) -> BlockSlots {
+        let r = rails.iter().map(|r| r.len()).max().unwrap_or(0);
+        BlockSlots { rails: r, size: r + SUPPORT, groups: rails.len().div_ceil(BLOCK_LANES) }
+    }
+
+    /// Entries of one vector of all blocks.
+    fn len(&self) -> usize {
+        self.groups * self.size * BLOCK_LANES
+    }
+
+    /// The padded index of entry `i` of a block with `rails` rail DOFs.
+    fn padded(&self, rails: usize, i: usize) -> usize {
+        if i < rails {
+            i
+        } else {
+            self.rails + i - rails
+        }
+    }
+
+    /// Entry `i` (padded) of column `c`'s block in a vector: `[group][i][lane]`.
+    fn slot(&self, c: usize, i: usize) -> usize {
+        ((c / BLOCK_LANES) * self.size + i) * BLOCK_LANES + c % BLOCK_LANES
+    }
+
+    /// Entry (i, j) (padded) of column `c`'s block in the inverses: `[group][i][j][lane]`.
+    fn inverse_slot(&self, c: usize, i: usize, j: usize) -> usize {
+        (((c / BLOCK_LANES) * self.size + i) * self.size + j) * BLOCK_LANES + c % BLOCK_LANES
+    }
+}
+
+/// `sol = inv rhs` for every block of the interleaved storage (`BlockSlots`, blocks of
+/// `size`): each entry a plain running sum from zero over the block's columns in order, the
+/// same products and sums as a sum of the inverse's columns (the padding adds zeros). Compiled
+/// also for AVX2 (no FMA: bit-identical on every CPU).
 #[multiversion::multiversion(targets("x86_64+avx2"))]
-fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
-    for (y, x) in y.iter_mut().zip(x) {
-        *y += a * x;
+fn block_products(size: usize, inv: &[f64], rhs: &[f64], sol: &mut [f64]) {
+    let vec = size * BLOCK_LANES;
+    for ((inv, rhs), sol) in
+        inv.chunks_exact(size * vec).zip(rhs.chunks_exact(vec)).zip(sol.chunks_exact_mut(vec))
+    {
+        for (row, out) in inv.chunks_exact(vec).zip(sol.chunks_exact_mut(BLOCK_LANES)) {
+            let mut acc = [0.0f64; BLOCK_LANES];
+            for (a, r) in row.chunks_exact(BLOCK_LANES).zip(rhs.chunks_exact(BLOCK_LANES)) {
+                for l in 0..BLOCK_LANES {
+                    acc[l] += a[l] * r[l];
+                }
+            }
+            out.copy_from_slice(&acc);
+        }
     }
 }
 
@@ -236,9 +316,14 @@ fn axpy(a: f64, x: &[f64], y: &mut [f64]) {
 pub struct NewmarkSolver {
     /// The step (s) the factors are for.
     pub h: f64,
-    /// Per column the inverse of its block, column-major.
-    inverse: Vec<Vec<f64>>,
+    /// The blocks' inverses, interleaved (`BlockSlots::inverse_slot`).
+    inverse: Vec<f64>,
     lone: Vec<(usize, f64)>,
+    /// The rail DOFs' and the support DOFs' slots (in the blocks' vectors, in the padded
+    /// fields of `kernels`).
+    rail_slots: Vec<(usize, usize)>,
+    support_slots: Vec<(usize, usize)>,
+    slots: BlockSlots,
     blocks: Layout,
     work: Work,
 }
@@ -252,35 +337,28 @@ impl NewmarkSolver {
         let lay = &self.blocks;
         assert!(b.len() == lay.dof && x.len() == lay.dof, "Newmark solve: length mismatch");
         let w = &mut self.work;
+        let sl = &self.slots;
         let ns = lay.support.len();
         let pad = padded_len(ns) / FIELDS;
-        for (i, sup) in lay.support.iter().enumerate() {
-            for (f, &d) in sup.iter().enumerate() {
-                w.fields[slot(i, f)] = b[d];
-            }
+        for &(d, k) in &self.support_slots {
+            w.fields[k] = b[d];
+        }
+        for &(d, k) in &self.rail_slots {
+            w.rhs[k] = b[d];
         }
         for c in 0..ns {
-            w.hat[c] = dots6(&lay.s_hat[c * pad..(c + 1) * pad], &w.fields);
+            let hat = dots6(&lay.s_hat[c * pad..(c + 1) * pad], &w.fields);
+            for (f, &h) in hat[..SUPPORT].iter().enumerate() {
+                w.rhs[sl.slot(c, sl.rails + f)] = lay.scale * h;
+            }
         }
-        for (c, inv) in self.inverse.iter().enumerate() {
-            let r = &lay.rails[c];
-            let m = r.len() + SUPPORT;
-            for (j, &d) in r.iter().enumerate() {
-                w.rhs[j] = b[d];
-            }
+        block_products(sl.size, &self.inverse, &w.rhs, &mut w.sol);
+        for &(d, k) in &self.rail_slots {
+            x[d] = w.sol[k];
+        }
+        for c in 0..ns {
             for f in 0..SUPPORT {
-                w.rhs[r.len() + f] = lay.scale * w.hat[c][f];
-            }
-            let sol = &mut w.sol[..m];
-            sol.fill(0.0);
-            for (j, col) in inv.chunks_exact(m).enumerate() {
-                axpy(w.rhs[j], col, sol);
-            }
-            for (j, &d) in r.iter().enumerate() {
-                x[d] = sol[j];
-            }
-            for f in 0..SUPPORT {
-                w.fields[slot(c, f)] = sol[r.len() + f];
+                w.fields[slot(c, f)] = w.sol[sl.slot(c, sl.rails + f)];
             }
         }
         for &(d, inv) in &self.lone {
