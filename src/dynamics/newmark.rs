@@ -39,10 +39,9 @@ pub(super) struct NewmarkTrack {
     response: Vec<Vec<f64>>,
     cross: [[f64; 8]; 8],
     inertance: [[f64; 2]; 4],
-    qs: Vec<f64>,
-    vs: Vec<f64>,
-    /// The state at the step's end with the track's predictors, its accelerations (unused)
-    /// and creep links: where the wheel-rail forces applied over the step are evaluated.
+    /// The state at the step's end with the track's predictors (`predict` writes them there),
+    /// its accelerations (unused) and creep links: where the wheel-rail forces applied over
+    /// the step are evaluated.
     q_mid: Vec<f64>,
     v_mid: Vec<f64>,
     acc_mid: Vec<f64>,
@@ -78,8 +77,6 @@ impl NewmarkTrack {
             response: vec![vec![0.0; nt]; 8],
             cross: [[0.0; 8]; 8],
             inertance: [[0.0; 2]; 4],
-            qs: vec![0.0; nt],
-            vs: vec![0.0; nt],
             q_mid: vec![0.0; NDOF + nt],
             v_mid: vec![0.0; NDOF + nt],
             acc_mid: vec![0.0; NDOF + nt],
@@ -116,11 +113,12 @@ impl NewmarkTrack {
     }
 
     /// Newmark's predictors q* = q + h v + h^2/4 a, v* = v + h/2 a of the track (its entries
-    /// of the state).
+    /// of the state), into the track's entries of `q_mid` and `v_mid`.
     fn predict(&mut self, h: f64, q: &[f64], v: &[f64], a: &[f64]) {
         let (ch, kh) = (0.5 * h, 0.25 * h * h);
+        let (qs, vs) = (&mut self.q_mid[NDOF..], &mut self.v_mid[NDOF..]);
         for (((qs, vs), (&q, &v)), &a) in
-            self.qs.iter_mut().zip(self.vs.iter_mut()).zip(q.iter().zip(v.iter())).zip(a.iter())
+            qs.iter_mut().zip(vs.iter_mut()).zip(q.iter().zip(v.iter())).zip(a.iter())
         {
             *qs = q + h * v + kh * a;
             *vs = v + ch * a;
@@ -138,7 +136,8 @@ impl NewmarkTrack {
         (q, v, a): (&mut [f64], &mut [f64], &mut [f64]),
     ) {
         let (ch, kh) = (0.5 * h, 0.25 * h * h);
-        track.generalized_forces(&self.qs, &self.vs, Some(forces), &mut self.g);
+        let (qs, vs) = (&self.q_mid[NDOF..], &self.v_mid[NDOF..]);
+        track.generalized_forces(qs, vs, Some(forces), &mut self.g);
         let mut column = [0.0; 8];
         for l in links {
             let cs = l.c * l.slip;
@@ -157,7 +156,7 @@ impl NewmarkTrack {
         let solver = self.solver.as_mut().expect("prepared");
         solver.solve(&self.g, a);
         for (((q, v), (&qs, &vs)), &a) in
-            q.iter_mut().zip(v.iter_mut()).zip(self.qs.iter().zip(&self.vs)).zip(a.iter())
+            q.iter_mut().zip(v.iter_mut()).zip(qs.iter().zip(vs)).zip(a.iter())
         {
             *q = qs + kh * a;
             *v = vs + ch * a;
@@ -240,9 +239,7 @@ impl Simulation {
         // and the track's predictors (with the step start's forces the one-step lag acts as
         // a negative damping of the Hertz springs: an oscillation grew in the circle).
         nm.q_mid[..NDOF].copy_from_slice(&st.q[..NDOF]);
-        nm.q_mid[NDOF..].copy_from_slice(&nm.qs);
         nm.v_mid[..NDOF].copy_from_slice(&st.v[..NDOF]);
-        nm.v_mid[NDOF..].copy_from_slice(&nm.vs);
         let mut mid_links = std::mem::take(&mut nm.links_mid);
         let mid = m.evaluate_vehicle_links(
             st.time + h,
