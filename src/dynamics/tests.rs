@@ -606,16 +606,7 @@ fn flexible_track_static_start() {
 fn flexible_track_energy_conserved() {
     use crate::track::{FlexibleTrack, TrackParams};
     let p = undamped_frictionless(60.0);
-    let tp = TrackParams {
-        mode_count: 40,
-        fastening_vertical_damping: 0.0,
-        fastening_lateral_damping: 0.0,
-        sleeper_lateral_damping: 0.0,
-        ballast_damping: 0.0,
-        subgrade_damping: 0.0,
-        ballast_shear_damping: 0.0,
-        ..TrackParams::default()
-    };
+    let tp = TrackParams::undamped(40);
     let track = FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
     let mut s = Simulation::new(p.clone(), Box::new(track), geometry(&p)).unwrap();
     let e_eq = s.energy();

@@ -29,15 +29,7 @@ fn winkler_deflection(p: &TrackParams, load: f64) -> f64 {
 }
 
 fn undamped() -> TrackParams {
-    TrackParams {
-        fastening_vertical_damping: 0.0,
-        fastening_lateral_damping: 0.0,
-        sleeper_lateral_damping: 0.0,
-        ballast_damping: 0.0,
-        subgrade_damping: 0.0,
-        ballast_shear_damping: 0.0,
-        ..TrackParams::default()
-    }
+    TrackParams::undamped(TrackParams::default().mode_count)
 }
 
 #[test]

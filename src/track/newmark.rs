@@ -440,16 +440,7 @@ mod tests {
     /// T + U within 1e-9 relative. A wrong block (the solve not A^-1) would not conserve it.
     #[test]
     fn undamped_track_conserves_energy_under_newmark() {
-        let tp = TrackParams {
-            mode_count: 30,
-            fastening_vertical_damping: 0.0,
-            fastening_lateral_damping: 0.0,
-            sleeper_lateral_damping: 0.0,
-            ballast_damping: 0.0,
-            subgrade_damping: 0.0,
-            ballast_shear_damping: 0.0,
-            ..TrackParams::default()
-        };
+        let tp = TrackParams::undamped(30);
         let track = FlexibleTrack::centred(tp, 1.25).unwrap();
         let n = track.layout().dof();
         let h = 1e-3;

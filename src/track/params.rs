@@ -157,6 +157,23 @@ fn check_range(name: &str, value: f64, lo: f64, hi: f64, unit: &str) -> Result<(
     }
 }
 
+/// The default track with every damping off (the tests' energy checks).
+#[cfg(test)]
+impl TrackParams {
+    pub(crate) fn undamped(mode_count: usize) -> TrackParams {
+        TrackParams {
+            mode_count,
+            fastening_vertical_damping: 0.0,
+            fastening_lateral_damping: 0.0,
+            sleeper_lateral_damping: 0.0,
+            ballast_damping: 0.0,
+            subgrade_damping: 0.0,
+            ballast_shear_damping: 0.0,
+            ..TrackParams::default()
+        }
+    }
+}
+
 impl TrackParams {
     /// Check every value against its physically sensible range; the error names the field,
     /// its value and the accepted range.
