@@ -201,9 +201,9 @@ pub struct ContactSolver {
     normal_spectra: Vec<((usize, usize), fft::Spectrum)>,
     /// Inverses of the Newton preconditioner's stick line blocks, for the steady and the
     /// unshifted (transient) kernel, by stick pattern.
-    steady_inverses: newton::StickInverses,
-    three_point_inverses: newton::StickInverses,
-    plain_inverses: newton::StickInverses,
+    steady_inverses: newton::Cache,
+    three_point_inverses: newton::Cache,
+    plain_inverses: newton::Cache,
 }
 
 impl ContactSolver {
@@ -226,9 +226,9 @@ impl ContactSolver {
             plain: None,
             window_convs: Vec::new(),
             normal_spectra: Vec::new(),
-            steady_inverses: newton::StickInverses::default(),
-            three_point_inverses: newton::StickInverses::default(),
-            plain_inverses: newton::StickInverses::default(),
+            steady_inverses: newton::Cache::default(),
+            three_point_inverses: newton::Cache::default(),
+            plain_inverses: newton::Cache::default(),
         })
     }
 

@@ -43,7 +43,7 @@ use super::window::TangKernel;
 use super::{ContactError, Grid};
 use gmres::{gmres, Krylov};
 use line_blocks::LineFactor;
-pub(super) use line_blocks::StickInverses;
+use line_blocks::StickInverses;
 
 mod gmres;
 mod line_blocks;
@@ -72,6 +72,7 @@ struct Unknown {
 }
 
 /// Work space of the Newton solver.
+#[derive(Debug, Default)]
 struct Work {
     unknowns: Vec<Unknown>,
     /// Unknown ranges [start, end) of the lines (block-Jacobi preconditioner blocks).
@@ -89,21 +90,35 @@ struct Work {
 }
 
 impl Work {
-    /// Empty work space for a grid of `n` elements.
-    fn new(n: usize) -> Self {
-        Work {
-            unknowns: Vec::new(),
-            blocks: Vec::new(),
-            lus: Vec::new(),
-            patterns: Vec::new(),
-            scratch: Vec::new(),
-            dp1: vec![0.0; n],
-            dp2: vec![0.0; n],
-            w1: vec![0.0; n],
-            w2: vec![0.0; n],
-            gm: Krylov::default(),
+    /// The work space as a new one for a grid of `n` elements, its allocations kept: no line
+    /// factors (a solve must not start from another solve's slip directions), the grid fields
+    /// zero. The scratch and GMRES vectors are overwritten before they are read.
+    fn reset(&mut self, n: usize) {
+        self.unknowns.clear();
+        self.blocks.clear();
+        self.lus.clear();
+        self.patterns.clear();
+        for v in [&mut self.dp1, &mut self.dp2, &mut self.w1, &mut self.w2] {
+            v.clear();
+            v.resize(n, 0.0);
         }
     }
+}
+
+/// What the Newton solver keeps between the solves on one kernel: the stick line inverses
+/// ([`StickInverses`]) and the work space, so that a solve allocates (almost) nothing. The
+/// work space is reset at the start of each solve; the result does not depend on the solves
+/// before (test `cached_line_inverses_leave_the_solution_bit_identical`).
+#[derive(Debug, Default)]
+pub(in crate::contact) struct Cache {
+    inverses: StickInverses,
+    work: Work,
+    /// The slip change K Q u of a GMRES solution (two grid fields).
+    ks: [Vec<f64>; 2],
+    /// The Newton system's right-hand side, its solution and the line-Jacobi estimate.
+    rhs: Vec<f64>,
+    u: Vec<f64>,
+    est: Vec<f64>,
 }
 
 /// Contact elements by line: (row j, grid indices in x order).
@@ -198,11 +213,21 @@ impl Work {
 
     /// out = J u: the traction change of u, its slip by one FFT product, projected on q.
     fn apply(&mut self, tk: &TangKernel, conv: &mut Convolver, u: &[f64], out: &mut [f64]) {
-        self.dp1.iter_mut().for_each(|v| *v = 0.0);
-        self.dp2.iter_mut().for_each(|v| *v = 0.0);
+        // Q u. The unknowns cover the contact elements, one element's consecutively, in every
+        // step of a solve, and dp1, dp2 are zero elsewhere (`reset`): the first unknown of an
+        // element sets its entries, as the sum from zero (0.0 + a, the same bits as before
+        // without zeroing the whole grid per product).
+        let mut last = usize::MAX;
         for (un, &x) in self.unknowns.iter().zip(u) {
-            self.dp1[un.e] += un.q[0] * x;
-            self.dp2[un.e] += un.q[1] * x;
+            let (a, b) = (un.q[0] * x, un.q[1] * x);
+            if un.e == last {
+                self.dp1[un.e] += a;
+                self.dp2[un.e] += b;
+            } else {
+                self.dp1[un.e] = 0.0 + a;
+                self.dp2[un.e] = 0.0 + b;
+                last = un.e;
+            }
         }
         tk.product(conv, &self.dp1, &self.dp2, &mut self.w1, &mut self.w2);
         for ((un, o), &x) in self.unknowns.iter().zip(out.iter_mut()).zip(u) {
@@ -451,11 +476,12 @@ pub(super) fn solve(
     p: [&mut [f64]; 2],
     stick: &mut [bool],
     tolerance: f64,
-    inverses: &mut StickInverses,
+    cache: &mut Cache,
 ) -> Result<Solved, ContactError> {
     let [p1, p2] = p;
     let g = st.grid;
     let n = g.len();
+    let Cache { inverses, work, ks: [ks1, ks2], rhs, u, est } = cache;
     let k = &tk.k;
     let d = self_influence(k)?;
     project_start(st, [&mut *p1, &mut *p2], stick);
@@ -464,9 +490,11 @@ pub(super) fn solve(
     let cold =
         st.steady && (0..n).all(|e| !st.contact[e] || (stick[e] && p1[e] == 0.0 && p2[e] == 0.0));
     let lines = lines(g, st.contact);
-    let mut work = Work::new(n);
+    work.reset(n);
     let (mut s1, mut s2) = (vec![0.0; n], vec![0.0; n]);
-    let (mut ks1, mut ks2) = (vec![0.0; n], vec![0.0; n]);
+    // (Zeroed by each GMRES solve before use.)
+    ks1.resize(n, 0.0);
+    ks2.resize(n, 0.0);
     exact_slip(tk, conv, st, [p1, p2], [&mut s1, &mut s2]);
     let (mut changed, pr) =
         settle(tk, conv, st, d, [&mut *p1, &mut *p2], stick, [&mut s1, &mut s2]);
@@ -474,7 +502,7 @@ pub(super) fn solve(
     // Whether s is the exact product b + K p (not updated by the linearised change).
     let mut exact = true;
     let gmax = st.bound_static.iter().cloned().fold(0.0, f64::max);
-    let (mut rhs, mut u, mut est) = (Vec::new(), Vec::new(), Vec::new());
+    est.clear();
     // Whether the estimate of the next Newton step (`next_step_within`) is within the
     // tolerance.
     let mut small = false;
@@ -514,30 +542,30 @@ pub(super) fn solve(
         rhs.clear();
         rhs.extend(work.unknowns.iter().map(|un| -(un.q[0] * s1[un.e] + un.q[1] * s2[un.e])));
         est.clear();
-        if !changed && last_step.is_finite() && next_step_within(&mut work, &rhs, &mut est, tol) {
+        if !changed && last_step.is_finite() && next_step_within(work, rhs, est, tol) {
             small = true;
             continue;
         }
         steps += 1;
         let eta = forcing(changed, last_step, tol);
-        let fnorm = dot(&rhs, &rhs).sqrt();
+        let fnorm = dot(rhs, rhs).sqrt();
         u.resize(m, 0.0);
         let gi = gmres(
-            &mut work,
+            work,
             tk,
             conv,
-            &rhs,
-            &mut u,
-            [&mut ks1, &mut ks2],
+            rhs,
+            u,
+            [&mut *ks1, &mut *ks2],
             eta * fnorm,
             (!est.is_empty()).then_some(&est[..]),
         );
         products += gi;
         let off;
-        (last_step, off) = apply_correction(&work, st, &u, stick, [&mut *p1, &mut *p2]);
+        (last_step, off) = apply_correction(work, st, u, stick, [&mut *p1, &mut *p2]);
         // The slip of the new tractions: linearised, unless they moved off the linear change.
-        s1.iter_mut().zip(&ks1).for_each(|(a, b)| *a += b);
-        s2.iter_mut().zip(&ks2).for_each(|(a, b)| *a += b);
+        s1.iter_mut().zip(&*ks1).for_each(|(a, b)| *a += b);
+        s2.iter_mut().zip(&*ks2).for_each(|(a, b)| *a += b);
         exact = false;
         if cold && steps == 1 && strip_start(st, &lines, [&mut *p1, &mut *p2], stick) {
             exact_slip(tk, conv, st, [p1, p2], [&mut s1, &mut s2]);

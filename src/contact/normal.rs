@@ -235,12 +235,11 @@ impl ContactSolver {
             if !u_valid || it % 8 == 0 {
                 self.normal_product(win, &p, &mut u);
             }
-            let nc = centred_gap(&p, &u, &h, &inside, &mut gres);
+            let (nc, gg) = centred_gap(&p, &u, &h, &inside, &mut gres);
             if nc == 0 {
                 let m = "normal problem: contact set became empty".to_string();
                 return Err(ContactError::NotConverged(m));
             }
-            let gg: f64 = (0..n).filter(|&k| p[k] > 0.0).map(|k| gres[k] * gres[k]).sum();
             let beta = if it == 0 { 0.0 } else { delta * gg / g_old };
             for k in 0..n {
                 t[k] = if p[k] > 0.0 { gres[k] + beta * t[k] } else { 0.0 };
@@ -256,19 +255,13 @@ impl ContactSolver {
                 project_step(&mut p, &mut p_old, &t, &gres, &inside, tau, &mut corrections);
             delta = if overlap { 0.0 } else { 1.0 };
             let scale = load / (a0 * total);
-            let mut change = 0.0;
-            for k in 0..n {
-                p[k] *= scale;
-                change += (p[k] - p_old[k]).abs();
-            }
             // A p_new = scale (A p - tau A t + A c), c the few clipped / entering elements:
             // a sparse direct sum instead of another FFT.
             // Each correction costs n operations, an FFT about 10 n log2 n: keep it sparse.
             u_valid = corrections.len() <= 24;
-            if u_valid {
-                let step = (tau, scale, &r[..], &corrections[..]);
-                update_displacement(&self.kernels, &g, step, &mut u);
-            }
+            let step = (tau, scale, &r[..], &corrections[..]);
+            let change =
+                rescale(&self.kernels, &g, step, (&mut p, &p_old), u_valid.then_some(&mut u));
             // Follow the support with the window (u is then recomputed on the new one).
             let want = Window::around(&g, |k| p[k] > 0.0, MARGIN);
             if !win.contains(&want) || 5 * want.w * want.h <= 4 * win.w * win.h {
@@ -336,8 +329,9 @@ fn normal_gap(
 }
 
 /// The gap residual u + h inside the window (zero outside), shifted to zero mean over the
-/// current contact set p > 0 (the mean is the approach q). Returns the size of the set.
-fn centred_gap(p: &[f64], u: &[f64], h: &[f64], inside: &[bool], gres: &mut [f64]) -> usize {
+/// current contact set p > 0 (the mean is the approach q). Returns the size of the set and
+/// the residual's square sum g.g over it (zero for an empty set).
+fn centred_gap(p: &[f64], u: &[f64], h: &[f64], inside: &[bool], gres: &mut [f64]) -> (usize, f64) {
     let mut sum = 0.0;
     let mut nc = 0usize;
     for k in 0..p.len() {
@@ -348,11 +342,18 @@ fn centred_gap(p: &[f64], u: &[f64], h: &[f64], inside: &[bool], gres: &mut [f64
         }
     }
     if nc == 0 {
-        return 0;
+        return (0, 0.0);
     }
     let gbar = sum / nc as f64;
-    gres.iter_mut().for_each(|v| *v -= gbar);
-    nc
+    // g.g in the same pass, summed in the same order as a pass of its own.
+    let mut gg = 0.0;
+    for (v, &pk) in gres.iter_mut().zip(p) {
+        *v -= gbar;
+        if pk > 0.0 {
+            gg += *v * *v;
+        }
+    }
+    (nc, gg)
 }
 
 /// The products of the CG step length over the contact set (p > 0): g.t and (r - mean r).t,
@@ -432,22 +433,45 @@ fn project_step(
     (total, overlap)
 }
 
-/// u <- scale (u - tau r + A c) for the step (tau, scale, r = A t, corrections c): the
-/// displacement of the new pressure without another FFT product.
-fn update_displacement(
+/// p <- scale p (to the load), and with `u` given u <- scale (u - tau r + A c) for the step
+/// (tau, scale, r = A t, corrections c): the displacement of the new pressure without another
+/// FFT product. Returns the change sum |p - p_old|. One pass over the grid where the sums and
+/// the operations on each element are those of separate passes (the same bits).
+fn rescale(
     kern: &super::influence::Kernels,
     g: &Grid,
     step: (f64, f64, &[f64], &[(usize, f64)]),
-    u: &mut [f64],
-) {
+    (p, p_old): (&mut [f64], &[f64]),
+    u: Option<&mut Vec<f64>>,
+) -> f64 {
     let (tau, scale, r, corrections) = step;
-    for k in 0..g.len() {
-        u[k] -= tau * r[k];
+    let mut change = 0.0;
+    let Some(u) = u else {
+        for (pk, &old) in p.iter_mut().zip(p_old) {
+            *pk *= scale;
+            change += (*pk - old).abs();
+        }
+        return change;
+    };
+    let fields = p.iter_mut().zip(p_old).zip(u.iter_mut().zip(r));
+    if corrections.is_empty() {
+        for ((pk, &old), (uk, &rk)) in fields {
+            *pk *= scale;
+            change += (*pk - old).abs();
+            *uk = (*uk - tau * rk) * scale;
+        }
+        return change;
+    }
+    for ((pk, &old), (uk, &rk)) in fields {
+        *pk *= scale;
+        change += (*pk - old).abs();
+        *uk -= tau * rk;
     }
     for &(k, c) in corrections {
         add_normal_column(kern, g, k, c, u);
     }
     u.iter_mut().for_each(|v| *v *= scale);
+    change
 }
 
 /// The patch must not reach the edge of the grid: an element there with pressure is the

@@ -273,7 +273,7 @@ fn solve_step(
     p: [&mut [f64]; 2],
     stick: &mut [bool],
     opts: &TangentialOptions,
-    inverses: &mut newton::StickInverses,
+    inverses: &mut newton::Cache,
 ) -> Result<Solved, ContactError> {
     let [p1, p2] = p;
     let (mut iterations, mut products) = (0, 0);

@@ -502,9 +502,10 @@ fn windowed_normal_iteration_finds_a_second_patch_outside_its_window() {
 
 #[test]
 fn cached_line_inverses_leave_the_solution_bit_identical() {
-    // Reference: a fresh solver (empty cache of the preconditioner's stick line inverses). A
-    // solver that has solved other cases before (its cache filled) must give the same
-    // tangential solution bit for bit (tolerance zero: the cache changes the cost only).
+    // Reference: a fresh solver (empty cache of the preconditioner's stick line inverses, new
+    // Newton work space). A solver that has solved other cases before (its cache filled, its
+    // work space used) must give the same tangential solution bit for bit (tolerance zero:
+    // the cache and the kept work space change the cost only).
     let (mut used, normal, _) = hertz_case(1.0 / 0.92, 1.0 / 0.6, 70e3, STEEL, 21, 1.1);
     let opts = TangentialOptions::default();
     let (fr, roll) = (friction(0.3), rolling_steady());

@@ -22,7 +22,7 @@ const MAX_GMRES: usize = 200;
 
 /// GMRES work space: basis V, preconditioned basis Z, the slip products K Q z (two grid
 /// fields each), Hessenberg columns; `Vec`s grown on demand and reused.
-#[derive(Default)]
+#[derive(Debug, Default)]
 pub(super) struct Krylov {
     v: Vec<Vec<f64>>,
     z: Vec<Vec<f64>>,
