@@ -1,7 +1,8 @@
 //! The small dense linear algebra of the tangential solvers: row-major n x n matrices of one
 //! contact line (n up to the elements of a grid row) or of Anderson mixing's normal equations.
 //!
-//! - [`dot`]: a dot product with four partial sums.
+//! - [`dot`]: a dot product with four partial sums; [`sub_scaled_dot`] the same after a
+//!   subtraction w -= h v in the same pass.
 //! - [`Lu`]: LU factorisation with partial pivoting, P A = L U (Golub & Van Loan, Matrix
 //!   Computations, sec. 3.4), solved by two substitutions of row dot products.
 //! - [`Inverse`]: the explicit inverse by Gauss-Jordan elimination with partial pivoting
@@ -34,6 +35,49 @@ pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// w <- w - h v, then the dot product of the new w with `next` (with w itself for `None`), in
+/// one pass over w: the same operations on each element and the same partial sums as the
+/// subtraction followed by [`dot`] (the same bits; one pass of the modified Gram-Schmidt
+/// step instead of two). Slices of equal length.
+#[inline]
+pub(super) fn sub_scaled_dot(w: &mut [f64], v: &[f64], h: f64, next: Option<&[f64]>) -> f64 {
+    let n = w.len();
+    debug_assert!(v.len() == n && next.is_none_or(|x| x.len() == n));
+    let v = &v[..n];
+    let mut acc = [0.0; 4];
+    let mut cw = w.chunks_exact_mut(4);
+    let cv = v.chunks_exact(4);
+    let rv = cv.remainder();
+    let tail: f64 = match next {
+        Some(x) => {
+            let x = &x[..n];
+            let cx = x.chunks_exact(4);
+            let rx = cx.remainder();
+            for ((a, b), c) in (&mut cw).zip(cv).zip(cx) {
+                for k in 0..4 {
+                    a[k] -= h * b[k];
+                    acc[k] += a[k] * c[k];
+                }
+            }
+            let rw = cw.into_remainder();
+            rw.iter_mut().zip(rv).for_each(|(a, b)| *a -= h * b);
+            rw.iter().zip(rx).map(|(a, c)| a * c).sum()
+        }
+        None => {
+            for (a, b) in (&mut cw).zip(cv) {
+                for k in 0..4 {
+                    a[k] -= h * b[k];
+                    acc[k] += a[k] * a[k];
+                }
+            }
+            let rw = cw.into_remainder();
+            rw.iter_mut().zip(rv).for_each(|(a, b)| *a -= h * b);
+            rw.iter().map(|a| a * a).sum()
+        }
+    };
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
@@ -262,5 +306,25 @@ mod tests {
         }
         // Unequal lengths: the common prefix.
         assert_eq!(dot(&[1.0, 2.0, 3.0], &[4.0, 5.0]), 14.0);
+    }
+
+    #[test]
+    fn sub_scaled_dot_is_the_subtraction_then_dot() {
+        // Reference: the two passes it fuses, w -= h v then dot(w, x) (or dot(w, w)); tolerance
+        // zero (the same operations in the same order), for lengths around the chunks.
+        for n in 0..11 {
+            let w: Vec<f64> = (0..n).map(|k| (0.7 * k as f64).sin() + 0.1).collect();
+            let v: Vec<f64> = (0..n).map(|k| 1.0 / (1.0 + k as f64)).collect();
+            let x: Vec<f64> = (0..n).map(|k| (k as f64).cos()).collect();
+            let h = 0.37;
+            let mut want = w.clone();
+            want.iter_mut().zip(&v).for_each(|(a, b)| *a -= h * b);
+            for next in [Some(&x[..]), None] {
+                let mut got = w.clone();
+                let d = sub_scaled_dot(&mut got, &v, h, next);
+                assert_eq!(got, want, "n {n}");
+                assert_eq!(d.to_bits(), dot(&want, next.unwrap_or(&want)).to_bits(), "n {n}");
+            }
+        }
     }
 }

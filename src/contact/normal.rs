@@ -414,8 +414,8 @@ fn project_step(
     let mut overlap = false;
     let mut total = 0.0;
     corrections.clear();
+    p_old.copy_from_slice(p);
     for k in 0..p.len() {
-        p_old[k] = p[k];
         if p[k] > 0.0 {
             let trial = p[k] - tau * t[k];
             if trial < 0.0 {

@@ -12,7 +12,7 @@
 //! per iteration).
 
 use super::super::fft::Convolver;
-use super::super::linalg::dot;
+use super::super::linalg::{dot, sub_scaled_dot};
 use super::super::window::TangKernel;
 use super::Work;
 
@@ -106,12 +106,15 @@ pub(super) fn gmres(
             slot(&mut gm.k2, j, grid).copy_from_slice(&work.w2);
             total += 1;
             let col = slot(&mut gm.h, j, j + 2);
-            for (i, vi) in gm.v[..=j].iter().enumerate() {
-                let hij = dot(&gm.w, vi);
+            // Modified Gram-Schmidt: h_ij = w.v_i, w -= h_ij v_i, each subtraction in one pass
+            // with the next product (the same bits as separate passes).
+            let mut hij = dot(&gm.w, &gm.v[0]);
+            for i in 0..=j {
                 col[i] = hij;
-                gm.w.iter_mut().zip(vi).for_each(|(a, b)| *a -= hij * b);
+                let next = (i < j).then(|| &gm.v[i + 1][..]);
+                hij = sub_scaled_dot(&mut gm.w, &gm.v[i], hij, next);
             }
-            let hn = dot(&gm.w, &gm.w).sqrt();
+            let hn = hij.sqrt();
             col[j + 1] = hn;
             for i in 0..j {
                 let (a, b) = (col[i], col[i + 1]);

@@ -213,9 +213,13 @@ impl LineFactor {
                 y[l] -= dot(&self.dey[l * ns..(l + 1) * ns], r);
             }
         }
-        let all = self.ix.iter().chain(&self.iy).chain(&self.is);
-        for (&a, val) in all.zip(sol.iter()) {
-            v[a] = *val;
+        // Scattered back part by part (a chained iterator costs a branch per element).
+        let (sx, rest) = sol.split_at(h);
+        let (sy, ss) = rest.split_at(h);
+        for (idx, part) in [(&self.ix, sx), (&self.iy, sy), (&self.is, ss)] {
+            for (&a, val) in idx.iter().zip(part) {
+                v[a] = *val;
+            }
         }
     }
 }
