@@ -38,6 +38,26 @@ pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
+/// The dot products a.x and b.x, each with [`dot`]'s partial sums (the same bits), in one
+/// pass over x. Slices of equal length.
+#[inline]
+fn dot2(a: &[f64], b: &[f64], x: &[f64]) -> [f64; 2] {
+    let n = x.len();
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut p, mut q) = ([0.0; 4], [0.0; 4]);
+    let (ca, cb, cx) = (a.chunks_exact(4), b.chunks_exact(4), x.chunks_exact(4));
+    let (ra, rb, rx) = (ca.remainder(), cb.remainder(), cx.remainder());
+    for ((u, v), y) in ca.zip(cb).zip(cx) {
+        for k in 0..4 {
+            p[k] += u[k] * y[k];
+            q[k] += v[k] * y[k];
+        }
+    }
+    let tp: f64 = ra.iter().zip(rx).map(|(u, y)| u * y).sum();
+    let tq: f64 = rb.iter().zip(rx).map(|(v, y)| v * y).sum();
+    [(p[0] + p[1]) + (p[2] + p[3]) + tp, (q[0] + q[1]) + (q[2] + q[3]) + tq]
+}
+
 /// w <- w - h v, then the dot product of the new w with `next` (with w itself for `None`), in
 /// one pass over w: the same operations on each element and the same partial sums as the
 /// subtraction followed by [`dot`] (the same bits; one pass of the modified Gram-Schmidt
@@ -199,8 +219,15 @@ impl Inverse {
     /// out = A^-1 b.
     pub(super) fn apply(&self, b: &[f64], out: &mut [f64]) {
         let n = self.n;
-        for (o, row) in out[..n].iter_mut().zip(self.inv.chunks_exact(n)) {
-            *o = dot(row, &b[..n]);
+        let b = &b[..n];
+        // Two rows at a time (each chunk of b loaded once for both), each row's sum as `dot`.
+        let (mut rows, mut outs) = (self.inv.chunks_exact(2 * n), out[..n].chunks_exact_mut(2));
+        for (o, pair) in (&mut outs).zip(&mut rows) {
+            let (r0, r1) = pair.split_at(n);
+            [o[0], o[1]] = dot2(r0, r1, b);
+        }
+        if let ([o], row) = (outs.into_remainder(), rows.remainder()) {
+            *o = dot(row, b);
         }
     }
 
@@ -306,6 +333,18 @@ mod tests {
         }
         // Unequal lengths: the common prefix.
         assert_eq!(dot(&[1.0, 2.0, 3.0], &[4.0, 5.0]), 14.0);
+    }
+
+    #[test]
+    fn dot2_is_two_dots() {
+        // Reference: `dot` of each row; tolerance zero (the same partial sums).
+        for n in 0..11 {
+            let a: Vec<f64> = (0..n).map(|k| (0.7 * k as f64).sin() + 0.1).collect();
+            let b: Vec<f64> = (0..n).map(|k| 1.0 / (1.0 + k as f64)).collect();
+            let x: Vec<f64> = (0..n).map(|k| (k as f64).cos()).collect();
+            let [p, q] = dot2(&a, &b, &x);
+            assert_eq!([p.to_bits(), q.to_bits()], [dot(&a, &x).to_bits(), dot(&b, &x).to_bits()]);
+        }
     }
 
     #[test]
