@@ -109,8 +109,8 @@ pub(super) fn gmres(
             // Modified Gram-Schmidt: h_ij = w.v_i, w -= h_ij v_i, each subtraction in one pass
             // with the next product (the same bits as separate passes).
             let mut hij = dot(&gm.w, &gm.v[0]);
-            for i in 0..=j {
-                col[i] = hij;
+            for (i, ci) in col[..=j].iter_mut().enumerate() {
+                *ci = hij;
                 let next = (i < j).then(|| &gm.v[i + 1][..]);
                 hij = sub_scaled_dot(&mut gm.w, &gm.v[i], hij, next);
             }
