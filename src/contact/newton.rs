@@ -510,7 +510,10 @@ pub(super) fn solve(
     let mut last_step = f64::INFINITY;
     let mut steps = 0;
     loop {
-        let pmax = (0..n).map(|e| norm2(p1[e], p2[e])).fold(0.0, f64::max).max(1e-12 * gmax);
+        // The largest |p_t| as the root of the largest square (the root is correctly rounded
+        // and monotone: the same value as the largest root, one root instead of n).
+        let sq = p1.iter().zip(&*p2).map(|(x, y)| x * x + y * y).fold(0.0, f64::max);
+        let pmax = sq.sqrt().max(1e-12 * gmax);
         let tol = tolerance * pmax;
         if !changed && (last_step <= tol || small) {
             if !exact {
