@@ -1,7 +1,8 @@
 //! The small dense linear algebra of the tangential solvers: row-major n x n matrices of one
 //! contact line (n up to the elements of a grid row) or of Anderson mixing's normal equations.
 //!
-//! - [`dot`]: a dot product with four partial sums.
+//! - [`dot`]: a dot product with four partial sums; [`sub_scaled_dot`] the same after a
+//!   subtraction w -= h v in the same pass.
 //! - [`Lu`]: LU factorisation with partial pivoting, P A = L U (Golub & Van Loan, Matrix
 //!   Computations, sec. 3.4), solved by two substitutions of row dot products.
 //! - [`Inverse`]: the explicit inverse by Gauss-Jordan elimination with partial pivoting
@@ -34,6 +35,69 @@ pub(super) fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// The dot products a.x and b.x, each with [`dot`]'s partial sums (the same bits), in one
+/// pass over x. Slices of equal length.
+#[inline]
+fn dot2(a: &[f64], b: &[f64], x: &[f64]) -> [f64; 2] {
+    let n = x.len();
+    let (a, b) = (&a[..n], &b[..n]);
+    let (mut p, mut q) = ([0.0; 4], [0.0; 4]);
+    let (ca, cb, cx) = (a.chunks_exact(4), b.chunks_exact(4), x.chunks_exact(4));
+    let (ra, rb, rx) = (ca.remainder(), cb.remainder(), cx.remainder());
+    for ((u, v), y) in ca.zip(cb).zip(cx) {
+        for k in 0..4 {
+            p[k] += u[k] * y[k];
+            q[k] += v[k] * y[k];
+        }
+    }
+    let tp: f64 = ra.iter().zip(rx).map(|(u, y)| u * y).sum();
+    let tq: f64 = rb.iter().zip(rx).map(|(v, y)| v * y).sum();
+    [(p[0] + p[1]) + (p[2] + p[3]) + tp, (q[0] + q[1]) + (q[2] + q[3]) + tq]
+}
+
+/// w <- w - h v, then the dot product of the new w with `next` (with w itself for `None`), in
+/// one pass over w: the same operations on each element and the same partial sums as the
+/// subtraction followed by [`dot`] (the same bits; one pass of the modified Gram-Schmidt
+/// step instead of two). Slices of equal length.
+#[inline]
+pub(super) fn sub_scaled_dot(w: &mut [f64], v: &[f64], h: f64, next: Option<&[f64]>) -> f64 {
+    let n = w.len();
+    debug_assert!(v.len() == n && next.is_none_or(|x| x.len() == n));
+    let v = &v[..n];
+    let mut acc = [0.0; 4];
+    let mut cw = w.chunks_exact_mut(4);
+    let cv = v.chunks_exact(4);
+    let rv = cv.remainder();
+    let tail: f64 = match next {
+        Some(x) => {
+            let x = &x[..n];
+            let cx = x.chunks_exact(4);
+            let rx = cx.remainder();
+            for ((a, b), c) in (&mut cw).zip(cv).zip(cx) {
+                for k in 0..4 {
+                    a[k] -= h * b[k];
+                    acc[k] += a[k] * c[k];
+                }
+            }
+            let rw = cw.into_remainder();
+            rw.iter_mut().zip(rv).for_each(|(a, b)| *a -= h * b);
+            rw.iter().zip(rx).map(|(a, c)| a * c).sum()
+        }
+        None => {
+            for (a, b) in (&mut cw).zip(cv) {
+                for k in 0..4 {
+                    a[k] -= h * b[k];
+                    acc[k] += a[k] * a[k];
+                }
+            }
+            let rw = cw.into_remainder();
+            rw.iter_mut().zip(rv).for_each(|(a, b)| *a -= h * b);
+            rw.iter().map(|a| a * a).sum()
+        }
+    };
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
@@ -155,8 +219,15 @@ impl Inverse {
     /// out = A^-1 b.
     pub(super) fn apply(&self, b: &[f64], out: &mut [f64]) {
         let n = self.n;
-        for (o, row) in out[..n].iter_mut().zip(self.inv.chunks_exact(n)) {
-            *o = dot(row, &b[..n]);
+        let b = &b[..n];
+        // Two rows at a time (each chunk of b loaded once for both), each row's sum as `dot`.
+        let (mut rows, mut outs) = (self.inv.chunks_exact(2 * n), out[..n].chunks_exact_mut(2));
+        for (o, pair) in (&mut outs).zip(&mut rows) {
+            let (r0, r1) = pair.split_at(n);
+            [o[0], o[1]] = dot2(r0, r1, b);
+        }
+        if let ([o], row) = (outs.into_remainder(), rows.remainder()) {
+            *o = dot(row, b);
         }
     }
 
@@ -262,5 +333,37 @@ mod tests {
         }
         // Unequal lengths: the common prefix.
         assert_eq!(dot(&[1.0, 2.0, 3.0], &[4.0, 5.0]), 14.0);
+    }
+
+    #[test]
+    fn dot2_is_two_dots() {
+        // Reference: `dot` of each row; tolerance zero (the same partial sums).
+        for n in 0..11 {
+            let a: Vec<f64> = (0..n).map(|k| (0.7 * k as f64).sin() + 0.1).collect();
+            let b: Vec<f64> = (0..n).map(|k| 1.0 / (1.0 + k as f64)).collect();
+            let x: Vec<f64> = (0..n).map(|k| (k as f64).cos()).collect();
+            let [p, q] = dot2(&a, &b, &x);
+            assert_eq!([p.to_bits(), q.to_bits()], [dot(&a, &x).to_bits(), dot(&b, &x).to_bits()]);
+        }
+    }
+
+    #[test]
+    fn sub_scaled_dot_is_the_subtraction_then_dot() {
+        // Reference: the two passes it fuses, w -= h v then dot(w, x) (or dot(w, w)); tolerance
+        // zero (the same operations in the same order), for lengths around the chunks.
+        for n in 0..11 {
+            let w: Vec<f64> = (0..n).map(|k| (0.7 * k as f64).sin() + 0.1).collect();
+            let v: Vec<f64> = (0..n).map(|k| 1.0 / (1.0 + k as f64)).collect();
+            let x: Vec<f64> = (0..n).map(|k| (k as f64).cos()).collect();
+            let h = 0.37;
+            let mut want = w.clone();
+            want.iter_mut().zip(&v).for_each(|(a, b)| *a -= h * b);
+            for next in [Some(&x[..]), None] {
+                let mut got = w.clone();
+                let d = sub_scaled_dot(&mut got, &v, h, next);
+                assert_eq!(got, want, "n {n}");
+                assert_eq!(d.to_bits(), dot(&want, next.unwrap_or(&want)).to_bits(), "n {n}");
+            }
+        }
     }
 }
