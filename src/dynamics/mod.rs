@@ -306,16 +306,7 @@ impl Simulation {
         let st = &mut self.state;
         let implicit = self.model.params.solver.implicit_creep > 0.5;
         let links = if implicit { Some(&mut self.links) } else { None };
-        self.outputs = self.model.evaluate_vehicle_links(
-            st.time,
-            st.s,
-            st.speed,
-            &st.q,
-            &st.v,
-            &st.wear_depth,
-            &mut st.a,
-            links,
-        )?;
+        self.outputs = self.model.evaluate_state(st, links, false)?;
         if implicit {
             newmark::add_links_vehicle_response(&self.model, &self.links, &mut st.a);
         }
@@ -499,16 +490,7 @@ impl Simulation {
         std::mem::swap(&mut st.a_prev, &mut st.a);
         st.started = true;
         let links = if implicit_on { Some(&mut self.links) } else { None };
-        let outputs = self.model.evaluate_links(
-            st.time,
-            st.s,
-            st.speed,
-            &st.q,
-            &st.v,
-            &st.wear_depth,
-            &mut st.a,
-            links,
-        )?;
+        let outputs = self.model.evaluate_state(st, links, true)?;
         if implicit_on {
             self.model.add_links_response(self.links.iter().map(|l| (l, l.c * l.slip)), &mut st.a);
         }

@@ -293,16 +293,7 @@ impl Simulation {
         st.time += h;
         st.started = true;
         let links = if implicit_on { Some(&mut self.links) } else { None };
-        let outputs = m.evaluate_vehicle_links(
-            st.time,
-            st.s,
-            st.speed,
-            &st.q,
-            &st.v,
-            &st.wear_depth,
-            &mut st.a,
-            links,
-        )?;
+        let outputs = m.evaluate_state(st, links, false)?;
         if implicit_on {
             add_links_vehicle_response(m, &self.links, &mut st.a);
         }

@@ -403,6 +403,27 @@ impl Model {
         self.evaluate_parts(time, s, speed, q, v, wear, acc, links, false)
     }
 
+    /// `evaluate_links` (`track` true) or `evaluate_vehicle_links` (false) at the state `st`,
+    /// the accelerations into `st.a`.
+    pub fn evaluate_state(
+        &self,
+        st: &mut super::SimState,
+        links: Option<&mut Vec<CreepLink>>,
+        track: bool,
+    ) -> Result<Outputs, String> {
+        self.evaluate_parts(
+            st.time,
+            st.s,
+            st.speed,
+            &st.q,
+            &st.v,
+            &st.wear_depth,
+            &mut st.a,
+            links,
+            track,
+        )
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn evaluate_parts(
         &self,
