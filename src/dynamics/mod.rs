@@ -268,6 +268,16 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// Zhai's psi and phi for the next step: zero for the first step (no previous
+    /// acceleration yet), the parameters' after it.
+    fn zhai_coefficients(&self) -> (f64, f64) {
+        if self.state.started {
+            (self.model.params.solver.zhai_psi, self.model.params.solver.zhai_phi)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+
     fn implicit(&self) -> bool {
         self.model.params.solver.implicit_creep > 0.5
     }
@@ -449,11 +459,7 @@ impl Simulation {
     ///
     /// Returns the outputs at the new state.
     fn substep(&mut self, h: f64) -> Result<Outputs, String> {
-        let (psi, phi) = if self.state.started {
-            (self.model.params.solver.zhai_psi, self.model.params.solver.zhai_phi)
-        } else {
-            (0.0, 0.0)
-        };
+        let (psi, phi) = self.zhai_coefficients();
         let implicit_on = self.implicit();
         let implicit = implicit_on && !self.links.is_empty();
         let st = &mut self.state;

@@ -217,11 +217,7 @@ impl Simulation {
     /// q += h/2 of that, the track a += A^-1 g F, v += h/2 of that, q += h^2/4 of that.
     /// Returns the outputs at the new state.
     pub(super) fn substep_newmark(&mut self, h: f64) -> Result<Outputs, String> {
-        let (psi, phi) = if self.state.started {
-            (self.model.params.solver.zhai_psi, self.model.params.solver.zhai_phi)
-        } else {
-            (0.0, 0.0)
-        };
+        let (psi, phi) = self.zhai_coefficients();
         let implicit_on = self.implicit();
         let implicit = implicit_on && !self.links.is_empty();
         let m = &self.model;

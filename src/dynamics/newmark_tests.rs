@@ -4,11 +4,10 @@
 //! step tests (`real_tests::disturbed_flexible_run`: wheelset 1 pushed laterally at 0.05 m/s,
 //! the carbody lifted 3 mm).
 
-use super::real_tests::{params, table};
+use super::real_tests::{disturbed_simulation, params, table};
 use super::*;
 use crate::geometry::ContactTable;
 use crate::track::{FlexibleTrack, TrackParams};
-use crate::vehicle;
 
 /// The disturbed run over `ms` ms sampled every 1 ms, in steps of 1 ms / `per_ms` (0: the
 /// simulation's own internal step); the internal step and the wheel outputs.
@@ -18,12 +17,7 @@ fn disturbed(
     ms: usize,
     per_ms: usize,
 ) -> (f64, Vec<[WheelOutput; 4]>) {
-    let track = FlexibleTrack::centred(TrackParams::default(), p.vehicle.half_wheelbase).unwrap();
-    let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
-    let mut st = s.state().clone();
-    st.v[vehicle::yw(0)] += 0.05;
-    st.q[vehicle::ZC] += 0.003;
-    s.set_state(st).unwrap();
+    let mut s = disturbed_simulation(p, g, TrackParams::default());
     let h = s.internal_step().unwrap();
     let mut out = Vec::new();
     for _ in 0..ms {

@@ -381,20 +381,30 @@ fn disturbed_flexible_run(p: &Params, g: &Arc<ContactTable>) -> (f64, Vec<[Wheel
     disturbed_run_with_modes(p, g, crate::track::TrackParams::default().mode_count)
 }
 
+/// The flexible track `tp` at the joint equilibrium in the circle, disturbed: wheelset 1 pushed
+/// laterally at 0.05 m/s, the carbody lifted 3 mm (the start of the disturbed runs).
+pub(super) fn disturbed_simulation(
+    p: &Params,
+    g: &Arc<ContactTable>,
+    tp: crate::track::TrackParams,
+) -> Simulation {
+    let track = crate::track::FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
+    let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
+    let mut st = s.state().clone();
+    st.v[vehicle::yw(0)] += 0.05;
+    st.q[vehicle::ZC] += 0.003;
+    s.set_state(st).unwrap();
+    s
+}
+
 /// [`disturbed_flexible_run`] with `modes` rail modes per bending and torsion direction.
 fn disturbed_run_with_modes(
     p: &Params,
     g: &Arc<ContactTable>,
     modes: usize,
 ) -> (f64, Vec<[WheelOutput; 4]>) {
-    use crate::track::{FlexibleTrack, TrackParams};
-    let tp = TrackParams { mode_count: modes, ..TrackParams::default() };
-    let track = FlexibleTrack::centred(tp, p.vehicle.half_wheelbase).unwrap();
-    let mut s = Simulation::new(p.clone(), Box::new(track), g.clone()).unwrap();
-    let mut st = s.state().clone();
-    st.v[vehicle::yw(0)] += 0.05;
-    st.q[vehicle::ZC] += 0.003;
-    s.set_state(st).unwrap();
+    let tp = crate::track::TrackParams { mode_count: modes, ..Default::default() };
+    let mut s = disturbed_simulation(p, g, tp);
     let h = s.internal_step().unwrap();
     let mut out = Vec::new();
     for _ in 0..150 {
