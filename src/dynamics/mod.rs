@@ -466,18 +466,13 @@ impl Simulation {
         zhai_update(&mut st.q, &mut st.v, &st.a, &st.a_prev, h, psi, phi);
         if implicit {
             let m = &self.model;
-            let n = self.links.len();
-            let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
-            let mut rhs = nalgebra::DVector::<f64>::zeros(n);
-            // Only the heads' velocities enter the slips (the offsets' q is immaterial).
-            let rails = m.rails_under_wheels(st.s, st.speed, &st.q[NDOF..], &st.v[NDOF..]);
-            for (r, la) in self.links.iter().enumerate() {
-                rhs[r] = m.link_slip(la, &st.v, &rails);
-                for (c, lb) in self.links.iter().enumerate() {
-                    sys[(r, c)] += h * m.link_coupling(la, lb) * lb.c;
-                }
-            }
-            let slip = sys.lu().solve(&rhs).ok_or("implicit creep update: singular slip system")?;
+            let slip = m.solve_link_slips(
+                &self.links,
+                (st.s, st.speed),
+                (&st.q, &st.v),
+                h,
+                m.rail_cross(),
+            )?;
             // The impulse's work space is all zeros between sub-steps (reset as it is applied),
             // so it is not cleared here.
             let dv = &mut self.impulse;

@@ -256,17 +256,13 @@ impl Simulation {
         );
         nm.links_mid = mid_links;
         if implicit {
-            let n = self.links.len();
-            let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
-            let mut rhs = nalgebra::DVector::<f64>::zeros(n);
-            let rails = m.rails_under_wheels(st.s, st.speed, &st.q[NDOF..], &st.v[NDOF..]);
-            for (r, la) in self.links.iter().enumerate() {
-                rhs[r] = m.link_slip(la, &st.v, &rails);
-                for (c, lb) in self.links.iter().enumerate() {
-                    sys[(r, c)] += h * m.link_coupling_with(la, lb, Some(&nm.cross)) * lb.c;
-                }
-            }
-            let slip = sys.lu().solve(&rhs).ok_or("implicit creep update: singular slip system")?;
+            let slip = m.solve_link_slips(
+                &self.links,
+                (st.s, st.speed),
+                (&st.q, &st.v),
+                h,
+                Some(&nm.cross),
+            )?;
             let mut column = [0.0; 8];
             for (l, s_new) in self.links.iter().zip(slip.iter()) {
                 let f = -l.c * s_new;

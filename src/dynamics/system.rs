@@ -589,14 +589,47 @@ impl Model {
             - link.tau[1] * head.vertical
     }
 
-    /// b_a^T M^-1 g_b: the slip velocity of link a per unit impulse of link b's force.
-    pub fn link_coupling(&self, a: &CreepLink, b: &CreepLink) -> f64 {
-        let cross = if self.rail_response.is_empty() { None } else { Some(&self.rail_cross) };
-        self.link_coupling_with(a, b, cross)
+    /// The rail heads' inertances of the explicit track for [`Self::link_coupling_with`]
+    /// (None: a track without DOFs).
+    pub fn rail_cross(&self) -> Option<&[[f64; 8]; 8]> {
+        if self.rail_response.is_empty() {
+            None
+        } else {
+            Some(&self.rail_cross)
+        }
     }
 
-    /// `link_coupling` with the rail heads' inertances `cross` (rows and columns as
-    /// `rail_cross`; None: a track without DOFs), e.g. the Newmark track's effective ones.
+    /// The implicit creep update's slips at the end of a step h (`Simulation::substep`):
+    /// (I + h A C) s+ = B^T v with A_ab = [`Self::link_coupling_with`] (the rail heads'
+    /// inertances `cross`: the explicit track's [`Self::rail_cross`] or the Newmark track's
+    /// effective ones) and v the predicted velocities at route position s.
+    pub fn solve_link_slips(
+        &self,
+        links: &[CreepLink],
+        (s, speed): (f64, f64),
+        (q, v): (&[f64], &[f64]),
+        h: f64,
+        cross: Option<&[[f64; 8]; 8]>,
+    ) -> Result<nalgebra::DVector<f64>, String> {
+        let n = links.len();
+        let mut sys = nalgebra::DMatrix::<f64>::identity(n, n);
+        let mut rhs = nalgebra::DVector::<f64>::zeros(n);
+        // Only the heads' velocities enter the slips (the offsets' q is immaterial).
+        let rails = self.rails_under_wheels(s, speed, &q[NDOF..], &v[NDOF..]);
+        for (r, la) in links.iter().enumerate() {
+            rhs[r] = self.link_slip(la, v, &rails);
+            for (c, lb) in links.iter().enumerate() {
+                sys[(r, c)] += h * self.link_coupling_with(la, lb, cross) * lb.c;
+            }
+        }
+        sys.lu()
+            .solve(&rhs)
+            .ok_or_else(|| "implicit creep update: singular slip system".to_string())
+    }
+
+    /// b_a^T M^-1 g_b: the slip velocity of link a per unit impulse of link b's force, with
+    /// the rail heads' inertances `cross` (rows and columns as `rail_cross`; None: a track
+    /// without DOFs).
     pub fn link_coupling_with(
         &self,
         a: &CreepLink,
